@@ -1,0 +1,42 @@
+# The README's two commands: `make figures` and `make test`.
+# Both build the virtual environment .venv from environment.txt first (once; again when
+# environment.txt or pyproject.toml change), with the package installed in editable mode.
+
+PYTHON ?= python3
+VENV   := .venv
+PY     := $(VENV)/bin/python
+STAMP  := $(VENV)/.installed
+
+.PHONY: all env figures test unit notebooks lint data clean
+
+all: test
+
+env: $(STAMP)
+
+$(STAMP): environment.txt pyproject.toml
+	$(PYTHON) -m venv $(VENV)
+	$(PY) -m pip install --quiet --upgrade pip
+	$(PY) -m pip install --quiet -r environment.txt
+	$(PY) -m pip install --quiet --no-deps -e .
+	touch $(STAMP)
+
+## Regenerate every figure: all notebooks, headless, at paper scale, into figures/.
+figures: $(STAMP)
+	$(PY) -m topotrack reproduce
+
+## Run every test: unit tests and doctests, then every notebook at its defaults under nbval.
+test: $(STAMP)
+	$(PY) -m pytest
+	$(PY) -m pytest --nbval-lax --nbval-current-env notebooks/
+
+unit: $(STAMP)
+	$(PY) -m pytest
+
+notebooks: $(STAMP)
+	$(PY) -m pytest --nbval-lax --nbval-current-env notebooks/
+
+lint: $(STAMP)
+	$(PY) -m ruff check topotrack tests benchmarks
+
+clean:
+	rm -rf build .pytest_cache .hypothesis .ruff_cache

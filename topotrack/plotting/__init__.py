@@ -1,0 +1,113 @@
+"""Every figure of topotrack, in one style.
+
+matplotlib lives here and in the notebooks only.  The house style is set once,
+in :data:`STYLE`; :func:`use_style` applies it (notebooks call it once at the
+top), and every figure is written through :func:`save_figure` so names and
+formats are uniform.  Plot helpers take ``ax=None`` and return the axes (or the
+figure, for multi-panel figures), so they compose into a notebook's subplots.
+
+The helpers are grouped by figure family in submodules and re-exported here.
+"""
+
+from __future__ import annotations
+
+import contextlib
+from pathlib import Path
+
+import matplotlib as mpl
+import matplotlib.pyplot as plt
+
+from topotrack import paths
+
+__all__ = ["STYLE", "COLORS", "use_style", "style", "save_figure", "new_axes"]
+
+STYLE = {
+    "figure.figsize": (6.4, 4.0),
+    "figure.dpi": 100,
+    "savefig.dpi": 150,
+    "savefig.bbox": "tight",
+    "font.size": 10,
+    "axes.titlesize": 11,
+    "axes.labelsize": 10,
+    "axes.grid": True,
+    "grid.alpha": 0.3,
+    "axes.spines.top": False,
+    "axes.spines.right": False,
+    "legend.frameon": False,
+    "legend.fontsize": 9,
+    "lines.linewidth": 1.5,
+    "image.cmap": "viridis",
+}
+"""The rcParams every topotrack figure is drawn with."""
+
+COLORS = {
+    "normal": "#1f77b4",
+    "aggressive": "#d62728",
+    "noisy": "#d62728",
+    "clean": "#000000",
+    "logistic": "red",
+    "poisson": "blue",
+    "multinomial": "green",
+    "diagonal": "0.5",
+}
+"""Colours with a meaning shared across figures (classes, models, clean/noisy)."""
+
+
+def use_style():
+    """Apply :data:`STYLE` to the running session (call once, at a notebook's top)."""
+    mpl.rcParams.update(STYLE)
+
+
+@contextlib.contextmanager
+def style():
+    """Context manager: draw inside it with :data:`STYLE`, leave global state untouched."""
+    with mpl.rc_context(STYLE):
+        yield
+
+
+def new_axes(ax=None, **subplots_kw):
+    """Return ``ax`` if given, else the axes of a new figure."""
+    if ax is not None:
+        return ax
+    _, ax = plt.subplots(**subplots_kw)
+    return ax
+
+
+def save_figure(fig, name, figure_dir=None, *, formats=("png",)):
+    """Write ``fig`` as ``<figure_dir>/<name>.<fmt>`` for each format and return the paths.
+
+    Parameters
+    ----------
+    fig : matplotlib.figure.Figure
+        The figure to write.
+    name : str
+        File name without extension, e.g. ``"speeds"`` (FIGURES.md lists the names).
+    figure_dir : str or Path, default=None
+        Target folder.  ``None`` means :data:`topotrack.paths.SCRATCH_FIGURES_DIR`
+        (git-ignored), so notebooks run at their defaults never overwrite the
+        committed ``figures/``; ``python -m topotrack reproduce`` passes
+        :data:`topotrack.paths.FIGURES_DIR`.
+    formats : tuple of str, default=("png",)
+        File formats, each a matplotlib format name.
+    """
+    if not isinstance(name, str) or not name or "/" in name or "." in name:
+        raise ValueError(f"name must be a plain file stem such as 'speeds', got {name!r}")
+    if not formats:
+        raise ValueError("formats must name at least one file format, got an empty sequence")
+    folder = Path(paths.SCRATCH_FIGURES_DIR if figure_dir is None else figure_dir)
+    folder.mkdir(parents=True, exist_ok=True)
+    written = []
+    for fmt in formats:
+        target = folder / f"{name}.{fmt}"
+        fig.savefig(target, format=fmt, metadata=_metadata(fmt))
+        written.append(target)
+    return written
+
+
+def _metadata(fmt):
+    # No creation dates or software versions in the files: the same figure gives the same bytes.
+    if fmt == "png":
+        return {"Software": None}
+    if fmt in ("pdf", "svg"):
+        return {"Creator": None, "Date": None} if fmt == "pdf" else {"Date": None}
+    return None
