@@ -1,0 +1,276 @@
+"""Behavior functions of a track: speed, acceleration and turning.
+
+The paper (Section "Behavior Functions") computes, from a tracklet's positions
+:math:`p_i = (x_i, y_i, z_i)` at times :math:`t_0 < t_1 < \\dots < t_{n-1}`, the
+velocity by finite differences and three functions of it:
+
+.. math::
+
+    v_i = \\frac{p_i - p_{i-1}}{t_i - t_{i-1}}, \\qquad
+    s_i = \\lVert v_i \\rVert, \\qquad
+    a_i = \\lVert \\dot v_i \\rVert, \\qquad
+    T_i = \\frac{\\lVert v_i \\rVert + \\lVert v_{i+1} \\rVert}{2} \\sin\\theta_i ,
+
+with :math:`\\theta_i` the angle between :math:`v_i` and :math:`v_{i+1}`.
+
+Lengths: from ``n`` samples, :func:`velocity` and :func:`speed` return ``n - 1``
+values, :func:`acceleration` and :func:`turning` return ``n - 2``.
+
+Sampling may be irregular.  A backward difference :math:`v_i` is the mean
+velocity over :math:`[t_{i-1}, t_i]`, so it belongs to the midpoint
+:math:`m_i = (t_{i-1} + t_i)/2`; the acceleration differentiates the velocities
+over those midpoints, :math:`\\dot v_i = (v_{i+1} - v_i) / (m_{i+1} - m_i)`, which
+is exact for motion of constant acceleration on any time grid (dividing by
+:math:`t_{i+1} - t_i` instead, as "estimated similarly to v" might be read, is
+not).  :func:`sample_times` returns the time each value belongs to.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+__all__ = [
+    "velocity",
+    "speed",
+    "acceleration",
+    "turning",
+    "sample_times",
+    "behavior_functions",
+    "sliding_windows",
+    "BEHAVIOR_FUNCTIONS",
+]
+
+
+def _validate_track(positions, times):
+    positions = np.asarray(positions, dtype=float)
+    times = np.asarray(times, dtype=float)
+    if positions.ndim != 2 or positions.shape[1] not in (2, 3):
+        raise ValueError(
+            f"positions must have shape (n, 2) or (n, 3), got shape {positions.shape}"
+        )
+    if times.ndim != 1:
+        raise ValueError(f"times must be 1-D, got shape {times.shape}")
+    if times.shape[0] != positions.shape[0]:
+        raise ValueError(
+            f"times and positions must have the same length, got {times.shape[0]} times "
+            f"and {positions.shape[0]} positions"
+        )
+    if not np.all(np.isfinite(positions)):
+        raise ValueError("positions must be finite, got NaN or inf values")
+    if not np.all(np.isfinite(times)):
+        raise ValueError("times must be finite, got NaN or inf values")
+    if times.size > 1 and not np.all(np.diff(times) > 0):
+        bad = int(np.flatnonzero(np.diff(times) <= 0)[0])
+        raise ValueError(
+            f"times must be strictly increasing, got times[{bad}]={times[bad]!r} "
+            f">= times[{bad + 1}]={times[bad + 1]!r}"
+        )
+    return positions, times
+
+
+def _require_samples(n, needed, what):
+    if n < needed:
+        raise ValueError(f"{what} needs at least {needed} samples, got {n}")
+
+
+def velocity(positions, times):
+    """Backward-difference velocity :math:`v_i = (p_i - p_{i-1}) / (t_i - t_{i-1})`.
+
+    Parameters
+    ----------
+    positions : (n, d) array-like
+        Positions in metres, ``d`` = 2 or 3.
+    times : (n,) array-like
+        Strictly increasing sample times in seconds (irregular spacing allowed).
+
+    Returns
+    -------
+    (n - 1, d) ndarray
+        Velocities in m/s; row ``i`` is the mean velocity over ``[t_i, t_{i+1}]``.
+
+    Examples
+    --------
+    >>> velocity([[0, 0], [1, 0], [3, 0]], [0.0, 1.0, 2.0])
+    array([[1., 0.],
+           [2., 0.]])
+    """
+    positions, times = _validate_track(positions, times)
+    _require_samples(times.size, 2, "velocity")
+    return np.diff(positions, axis=0) / np.diff(times)[:, None]
+
+
+def speed(positions, times):
+    """Speed :math:`s_i = \\lVert v_i \\rVert` in m/s, ``n - 1`` values from ``n`` samples.
+
+    Examples
+    --------
+    >>> speed([[0, 0], [3, 4], [3, 4]], [0.0, 1.0, 3.0])
+    array([5., 0.])
+    """
+    return np.linalg.norm(velocity(positions, times), axis=1)
+
+
+def _midpoints(times):
+    return 0.5 * (times[1:] + times[:-1])
+
+
+def acceleration(positions, times):
+    """Acceleration magnitude :math:`a_i = \\lVert \\dot v_i \\rVert` in m/s², ``n - 2`` values.
+
+    The velocities :math:`v_i` (see :func:`velocity`) sit at the midpoints of their
+    sampling intervals; :math:`\\dot v_i = (v_{i+1} - v_i)/(m_{i+1} - m_i)`, exact
+    for constant acceleration on any increasing time grid.
+
+    Examples
+    --------
+    >>> t = [0.0, 1.0, 3.0, 3.5]
+    >>> x = [[0.5 * 2.0 * ti**2, 0.0] for ti in t]   # constant 2 m/s^2
+    >>> acceleration(x, t)
+    array([2., 2.])
+    """
+    positions, times = _validate_track(positions, times)
+    _require_samples(times.size, 3, "acceleration")
+    v = np.diff(positions, axis=0) / np.diff(times)[:, None]
+    dv = np.diff(v, axis=0) / np.diff(_midpoints(times))[:, None]
+    return np.linalg.norm(dv, axis=1)
+
+
+def turning(positions, times):
+    """Turning :math:`T_i = \\tfrac12(\\lVert v_i\\rVert + \\lVert v_{i+1}\\rVert)\\sin\\theta_i`, ``n - 2`` values.
+
+    :math:`\\theta_i \\in [0, \\pi]` is the (unsigned) angle between consecutive
+    velocities, so :math:`T_i \\ge 0` and a car in a straight line scores 0.
+    Where a velocity is zero the angle is undefined; we set :math:`\\sin\\theta_i = 0`
+    there (a standing vehicle does not turn).
+
+    Examples
+    --------
+    >>> # a quarter turn at 1 m/s: east, then north
+    >>> turning([[0, 0], [1, 0], [1, 1]], [0.0, 1.0, 2.0])
+    array([1.])
+    """
+    positions, times = _validate_track(positions, times)
+    _require_samples(times.size, 3, "turning")
+    v = np.diff(positions, axis=0) / np.diff(times)[:, None]
+    if v.shape[1] == 2:
+        v = np.column_stack([v, np.zeros(len(v))])
+    s = np.linalg.norm(v, axis=1)
+    cross = np.linalg.norm(np.cross(v[:-1], v[1:]), axis=1)
+    denom = s[:-1] * s[1:]
+    sin_theta = np.divide(cross, denom, out=np.zeros_like(cross), where=denom > 0)
+    return 0.5 * (s[:-1] + s[1:]) * sin_theta
+
+
+def sample_times(times, kind):
+    """The time each value of behavior function ``kind`` belongs to.
+
+    Speed values sit at interval midpoints (``n - 1`` times); acceleration and
+    turning values at the interior samples :math:`t_1, \\dots, t_{n-2}` (for
+    acceleration, the midpoint of :math:`m_i, m_{i+1}` on a regular grid).
+
+    Examples
+    --------
+    >>> sample_times([0.0, 1.0, 2.0, 3.0], "speed")
+    array([0.5, 1.5, 2.5])
+    >>> sample_times([0.0, 1.0, 2.0, 3.0], "turning")
+    array([1., 2.])
+    """
+    times = np.asarray(times, dtype=float)
+    if kind not in BEHAVIOR_FUNCTIONS:
+        raise ValueError(f"kind must be one of {sorted(BEHAVIOR_FUNCTIONS)}, got {kind!r}")
+    if kind == "speed":
+        return _midpoints(times)
+    return times[1:-1].copy()
+
+
+BEHAVIOR_FUNCTIONS = {"speed": speed, "acceleration": acceleration, "turning": turning}
+"""The behavior functions by name."""
+
+
+def behavior_functions(positions, times, *, kinds=("speed", "acceleration", "turning")):
+    """Behavior functions of one track or of a batch of tracks.
+
+    Parameters
+    ----------
+    positions : (n, d) or (n_tracks, n, d) array-like
+        One track, or several tracks of equal length.
+    times : (n,) or (n_tracks, n) array-like
+        Sample times: shared by all tracks, or one row per track.
+    kinds : sequence of str, default=("speed", "acceleration", "turning")
+        Which functions, names from :data:`BEHAVIOR_FUNCTIONS`.
+
+    Returns
+    -------
+    dict of str to ndarray
+        For each kind, an array of shape ``(len,)`` for one track, or
+        ``(n_tracks, len)`` for a batch (``len`` as documented per function).
+
+    Examples
+    --------
+    >>> pos = [[[0, 0], [1, 0], [2, 0]], [[0, 0], [0, 2], [0, 4]]]
+    >>> behavior_functions(pos, [0.0, 1.0, 2.0], kinds=["speed"])["speed"]
+    array([[1., 1.],
+           [2., 2.]])
+    """
+    kinds = list(kinds)
+    unknown = [k for k in kinds if k not in BEHAVIOR_FUNCTIONS]
+    if unknown or not kinds:
+        raise ValueError(
+            f"kinds must be a non-empty list of names from {sorted(BEHAVIOR_FUNCTIONS)}, "
+            f"got {kinds!r}"
+        )
+    positions = np.asarray(positions, dtype=float)
+    times = np.asarray(times, dtype=float)
+    if positions.ndim == 2:
+        return {k: BEHAVIOR_FUNCTIONS[k](positions, times) for k in kinds}
+    if positions.ndim != 3:
+        raise ValueError(
+            f"positions must have shape (n, d) or (n_tracks, n, d), got shape {positions.shape}"
+        )
+    if times.ndim == 1:
+        times = np.broadcast_to(times, positions.shape[:2])
+    if times.shape != positions.shape[:2]:
+        raise ValueError(
+            f"times must have shape (n,) or (n_tracks, n) = {positions.shape[:2]}, "
+            f"got shape {times.shape}"
+        )
+    return {
+        k: np.stack([BEHAVIOR_FUNCTIONS[k](p, t) for p, t in zip(positions, times, strict=True)])
+        for k in kinds
+    }
+
+
+def sliding_windows(values, length, *, step=1):
+    """Consecutive windows of ``length`` values, ``step`` apart.
+
+    Parameters
+    ----------
+    values : (n,) array-like
+        A behavior function.
+    length : int
+        Window length in samples, ``1 <= length <= n``.
+    step : int, default=1
+        Offset between the starts of consecutive windows.
+
+    Returns
+    -------
+    (n_windows, length) ndarray
+        A read-only view; ``n_windows = (n - length) // step + 1``.
+
+    Examples
+    --------
+    >>> sliding_windows([1, 2, 3, 4, 5], 3, step=2)
+    array([[1., 2., 3.],
+           [3., 4., 5.]])
+    """
+    values = np.asarray(values, dtype=float)
+    if values.ndim != 1:
+        raise ValueError(f"values must be 1-D, got shape {values.shape}")
+    for name, v in (("length", length), ("step", step)):
+        if isinstance(v, bool) or not isinstance(v, int | np.integer) or v < 1:
+            raise ValueError(f"{name} must be a positive integer, got {v!r}")
+    if length > values.size:
+        raise ValueError(
+            f"length must not exceed the number of values ({values.size}), got {length}"
+        )
+    return np.lib.stride_tricks.sliding_window_view(values, length)[::step]
