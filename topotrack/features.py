@@ -1,0 +1,385 @@
+"""Persistence diagrams as feature vectors: the skew map and the binned diagram.
+
+The paper (Section "Binning and feature vectors") maps a diagram
+:math:`D = \\{(\\alpha_i, \\beta_i)\\}` (birth, death) to its skewed form
+:math:`\\tilde D = \\{(\\alpha_i, \\beta_i - \\alpha_i)\\}` (birth, lifetime) and
+counts the points of :math:`\\tilde D` in the cells of a rectangular partition
+of the upper half plane.  The counts, flattened, are a sparse feature vector.
+
+Two scikit-learn transformers make the pipeline
+``signals -> diagrams -> bins -> classifier``:
+
+- :class:`SublevelDiagrams`: 1-D signals to 0-dimensional (augmented) diagrams;
+- :class:`BinnedDiagram`: diagrams to an ``(n, r_v * r_h)`` count matrix.
+
+>>> from sklearn.pipeline import make_pipeline
+>>> from sklearn.naive_bayes import MultinomialNB
+>>> rng = np.random.default_rng(0)
+>>> signals = np.cumsum(rng.normal(size=(40, 30)), axis=1)
+>>> labels = np.repeat([0, 1], 20)
+>>> signals[labels == 1] *= 3.0
+>>> model = make_pipeline(SublevelDiagrams(), BinnedDiagram(r_v=5, r_h=6), MultinomialNB())
+>>> model.fit(signals, labels).score(signals, labels) > 0.8
+True
+"""
+
+from __future__ import annotations
+
+import numbers
+
+import numpy as np
+from scipy import sparse
+from sklearn.base import BaseEstimator, TransformerMixin
+from sklearn.utils.validation import check_is_fitted
+
+__all__ = ["skew", "unskew", "SublevelDiagrams", "BinnedDiagram", "check_diagram"]
+
+
+def check_diagram(diagram, *, name="diagram"):
+    """Validate one persistence diagram and return it as a ``(k, 2)`` float array.
+
+    Births must be finite; deaths finite or ``+inf`` and never below their births.
+
+    Examples
+    --------
+    >>> check_diagram([[0.0, 1.0], [2.0, np.inf]])
+    array([[ 0.,  1.],
+           [ 2., inf]])
+    """
+    d = np.asarray(diagram, dtype=float)
+    if d.ndim == 1 and d.size == 0:
+        d = d.reshape(0, 2)
+    if d.ndim != 2 or d.shape[1] != 2:
+        raise ValueError(f"{name} must have shape (k, 2) (birth, death), got shape {d.shape}")
+    if np.isnan(d).any():
+        raise ValueError(f"{name} must not contain NaN")
+    if not np.isfinite(d[:, 0]).all():
+        raise ValueError(f"{name} births must be finite, got {d[~np.isfinite(d[:, 0]), 0][:3]}")
+    if (d[:, 1] == -np.inf).any():
+        raise ValueError(f"{name} deaths must not be -inf")
+    bad = d[:, 1] < d[:, 0]
+    if bad.any():
+        i = int(np.flatnonzero(bad)[0])
+        raise ValueError(
+            f"{name} deaths must not be below births, got row {i} = ({d[i, 0]!r}, {d[i, 1]!r})"
+        )
+    return d
+
+
+def skew(diagram):
+    """The skew map :math:`(b, d) \\mapsto (b, d - b)`: birth and lifetime (persistence).
+
+    Examples
+    --------
+    >>> skew([[1.0, 3.0], [2.0, 2.0]])
+    array([[1., 2.],
+           [2., 0.]])
+    """
+    d = check_diagram(diagram)
+    return np.column_stack([d[:, 0], d[:, 1] - d[:, 0]])
+
+
+def unskew(skewed):
+    """Inverse of :func:`skew`: :math:`(b, \\ell) \\mapsto (b, b + \\ell)`.
+
+    Examples
+    --------
+    >>> unskew(skew([[1.0, 3.0]]))
+    array([[1., 3.]])
+    """
+    s = np.asarray(skewed, dtype=float).reshape(-1, 2)
+    return np.column_stack([s[:, 0], s[:, 0] + s[:, 1]])
+
+
+def _check_diagram_list(X, name="X"):
+    if isinstance(X, np.ndarray) and X.ndim == 2 and X.shape[1] == 2 and X.dtype != object:
+        raise ValueError(
+            f"{name} must be a list of diagrams, got one (k, 2) array; wrap it as [diagram]"
+        )
+    try:
+        items = list(X)
+    except TypeError as err:
+        raise ValueError(f"{name} must be a list of (k, 2) diagrams, got {type(X).__name__}") from err
+    if not items:
+        raise ValueError(f"{name} must contain at least one diagram, got an empty list")
+    return [check_diagram(d, name=f"{name}[{i}]") for i, d in enumerate(items)]
+
+
+class SublevelDiagrams(TransformerMixin, BaseEstimator):
+    """Transform 1-D signals into their 0-dimensional sublevel-set persistence diagrams.
+
+    A stateless transformer around :func:`topotrack.persistence.sublevel_diagrams`.
+
+    Parameters
+    ----------
+    augmented : bool, default=True
+        Add the diagonal point :math:`(f_i, f_i)` of every non-birth sample
+        (the paper's augmented Morse filtration, Algorithm 1).
+    essential : {"max", "inf", "drop"}, default="max"
+        What becomes of the class born at the global minimum (see
+        :func:`~topotrack.persistence.sublevel_diagram`).
+
+    Examples
+    --------
+    >>> SublevelDiagrams(augmented=False).fit_transform([[0.0, 2.0, 1.0, 3.0]])
+    [array([[0., 3.],
+           [1., 2.]])]
+    """
+
+    def __init__(self, *, augmented=True, essential="max"):
+        self.augmented = augmented
+        self.essential = essential
+
+    def fit(self, X, y=None):
+        """Check the parameters; nothing is learned.  Returns ``self``."""
+        self._check_params()
+        self.n_signals_seen_ = len(X)
+        return self
+
+    def transform(self, X):
+        """Return the list of ``(k, 2)`` diagrams of the signals ``X``.
+
+        ``X`` is a 2-D array (one signal per row) or a list of 1-D signals of
+        any lengths.
+        """
+        from topotrack.persistence import sublevel_diagrams
+
+        self._check_params()
+        return sublevel_diagrams(X, augmented=self.augmented, essential=self.essential)
+
+    def _check_params(self):
+        if not isinstance(self.augmented, bool | np.bool_):
+            raise ValueError(f"augmented must be True or False, got {self.augmented!r}")
+        if self.essential not in ("max", "inf", "drop"):
+            raise ValueError(
+                f"essential must be one of 'max', 'inf', 'drop', got {self.essential!r}"
+            )
+
+    def __sklearn_tags__(self):
+        tags = super().__sklearn_tags__()
+        tags.requires_fit = False
+        tags.input_tags.two_d_array = False
+        return tags
+
+
+class BinnedDiagram(TransformerMixin, BaseEstimator):
+    """Count the points of skewed diagrams in the paper's partition of the upper half plane.
+
+    A diagram point :math:`(b, d)` is skewed to birth :math:`b` and lifetime
+    :math:`\\ell = d - b \\ge 0` and counted in cell :math:`(i, j)` of an
+    :math:`r_v \\times r_h` grid, with rows :math:`I_i` (lifetime) and
+    columns :math:`J_j` (birth):
+
+    .. math::
+
+        I_i = \\begin{cases}
+            [0, s_v] & i = 0 \\\\
+            (i\\, s_v, (i + 1)\\, s_v] & 0 < i < r_v - 1 \\\\
+            (\\beta, \\infty] & i = r_v - 1
+        \\end{cases}
+        \\qquad
+        J_j = \\begin{cases}
+            (-\\infty, \\alpha_0] & j = 0 \\\\
+            (\\alpha_0 + (j-1) s_h, \\alpha_0 + j s_h] & 0 < j < r_h - 1 \\\\
+            (\\alpha_1, \\infty) & j = r_h - 1
+        \\end{cases}
+
+    with bin sizes :math:`s_v = \\beta / (r_v - 1)` and
+    :math:`s_h = (\\alpha_1 - \\alpha_0) / (r_h - 2)`.  Every point of a
+    diagram lands in exactly one cell (essential points with infinite death in
+    the top row), so each row of the output sums to the number of points.
+    The output column of cell :math:`(i, j)` is ``i * r_h + j``; reshape a row
+    to :attr:`feature_shape_` to see it as an image (row 0 = shortest
+    lifetimes, column 0 = earliest births).
+
+    **Erratum.**  The paper defines :math:`s_v = (r_v - 1)/\\beta` and
+    :math:`s_h = (r_h - 2)/(\\alpha_1 - \\alpha_0)` and calls them bin heights
+    and widths: those are inverted (they are bins per unit).  Its middle
+    columns :math:`J_j = ((j-1)s_h, j s_h]` ignore :math:`\\alpha_0`, so they
+    would not tile :math:`(\\alpha_0, \\alpha_1]`; and its rows partition
+    :math:`(0, \\infty)`, leaving out the zero-lifetime points that the
+    augmented diagram adds.  We implement the partition the paper describes:
+    :math:`[0, \\beta]` split evenly into :math:`r_v - 1` rows (zero lifetimes
+    in the lowest), :math:`(\\alpha_0, \\alpha_1]` split evenly into
+    :math:`r_h - 2` columns, and the three overflow regions.  The paper counts
+    its rows from the top (:math:`I_1` is the overflow row); our row ``i`` is
+    its :math:`I_{r_v - i}`.
+
+    Parameters
+    ----------
+    r_v : int, default=10
+        Vertical resolution (lifetime rows), at least 2.
+    r_h : int, default=10
+        Horizontal resolution (birth columns), at least 3.
+    alpha0, alpha1 : float, default=None
+        Births at or below ``alpha0`` and above ``alpha1`` go to the outer
+        columns.  ``None``: learned in :meth:`fit` as the
+        ``birth_quantiles`` of the training births.
+    beta : float, default=None
+        Lifetimes above ``beta`` go to the top row.  ``None``: learned in
+        :meth:`fit` as the ``lifetime_quantile`` of the training diagrams'
+        positive finite lifetimes.
+    birth_quantiles : (float, float), default=(0.05, 0.95)
+        Quantiles of the training births for unset ``alpha0`` and ``alpha1``.
+    lifetime_quantile : float, default=0.95
+        Quantile of the positive finite training lifetimes for an unset ``beta``.
+    sparse_output : bool, default=False
+        Return a ``scipy.sparse`` CSR matrix instead of a dense array.
+
+    Attributes
+    ----------
+    alpha0_, alpha1_, beta_ : float
+        The partition used (given or learned).
+    birth_edges_ : (r_h + 1,) ndarray
+        Column edges ``[-inf, alpha0, ..., alpha1, inf]``.
+    lifetime_edges_ : (r_v + 1,) ndarray
+        Row edges ``[0, s_v, ..., beta, inf]``.
+    feature_shape_ : (int, int)
+        ``(r_v, r_h)``.
+    n_features_out_ : int
+        ``r_v * r_h``.
+
+    References
+    ----------
+    Bendich et al., "Topological and Statistical Behavior Classifiers for
+    Tracking Applications", Section "Binning and feature vectors".
+
+    Examples
+    --------
+    >>> binner = BinnedDiagram(r_v=3, r_h=4, alpha0=0.0, alpha1=2.0, beta=1.0)
+    >>> X = binner.fit_transform([[[0.5, 0.5], [0.5, 1.2], [1.5, 9.0], [-1.0, 0.0]]])
+    >>> X.reshape(binner.feature_shape_)
+    array([[0, 1, 0, 0],
+           [1, 1, 0, 0],
+           [0, 0, 1, 0]])
+    """
+
+    def __init__(
+        self,
+        *,
+        r_v=10,
+        r_h=10,
+        alpha0=None,
+        alpha1=None,
+        beta=None,
+        birth_quantiles=(0.05, 0.95),
+        lifetime_quantile=0.95,
+        sparse_output=False,
+    ):
+        self.r_v = r_v
+        self.r_h = r_h
+        self.alpha0 = alpha0
+        self.alpha1 = alpha1
+        self.beta = beta
+        self.birth_quantiles = birth_quantiles
+        self.lifetime_quantile = lifetime_quantile
+        self.sparse_output = sparse_output
+
+    def _check_params(self):
+        for name, value, low in (("r_v", self.r_v, 2), ("r_h", self.r_h, 3)):
+            if isinstance(value, bool) or not isinstance(value, numbers.Integral) or value < low:
+                raise ValueError(f"{name} must be an integer >= {low}, got {value!r}")
+        for name in ("alpha0", "alpha1", "beta"):
+            value = getattr(self, name)
+            if value is not None and (
+                not isinstance(value, numbers.Real) or not np.isfinite(value)
+            ):
+                raise ValueError(f"{name} must be a finite number or None, got {value!r}")
+        if self.beta is not None and self.beta <= 0:
+            raise ValueError(f"beta must be > 0, got {self.beta!r}")
+        if self.alpha0 is not None and self.alpha1 is not None and self.alpha1 <= self.alpha0:
+            raise ValueError(
+                f"alpha1 must be greater than alpha0, got alpha0={self.alpha0!r}, "
+                f"alpha1={self.alpha1!r}"
+            )
+        q = np.asarray(self.birth_quantiles, dtype=float)
+        if q.shape != (2,) or not (0 <= q[0] < q[1] <= 1):
+            raise ValueError(
+                "birth_quantiles must be two increasing numbers in [0, 1], "
+                f"got {self.birth_quantiles!r}"
+            )
+        if not (isinstance(self.lifetime_quantile, numbers.Real) and 0 < self.lifetime_quantile <= 1):
+            raise ValueError(f"lifetime_quantile must be in (0, 1], got {self.lifetime_quantile!r}")
+
+    def fit(self, X, y=None):
+        """Learn the unset partition parameters from the training diagrams ``X``.
+
+        Parameters
+        ----------
+        X : list of (k, 2) array-like
+            Training diagrams (birth, death).
+        y : ignored
+
+        Returns
+        -------
+        self
+        """
+        self._check_params()
+        diagrams = _check_diagram_list(X)
+        births = np.concatenate([d[:, 0] for d in diagrams])
+        lifetimes = np.concatenate([d[:, 1] - d[:, 0] for d in diagrams])
+        if births.size == 0 and None in (self.alpha0, self.alpha1, self.beta):
+            raise ValueError("X holds no diagram points to learn alpha0, alpha1 or beta from")
+        q0, q1 = self.birth_quantiles
+        alpha0 = float(np.quantile(births, q0)) if self.alpha0 is None else float(self.alpha0)
+        alpha1 = float(np.quantile(births, q1)) if self.alpha1 is None else float(self.alpha1)
+        if alpha1 <= alpha0:
+            raise ValueError(
+                "alpha1 must be greater than alpha0; learned from the training births "
+                f"alpha0={alpha0!r}, alpha1={alpha1!r} (too few distinct births: "
+                "set alpha0 and alpha1 or widen birth_quantiles)"
+            )
+        if self.beta is None:
+            positive = lifetimes[np.isfinite(lifetimes) & (lifetimes > 0)]
+            if positive.size == 0:
+                raise ValueError(
+                    "beta cannot be learned: the training diagrams have no positive finite "
+                    "lifetime; set beta"
+                )
+            beta = float(np.quantile(positive, self.lifetime_quantile))
+        else:
+            beta = float(self.beta)
+        self.alpha0_, self.alpha1_, self.beta_ = alpha0, alpha1, beta
+        inner = np.linspace(alpha0, alpha1, self.r_h - 1)
+        self.birth_edges_ = np.concatenate([[-np.inf], inner, [np.inf]])
+        self.lifetime_edges_ = np.concatenate([np.linspace(0.0, beta, self.r_v), [np.inf]])
+        self.feature_shape_ = (self.r_v, self.r_h)
+        self.n_features_out_ = self.r_v * self.r_h
+        return self
+
+    def bin_indices(self, diagram):
+        """Row and column of each point of one diagram: two int arrays of length k."""
+        check_is_fitted(self)
+        s = skew(diagram)
+        # searchsorted(side="left") on the inner edges gives right-closed cells (e_{k-1}, e_k].
+        cols = np.searchsorted(self.birth_edges_[1:-1], s[:, 0], side="left")
+        rows = np.searchsorted(self.lifetime_edges_[1:-1], s[:, 1], side="left")
+        return rows, cols
+
+    def transform(self, X):
+        """Count matrix of shape ``(n_diagrams, r_v * r_h)`` (int64, or CSR if ``sparse_output``)."""
+        check_is_fitted(self)
+        diagrams = _check_diagram_list(X)
+        out = np.zeros((len(diagrams), self.n_features_out_), dtype=np.int64)
+        for n, d in enumerate(diagrams):
+            rows, cols = self.bin_indices(d)
+            np.add.at(out[n], rows * self.r_h + cols, 1)
+        return sparse.csr_matrix(out) if self.sparse_output else out
+
+    def to_images(self, counts):
+        """Reshape feature rows ``(n, r_v * r_h)`` to images ``(n, r_v, r_h)``."""
+        check_is_fitted(self)
+        counts = counts.toarray() if sparse.issparse(counts) else np.asarray(counts)
+        return counts.reshape(-1, *self.feature_shape_)
+
+    def get_feature_names_out(self, input_features=None):
+        """Names ``bin_i_j`` (lifetime row i, birth column j) of the output columns."""
+        check_is_fitted(self)
+        return np.array(
+            [f"bin_{i}_{j}" for i in range(self.r_v) for j in range(self.r_h)], dtype=object
+        )
+
+    def __sklearn_tags__(self):
+        tags = super().__sklearn_tags__()
+        tags.input_tags.two_d_array = False
+        return tags
