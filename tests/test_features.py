@@ -13,7 +13,9 @@ def _cell_by_definition(b, life, r_v, r_h, alpha0, alpha1, beta):
     """The paper's partition, written out interval by interval (the oracle)."""
     s_v = beta / (r_v - 1)
     s_h = (alpha1 - alpha0) / (r_h - 2)
-    rows = [(i, lo, hi) for i, (lo, hi) in enumerate((k * s_v, (k + 1) * s_v) for k in range(r_v - 1))]
+    rows = [
+        (i, lo, hi) for i, (lo, hi) in enumerate((k * s_v, (k + 1) * s_v) for k in range(r_v - 1))
+    ]
     row = None
     if life > beta:
         row = r_v - 1
@@ -55,7 +57,15 @@ def test_skew_roundtrip_and_values():
 def test_hand_computed_bins():
     # r_v=3 rows: [0, .5], (.5, 1], (1, inf]; r_h=4 columns: (-inf, 0], (0, 1], (1, 2], (2, inf)
     binner = BinnedDiagram(r_v=3, r_h=4, alpha0=0.0, alpha1=2.0, beta=1.0).fit([[[0, 1]]])
-    diagram = [[0.0, 0.0], [0.0, 0.5], [0.25, 1.25], [1.0, 5.0], [2.0, 2.0], [2.5, 2.6], [0.0, np.inf]]
+    diagram = [
+        [0.0, 0.0],
+        [0.0, 0.5],
+        [0.25, 1.25],
+        [1.0, 5.0],
+        [2.0, 2.0],
+        [2.5, 2.6],
+        [0.0, np.inf],
+    ]
     rows, cols = binner.bin_indices(diagram)
     np.testing.assert_array_equal(rows, [0, 0, 1, 2, 0, 0, 2])
     np.testing.assert_array_equal(cols, [0, 0, 1, 1, 2, 3, 0])
@@ -78,9 +88,11 @@ def test_every_point_in_exactly_the_defined_cell(r_v, r_h, seed):
     for d, row_counts in zip(diagrams, counts, strict=True):
         expected = np.zeros((r_v, r_h), dtype=int)
         for b, death in d:
-            expected[_cell_by_definition(
-                b, death - b, r_v, r_h, binner.alpha0_, binner.alpha1_, binner.beta_
-            )] += 1
+            expected[
+                _cell_by_definition(
+                    b, death - b, r_v, r_h, binner.alpha0_, binner.alpha1_, binner.beta_
+                )
+            ] += 1
         np.testing.assert_array_equal(row_counts.reshape(r_v, r_h), expected)
 
 

@@ -45,9 +45,7 @@ def _validate_track(positions, times):
     positions = np.asarray(positions, dtype=float)
     times = np.asarray(times, dtype=float)
     if positions.ndim != 2 or positions.shape[1] not in (2, 3):
-        raise ValueError(
-            f"positions must have shape (n, 2) or (n, 3), got shape {positions.shape}"
-        )
+        raise ValueError(f"positions must have shape (n, 2) or (n, 3), got shape {positions.shape}")
     if times.ndim != 1:
         raise ValueError(f"times must be 1-D, got shape {times.shape}")
     if times.shape[0] != positions.shape[0]:
@@ -136,7 +134,9 @@ def acceleration(positions, times):
 
 
 def turning(positions, times):
-    """Turning :math:`T_i = \\tfrac12(\\lVert v_i\\rVert + \\lVert v_{i+1}\\rVert)\\sin\\theta_i`, ``n - 2`` values.
+    """Turning, ``n - 2`` values: speed times the sine of the turn between velocities.
+
+    .. math:: T_i = \\tfrac12(\\lVert v_i\\rVert + \\lVert v_{i+1}\\rVert)\\sin\\theta_i
 
     :math:`\\theta_i \\in [0, \\pi]` is the (unsigned) angle between consecutive
     velocities, so :math:`T_i \\ge 0` and a car in a straight line scores 0.

@@ -99,7 +99,9 @@ def _check_diagram_list(X, name="X"):
     try:
         items = list(X)
     except TypeError as err:
-        raise ValueError(f"{name} must be a list of (k, 2) diagrams, got {type(X).__name__}") from err
+        raise ValueError(
+            f"{name} must be a list of (k, 2) diagrams, got {type(X).__name__}"
+        ) from err
     if not items:
         raise ValueError(f"{name} must contain at least one diagram, got an empty list")
     return [check_diagram(d, name=f"{name}[{i}]") for i, d in enumerate(items)]
@@ -298,7 +300,9 @@ class BinnedDiagram(TransformerMixin, BaseEstimator):
                 "birth_quantiles must be two increasing numbers in [0, 1], "
                 f"got {self.birth_quantiles!r}"
             )
-        if not (isinstance(self.lifetime_quantile, numbers.Real) and 0 < self.lifetime_quantile <= 1):
+        if not (
+            isinstance(self.lifetime_quantile, numbers.Real) and 0 < self.lifetime_quantile <= 1
+        ):
             raise ValueError(f"lifetime_quantile must be in (0, 1], got {self.lifetime_quantile!r}")
 
     def fit(self, X, y=None):
@@ -357,7 +361,7 @@ class BinnedDiagram(TransformerMixin, BaseEstimator):
         return rows, cols
 
     def transform(self, X):
-        """Count matrix of shape ``(n_diagrams, r_v * r_h)`` (int64, or CSR if ``sparse_output``)."""
+        """Count matrix ``(n_diagrams, r_v * r_h)``: int64, or CSR if ``sparse_output``."""
         check_is_fitted(self)
         diagrams = _check_diagram_list(X)
         out = np.zeros((len(diagrams), self.n_features_out_), dtype=np.int64)

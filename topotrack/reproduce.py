@@ -1,0 +1,271 @@
+"""Run the notebooks headless through papermill: regenerate figures, refresh committed outputs.
+
+Each notebook ``notebooks/NN_name.ipynb`` has beside it ``notebooks/NN_name.yaml`` with
+
+``parameters``
+    the paper-scale values papermill passes into the cell tagged ``parameters``
+    (whose own defaults are small and fast: what JupyterLab users and nbval run);
+``figures``
+    the stems of the figures the notebook writes (``speeds`` for ``speeds.png``).
+
+:func:`reproduce` runs notebooks at paper scale with kernel ``python3``, the
+notebook folder as working directory, executed copies in the git-ignored
+``build/notebooks/`` and figures in ``figures/``; it stops at the first failing
+notebook with the failing cell's error and checks that every declared figure was
+written by this run.  :func:`refresh_outputs` runs a notebook at its defaults
+and stores it with its text outputs but without images, for committing.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import yaml
+
+from topotrack import paths
+
+__all__ = [
+    "NotebookSpec",
+    "NotebookFailed",
+    "MissingFigures",
+    "list_notebooks",
+    "find_notebook",
+    "reproduce",
+    "run_notebook",
+    "refresh_outputs",
+    "strip_outputs",
+]
+
+KERNEL = "python3"
+
+
+class NotebookFailed(RuntimeError):
+    """A notebook raised in one of its cells."""
+
+
+class MissingFigures(RuntimeError):
+    """A notebook finished without writing every figure its YAML file declares."""
+
+
+@dataclasses.dataclass(frozen=True)
+class NotebookSpec:
+    """A notebook and what its YAML file says about it."""
+
+    path: Path
+    parameters: dict
+    figures: tuple
+
+    @property
+    def name(self):
+        return self.path.stem
+
+    @classmethod
+    def from_path(cls, path):
+        path = Path(path)
+        spec_file = path.with_suffix(".yaml")
+        if not spec_file.exists():
+            raise FileNotFoundError(
+                f"{path.name} has no parameter file {spec_file.name} beside it "
+                "(keys: parameters, figures)"
+            )
+        spec = yaml.safe_load(spec_file.read_text()) or {}
+        unknown = set(spec) - {"parameters", "figures"}
+        if unknown:
+            raise ValueError(f"{spec_file.name}: unknown keys {sorted(unknown)}")
+        parameters = spec.get("parameters") or {}
+        figures = tuple(spec.get("figures") or ())
+        if not isinstance(parameters, dict):
+            raise ValueError(f"{spec_file.name}: parameters must be a mapping")
+        return cls(path=path, parameters=parameters, figures=figures)
+
+
+def list_notebooks(folder=None):
+    """All notebooks of ``folder`` (default ``notebooks/``) with a YAML file, in name order."""
+    folder = Path(paths.NOTEBOOKS_DIR if folder is None else folder)
+    return [
+        NotebookSpec.from_path(p)
+        for p in sorted(folder.glob("*.ipynb"))
+        if p.with_suffix(".yaml").exists()
+    ]
+
+
+def find_notebook(name, folder=None):
+    """The notebook named by a path, a stem (``01_persistence_tutorial``) or a prefix (``01``)."""
+    candidate = Path(name)
+    if candidate.suffix == ".ipynb" and candidate.exists():
+        return NotebookSpec.from_path(candidate)
+    available = list_notebooks(folder)
+    stem = candidate.stem if candidate.suffix == ".ipynb" else str(name)
+    matches = [s for s in available if s.name == stem] or [
+        s for s in available if s.name.startswith(stem)
+    ]
+    if len(matches) != 1:
+        names = ", ".join(s.name for s in available) or "none"
+        what = "no notebook" if not matches else "several notebooks"
+        raise ValueError(f"{what} named {name!r}; available: {names}")
+    return matches[0]
+
+
+def run_notebook(spec, output_path, *, parameters=None, progress_bar=True):
+    """Execute one notebook with papermill; raise :class:`NotebookFailed` on a cell error."""
+    import papermill
+    from papermill.exceptions import PapermillExecutionError
+
+    output_path = Path(output_path)
+    output_path.parent.mkdir(parents=True, exist_ok=True)
+    try:
+        papermill.execute_notebook(
+            str(spec.path),
+            str(output_path),
+            parameters=parameters or None,
+            kernel_name=KERNEL,
+            cwd=str(spec.path.parent),
+            progress_bar=progress_bar,
+            log_output=False,
+        )
+    except PapermillExecutionError as err:
+        source = err.source if len(err.source) < 2000 else err.source[:2000] + " ..."
+        raise NotebookFailed(
+            f"{spec.name}: cell {err.exec_count} raised {err.ename}: {err.evalue}\n"
+            f"--- cell source ---\n{source}\n--- executed copy: {output_path}"
+        ) from err
+
+
+def reproduce(
+    names=None, *, figure_dir=None, build_dir=None, notebook_dir=None, progress_bar=True, echo=print
+):
+    """Run notebooks at paper scale and check their figures.
+
+    Parameters
+    ----------
+    names : list of str, default=None
+        Notebooks to run (paths, stems or prefixes such as ``"01"``); all by default.
+    figure_dir : path, default=None
+        Where figures go; default ``figures/``.
+    build_dir : path, default=None
+        Where executed copies go; default ``build/notebooks/``.
+    notebook_dir : path, default=None
+        Where the notebooks are; default ``notebooks/``.
+    progress_bar : bool, default=True
+        Show papermill's per-cell progress bar.
+    echo : callable, default=print
+        Receives one line per notebook.
+
+    Returns
+    -------
+    list of dict
+        One record per notebook: ``name``, ``seconds``, ``figures`` (paths written).
+    """
+    figure_dir = Path(paths.FIGURES_DIR if figure_dir is None else figure_dir).resolve()
+    build_dir = Path(paths.BUILD_DIR / "notebooks" if build_dir is None else build_dir)
+    if names:
+        specs = [find_notebook(n, notebook_dir) for n in names]
+    else:
+        specs = list_notebooks(notebook_dir)
+    if not specs:
+        folder = paths.NOTEBOOKS_DIR if notebook_dir is None else notebook_dir
+        raise ValueError(f"no notebooks with a YAML parameter file in {folder}")
+    records = []
+    for k, spec in enumerate(specs, 1):
+        echo(f"[{k}/{len(specs)}] {spec.name}: running at paper scale ...")
+        start = time.time()
+        params = dict(spec.parameters, figure_dir=str(figure_dir))
+        run_notebook(spec, build_dir / spec.path.name, parameters=params, progress_bar=progress_bar)
+        written = _check_figures(spec, figure_dir, since=start)
+        seconds = time.time() - start
+        echo(f"[{k}/{len(specs)}] {spec.name}: done in {seconds:.1f} s, {len(written)} figures")
+        records.append({"name": spec.name, "seconds": seconds, "figures": written})
+    return records
+
+
+def _check_figures(spec, figure_dir, *, since):
+    written, missing = [], []
+    for stem in spec.figures:
+        matches = [p for p in figure_dir.glob(f"{stem}.*") if p.stat().st_mtime >= since - 1]
+        (written.extend(matches) if matches else missing.append(stem))
+    if missing:
+        raise MissingFigures(
+            f"{spec.name} did not write these declared figures in this run: {', '.join(missing)} "
+            f"(looked in {figure_dir})"
+        )
+    return sorted(written)
+
+
+def strip_outputs(nb):
+    """Drop images, stderr and execution metadata from an executed notebook (in place)."""
+    for key in ("papermill", "widgets"):
+        nb.metadata.pop(key, None)
+    for cell in nb.cells:
+        cell.metadata.pop("papermill", None)
+        cell.metadata.pop("execution", None)
+        if cell.cell_type != "code":
+            continue
+        kept = []
+        for out in cell.get("outputs", []):
+            if out.get("output_type") == "stream" and out.get("name") == "stderr":
+                continue
+            data = out.get("data", {})
+            if any(mime.startswith("image/") for mime in data):
+                continue
+            if "application/vnd.jupyter.widget-view+json" in data:
+                continue
+            kept.append(out)
+        cell.outputs = kept
+    return nb
+
+
+def refresh_outputs(name, *, progress_bar=True):
+    """Run a notebook at its defaults and store it in place with text outputs, no images."""
+    import nbformat
+
+    spec = find_notebook(name)
+    with tempfile.TemporaryDirectory() as tmp:
+        out = Path(tmp) / spec.path.name
+        run_notebook(spec, out, parameters=None, progress_bar=progress_bar)
+        nb = nbformat.read(out, as_version=4)
+    strip_outputs(nb)
+    nbformat.write(nb, spec.path)
+    return spec.path
+
+
+def add_cli_arguments(parser):
+    parser.add_argument(
+        "notebooks",
+        nargs="*",
+        help="notebooks to run (path, stem or prefix such as 01); all by default",
+    )
+    parser.add_argument("--list", action="store_true", help="list the notebooks and their figures")
+    parser.add_argument("--figure-dir", type=Path, default=None, help="where figures go (figures/)")
+    parser.add_argument("--no-progress", action="store_true", help="no per-cell progress bar")
+
+
+def run_cli(args):
+    if args.list:
+        for spec in list_notebooks():
+            print(f"{spec.name}: {', '.join(spec.figures) or '(no figures)'}")
+        return 0
+    try:
+        reproduce(args.notebooks, figure_dir=args.figure_dir, progress_bar=not args.no_progress)
+    except (NotebookFailed, MissingFigures, ValueError, FileNotFoundError) as err:
+        print(f"reproduce failed: {err}", file=sys.stderr)
+        return 1
+    return 0
+
+
+def add_execute_arguments(parser):
+    parser.add_argument("notebooks", nargs="+", help="notebooks to refresh (path, stem or prefix)")
+
+
+def run_execute_cli(args):
+    try:
+        for name in args.notebooks:
+            path = refresh_outputs(name)
+            print(f"refreshed {path}")
+    except (NotebookFailed, ValueError, FileNotFoundError) as err:
+        print(f"execute failed: {err}", file=sys.stderr)
+        return 1
+    return 0
