@@ -1,0 +1,303 @@
+"""Load, verify and regenerate the data sets shipped in ``data/``.
+
+``data/`` holds the SUMO inputs (the city grid ``city.net.xml``, its
+configuration ``behavior.sumocfg``, the tracker's ``intersection.net.xml``),
+the behavior data set ``behavior.npz`` and ``manifest.json``: every file's
+SHA-256 and size, the generator's parameters (the default seed among them) and
+SUMO's version. The ``.npz`` is written reproducibly (fixed zip timestamps,
+sorted entries), so regenerating with the same parameters gives the same bytes.
+
+Command line (wired as ``python -m topotrack data``)::
+
+    python -m topotrack data                  # verify and summarize the shipped set
+    python -m topotrack data --regenerate     # rebuild it through SUMO, rewrite the manifest
+    python -m topotrack data --regenerate --jobs 2 --n-paths 20 --output /tmp/small
+"""
+
+import hashlib
+import io
+import json
+import sys
+import time
+import zipfile
+from pathlib import Path
+
+import numpy as np
+
+__all__ = [
+    "BEHAVIOR_FILE",
+    "MANIFEST_FILE",
+    "REGENERATE_COMMAND",
+    "ChecksumError",
+    "load_behavior_dataset",
+    "write_behavior_dataset",
+    "max_speed_threshold_accuracy",
+    "add_cli_arguments",
+    "run_cli",
+]
+
+BEHAVIOR_FILE = "behavior.npz"
+MANIFEST_FILE = "manifest.json"
+REGENERATE_COMMAND = "python -m topotrack data --regenerate"
+"""The command that rebuilds ``data/`` (quoted in every checksum error)."""
+
+_ARRAYS = (
+    "positions", "times", "target", "target_names", "driver_params", "depart_times",
+    "collisions", "teleports", "emergency_brakes", "complete", "sumo_seeds",
+)  # fmt: skip
+_ZIP_DATE = (1980, 1, 1, 0, 0, 0)
+
+
+class ChecksumError(ValueError):
+    """A data file does not match the SHA-256 recorded in the manifest."""
+
+
+def _data_dir(data_dir):
+    if data_dir is None:
+        from .paths import DATA_DIR
+
+        return Path(DATA_DIR)
+    return Path(data_dir)
+
+
+def _sha256(path):
+    return hashlib.sha256(Path(path).read_bytes()).hexdigest()
+
+
+def _write_npz(path, arrays):
+    """``np.savez_compressed`` with fixed timestamps and order: same arrays, same bytes."""
+    with zipfile.ZipFile(path, "w", compression=zipfile.ZIP_DEFLATED) as zf:
+        for name in sorted(arrays):
+            buf = io.BytesIO()
+            np.lib.format.write_array(buf, np.ascontiguousarray(arrays[name]), allow_pickle=False)
+            info = zipfile.ZipInfo(f"{name}.npy", date_time=_ZIP_DATE)
+            info.compress_type = zipfile.ZIP_DEFLATED
+            info.external_attr = 0o644 << 16
+            zf.writestr(info, buf.getvalue(), compresslevel=9)
+
+
+def _regen_hint(data_dir):
+    where = "" if data_dir is None else f" --output {data_dir}"
+    return f"regenerate it with `{REGENERATE_COMMAND}{where}`"
+
+
+def write_behavior_dataset(data, directory=None):
+    """Write a behavior data set, its SUMO inputs and the manifest into ``directory``.
+
+    Parameters
+    ----------
+    data : sklearn.utils.Bunch
+        As returned by :func:`topotrack.simulation.generate_behavior_dataset`.
+    directory : path-like, optional
+        Target folder (created); default ``topotrack.paths.DATA_DIR``.
+
+    Returns
+    -------
+    dict
+        The manifest written to ``<directory>/manifest.json``.
+    """
+    from .simulation.network import build_grid_network, build_intersection_network
+    from .simulation.run import GRID, behavior_sumo_options, write_sumo_config
+
+    out = _data_dir(directory)
+    out.mkdir(parents=True, exist_ok=True)
+    arrays = {name: data[name] for name in _ARRAYS}
+    arrays["target_names"] = np.asarray(data["target_names"], dtype="U16")
+    _write_npz(out / BEHAVIOR_FILE, arrays)
+    net = build_grid_network(out, **GRID)
+    cfg = write_sumo_config(out / "behavior.sumocfg", net, behavior_sumo_options())
+    inter = build_intersection_network(out)
+    for aux in ("intersection.nod.xml", "intersection.edg.xml"):
+        (out / aux).unlink(missing_ok=True)
+    files = {}
+    for path in (out / BEHAVIOR_FILE, net, cfg, inter):
+        files[path.name] = {"sha256": _sha256(path), "bytes": path.stat().st_size}
+    manifest = {
+        "description": "topotrack SUMO data; regenerate with the command below",
+        "command": REGENERATE_COMMAND,
+        "default_seed": data["params"]["seed"],
+        "sumo_version": data["params"]["sumo_version"],
+        "generator": data["params"],
+        "events": {
+            "collision_steps": int(np.sum(data["collisions"])),
+            "vehicles_in_collisions": int(np.count_nonzero(data["collisions"])),
+            "teleports": int(np.sum(data["teleports"])),
+            "emergency_brake_steps": int(np.sum(data["emergency_brakes"])),
+            "vehicles_emergency_braking": int(np.count_nonzero(data["emergency_brakes"])),
+            "early_exits": int(np.count_nonzero(~data["complete"])),
+        },
+        "files": files,
+    }
+    (out / MANIFEST_FILE).write_text(
+        json.dumps(manifest, indent=2, sort_keys=True) + "\n", encoding="utf-8"
+    )
+    return manifest
+
+
+def load_behavior_dataset(data_dir=None, *, verify=True):
+    """Load the shipped SUMO behavior data set, checking its SHA-256 first.
+
+    Parameters
+    ----------
+    data_dir : path-like, optional
+        Folder holding ``behavior.npz`` and ``manifest.json``; default
+        ``topotrack.paths.DATA_DIR``.
+    verify : bool, default=True
+        Compare the file's SHA-256 with the manifest's.
+
+    Returns
+    -------
+    sklearn.utils.Bunch
+        ``positions`` (n_paths, n_samples, 3) float64 metres; ``times``
+        (n_samples,) float64 seconds since each vehicle's insertion, shared by
+        all paths; ``target`` (n_paths,) int64, 0 normal, 1 aggressive;
+        ``target_names`` ``["normal", "aggressive"]``; ``driver_params`` a
+        structured (n_paths,) array of each vehicle's drawn SUMO vType
+        attributes (``speedFactor``, ``accel``, ``decel``, ``sigma``,
+        ``tau``, ``minGap``, ``lcSpeedGain``, ``lcAssertive``);
+        ``depart_times``, ``collisions``, ``teleports``,
+        ``emergency_brakes``, ``complete`` per vehicle; ``sumo_seeds``;
+        ``params`` (the generator's parameters, from the manifest);
+        ``DESCR``.
+
+    Raises
+    ------
+    FileNotFoundError
+        If the data set or manifest is missing (the message says how to
+        regenerate it).
+    ChecksumError
+        If the file's SHA-256 differs from the manifest's.
+
+    Examples
+    --------
+    >>> data = load_behavior_dataset()
+    >>> data.positions.shape
+    (1000, 360, 3)
+    >>> data.target_names, int(data.target.sum())
+    (['normal', 'aggressive'], 500)
+    """
+    from sklearn.utils import Bunch
+
+    from .simulation.run import describe
+
+    folder = _data_dir(data_dir)
+    hint = _regen_hint(data_dir)
+    path = folder / BEHAVIOR_FILE
+    manifest_path = folder / MANIFEST_FILE
+    for p in (path, manifest_path):
+        if not p.exists():
+            raise FileNotFoundError(f"{p} not found; {hint}")
+    manifest = json.loads(manifest_path.read_text(encoding="utf-8"))
+    raw = path.read_bytes()
+    if verify:
+        expected = manifest.get("files", {}).get(BEHAVIOR_FILE, {}).get("sha256")
+        got = hashlib.sha256(raw).hexdigest()
+        if got != expected:
+            raise ChecksumError(
+                f"{path} has SHA-256 {got}, but {manifest_path} records {expected}: the file "
+                f"is corrupt or stale; {hint}"
+            )
+    with np.load(io.BytesIO(raw), allow_pickle=False) as npz:
+        fields = {name: npz[name] for name in _ARRAYS}
+    fields["target_names"] = [str(s) for s in fields["target_names"]]
+    params = manifest["generator"]
+    return Bunch(**fields, params=params, DESCR=describe(params))
+
+
+def max_speed_threshold_accuracy(positions, times, target):
+    r"""Accuracy of the best single threshold on each path's maximum speed.
+
+    Speeds are finite differences :math:`\|p(t_{j+1}) - p(t_j)\| / (t_{j+1} - t_j)`;
+    the rule "aggressive iff :math:`\max_j v_j > c`" is scored at every
+    midpoint :math:`c` between sorted maxima and the best accuracy returned
+    (an in-sample upper bound of what the maximum speed alone can do).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> t = np.arange(3.0)
+    >>> p = np.zeros((2, 3, 3)); p[1, :, 0] = [0.0, 2.0, 4.0]
+    >>> max_speed_threshold_accuracy(p, t, np.array([0, 1]))
+    1.0
+    """
+    positions = np.asarray(positions, dtype=np.float64)
+    target = np.asarray(target)
+    v = np.linalg.norm(np.diff(positions, axis=1), axis=2) / np.diff(np.asarray(times))
+    vmax = v.max(axis=1)
+    order = np.argsort(vmax, kind="stable")
+    y = target[order]
+    # threshold after the k smallest: predict 0 for them, 1 for the rest
+    zeros_below = np.concatenate([[0], np.cumsum(y == 0)])
+    ones_above = np.concatenate([[0], np.cumsum((y == 1)[::-1])])[::-1]
+    return float(np.max(zeros_below + ones_above) / y.size)
+
+
+def add_cli_arguments(parser):
+    """Add the ``data`` sub-command's options to an ``argparse`` parser."""
+    from .simulation.run import DEFAULT_SEED
+
+    parser.add_argument("--regenerate", action="store_true",
+                        help="rebuild the data set through SUMO and rewrite the manifest")
+    parser.add_argument("--jobs", type=int, default=1, metavar="N",
+                        help="worker processes for --regenerate (the result does not depend on it)")
+    parser.add_argument("--n-paths", type=int, default=1000, help="vehicles (default 1000)")
+    parser.add_argument("--n-samples", type=int, default=360, help="samples per path (default 360)")
+    parser.add_argument("--seed", type=int, default=DEFAULT_SEED,
+                        help=f"generator seed (default {DEFAULT_SEED}, the shipped set's)")
+    parser.add_argument("--output", type=Path, default=None,
+                        help="folder to write / verify (default: the repository's data/)")
+    parser.add_argument("--no-progress", action="store_true", help="no progress bar")  # fmt: skip
+    return parser
+
+
+def _summary(data, out=sys.stdout):
+    n = len(data.target)
+    acc = max_speed_threshold_accuracy(data.positions, data.times, data.target)
+    print(f"paths: {n} ({int(np.sum(data.target))} aggressive), samples: {len(data.times)}, "
+          f"complete: {int(np.sum(data.complete))}", file=out)  # fmt: skip
+    print(f"teleports: {int(np.sum(data.teleports))}, vehicles in collisions: "
+          f"{int(np.count_nonzero(data.collisions))}, vehicles braking harder than their decel: "
+          f"{int(np.count_nonzero(data.emergency_brakes))} "
+          f"({int(np.sum(data.emergency_brakes))} steps)", file=out)  # fmt: skip
+    print(f"max-speed threshold accuracy (best in-sample): {acc:.3f}", file=out)
+
+
+def run_cli(args):
+    """Run the ``data`` sub-command; returns the exit code."""
+    from .simulation.run import generate_behavior_dataset
+
+    folder = args.output
+    if args.regenerate:
+        start = time.perf_counter()
+        try:
+            data = generate_behavior_dataset(
+                args.n_paths, args.n_samples, args.seed, n_jobs=args.jobs,
+                progress=not args.no_progress,
+            )  # fmt: skip
+        except (TypeError, ValueError) as err:
+            print(f"error: {err}", file=sys.stderr)
+            return 2
+        elapsed = time.perf_counter() - start
+        bad = int(np.sum(data.teleports)) + int(np.count_nonzero(~data.complete))
+        if bad:
+            print(f"error: {int(np.sum(data.teleports))} teleports and "
+                  f"{int(np.count_nonzero(~data.complete))} early exits; not written",
+                  file=sys.stderr)  # fmt: skip
+            _summary(data, sys.stderr)
+            return 1
+        manifest = write_behavior_dataset(data, folder)
+        target = _data_dir(folder)
+        size = manifest["files"][BEHAVIOR_FILE]["bytes"]
+        print(f"generated in {elapsed:.1f} s with {args.jobs} job(s); wrote {target} "
+              f"({BEHAVIOR_FILE}: {size / 1e6:.2f} MB, sha256 "
+              f"{manifest['files'][BEHAVIOR_FILE]['sha256'][:16]}...)")  # fmt: skip
+        _summary(data)
+        return 0
+    try:
+        data = load_behavior_dataset(folder)
+    except (FileNotFoundError, ChecksumError) as err:
+        print(f"error: {err}", file=sys.stderr)
+        return 1
+    print(f"{_data_dir(folder) / BEHAVIOR_FILE}: checksum OK")
+    _summary(data)
+    return 0

@@ -1,0 +1,153 @@
+"""Driver types: per-vehicle Krauss car-following and lane-change parameters.
+
+Each vehicle draws its own parameters from the ranges of its class
+(:data:`DRIVER_CLASSES`), so no two drivers of a class are alike and the
+classes overlap where the study needs them to (the maximum speed).
+"""
+
+import numpy as np
+
+__all__ = [
+    "DRIVER_CLASSES",
+    "DRIVER_PARAM_NAMES",
+    "CLASS_NAMES",
+    "draw_driver_params",
+    "vtype_xml",
+]
+
+CLASS_NAMES = ("normal", "aggressive")
+"""Class labels: index 0 normal, 1 aggressive (the speeder of the tracker scenario)."""
+
+# Each parameter: ("uniform", low, high) or ("normal", mean, sd, low, high), the normal truncated
+# to [low, high] by rejection (redrawn, never clipped).
+DRIVER_CLASSES = {
+    "normal": {
+        "speedFactor": ("normal", 1.00, 0.08, 0.80, 1.20),
+        "accel": ("uniform", 1.8, 2.6),
+        "decel": ("uniform", 3.0, 4.0),
+        "sigma": ("uniform", 0.2, 0.4),
+        "tau": ("uniform", 1.2, 1.8),
+        "minGap": ("uniform", 2.5, 3.0),
+        "lcSpeedGain": ("uniform", 0.5, 1.0),
+        "lcAssertive": ("uniform", 0.8, 1.2),
+    },
+    "aggressive": {
+        "speedFactor": ("normal", 1.15, 0.08, 0.95, 1.35),
+        "accel": ("uniform", 3.5, 4.5),
+        "decel": ("uniform", 5.5, 7.0),
+        "sigma": ("uniform", 0.6, 0.9),
+        "tau": ("uniform", 0.6, 0.9),
+        "minGap": ("uniform", 1.0, 1.5),
+        "lcSpeedGain": ("uniform", 3.0, 5.0),
+        "lcAssertive": ("uniform", 2.0, 3.0),
+    },
+}
+"""The two driver classes: each SUMO vType attribute and the law it is drawn from.
+
+``speedFactor`` multiplies the speed limit (the driver's desired speed);
+``accel`` / ``decel`` (m/s^2) the comfortable maxima; ``sigma`` Krauss's
+driver imperfection in [0, 1]; ``tau`` (s) the desired time headway;
+``minGap`` (m) the standstill gap; ``lcSpeedGain`` and ``lcAssertive`` the
+LC2013 lane-changer's eagerness to overtake and to accept small gaps. The
+speed factors overlap on purpose (about 1.075 separates them with roughly 17 %
+error), so the maximum speed alone does not classify well; the shape of the
+speed signal (acceleration, braking, dawdling noise, headway) carries the rest.
+"""
+
+DRIVER_PARAM_NAMES = tuple(DRIVER_CLASSES["normal"])
+"""Field names of the structured array returned by :func:`draw_driver_params`."""
+
+EMERGENCY_DECEL = 9.0
+"""``emergencyDecel`` (m/s^2) of every driver: the physical braking limit."""
+
+SIGMA_STEP = 0.5
+"""``sigmaStep`` (s) of every driver: Krauss's dawdling noise is redrawn this often.
+
+SUMO's default is the step length, which would make the noise (and so the
+speed signal's shape) depend on the simulation step; fixing it keeps the
+behavior data set (0.5 s steps) and the intersection trials (0.1 s steps)
+statistically alike."""
+
+
+def _draw(rng, law, n):
+    if law[0] == "uniform":
+        return rng.uniform(law[1], law[2], size=n)
+    _, mean, sd, low, high = law
+    out = np.empty(n)
+    todo = np.arange(n)
+    while todo.size:
+        x = rng.normal(mean, sd, size=todo.size)
+        ok = (x >= low) & (x <= high)
+        out[todo[ok]] = x[ok]
+        todo = todo[~ok]
+    return out
+
+
+def draw_driver_params(rng, target):
+    """Draw one parameter set per vehicle from its class's laws.
+
+    Parameters
+    ----------
+    rng : numpy.random.Generator
+        The only source of randomness.
+    target : (n,) array-like of int
+        Class of each vehicle, 0 normal, 1 aggressive.
+
+    Returns
+    -------
+    numpy.ndarray
+        Structured array of shape (n,), one float64 field per name in
+        :data:`DRIVER_PARAM_NAMES`. For each class the parameters are drawn
+        parameter by parameter, over all vehicles of that class at once, in
+        the order of :data:`DRIVER_PARAM_NAMES`.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> p = draw_driver_params(np.random.default_rng(0), [0, 1, 1])
+    >>> p.dtype.names[:3]
+    ('speedFactor', 'accel', 'decel')
+    >>> bool(p["accel"][0] < 2.6 < 3.5 < p["accel"][1])
+    True
+    """
+    if not isinstance(rng, np.random.Generator):
+        raise TypeError(f"rng must be a numpy.random.Generator, got {type(rng).__name__}")
+    target = np.asarray(target)
+    if target.ndim != 1 or not np.isin(target, (0, 1)).all():
+        raise ValueError(f"target must be a 1-D array of 0/1 labels, got {target!r}")
+    out = np.zeros(target.size, dtype=[(name, "f8") for name in DRIVER_PARAM_NAMES])
+    for label, cls in enumerate(CLASS_NAMES):
+        idx = np.flatnonzero(target == label)
+        for name, law in DRIVER_CLASSES[cls].items():
+            out[name][idx] = _draw(rng, law, idx.size)
+    return out
+
+
+def vtype_xml(type_id, params, *, lane_change=True, sigma_step=SIGMA_STEP):
+    """The SUMO ``<vType>`` element of one driver (a row of :func:`draw_driver_params`).
+
+    Krauss car following, the speed factor exact (``speedDev="0"``: the
+    variation is already in the drawn value), ``emergencyDecel`` fixed at
+    :data:`EMERGENCY_DECEL`, the noise redrawn every ``sigma_step`` seconds
+    (a multiple of the step length). With ``lane_change=False`` the LC
+    attributes are left at SUMO's defaults.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> p = draw_driver_params(np.random.default_rng(0), [0])
+    >>> vtype_xml("t0", p[0]).startswith('<vType id="t0" carFollowModel="Krauss"')
+    True
+    """
+    attrs = [
+        f'id="{type_id}"',
+        'carFollowModel="Krauss"',
+        'speedDev="0"',
+        f'emergencyDecel="{EMERGENCY_DECEL!r}"',
+        f'sigmaStep="{float(sigma_step)!r}"',
+    ]
+    for name in DRIVER_PARAM_NAMES:
+        if not lane_change and name.startswith("lc"):
+            continue
+        attrs.append(f'{name}="{float(params[name])!r}"')
+    return "<vType " + " ".join(attrs) + "/>"
