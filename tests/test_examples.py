@@ -10,7 +10,7 @@ def test_freeway_profiles_share_top_speed_but_not_shape():
     assert times.shape == (361,)
     assert p["normal"].max() == p["aggressive"].max() == 70.0
     normal, aggressive = (sublevel_diagram(p[k]) for k in ("normal", "aggressive"))
-    # Hand-computed from the control points: minima 25 (start), 67.5 (sag), 30 (exit); maxima 69, 70.
+    # By hand from the control points: minima 25 (start), 67.5 (sag), 30 (exit); maxima 69, 70.
     np.testing.assert_array_equal(normal, [[25.0, 70.0], [30.0, 70.0], [67.5, 69.0]])
     assert len(aggressive) == 6
     # The most persistent dot is the same for both: (global min, global max).
@@ -19,7 +19,7 @@ def test_freeway_profiles_share_top_speed_but_not_shape():
 
 
 def test_sampling_does_not_change_the_pairs():
-    # The profiles are piecewise linear, so any grid containing the control points gives the same pairs.
+    # Piecewise linear profiles: any grid containing the control points gives the same pairs.
     _, coarse = examples.freeway_speed_profiles(n_samples=73)  # every 5 s
     _, fine = examples.freeway_speed_profiles(n_samples=721)  # every 0.5 s
     for k in coarse:
