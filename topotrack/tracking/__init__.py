@@ -1,0 +1,43 @@
+"""The tracker core: SRIF, motion and sensor models, Murty k-best assignment, score terms, MHT.
+
+Data flow: ground truth -> :func:`simulate_scans` (seeded angle scans) ->
+:class:`MultipleHypothesisTracker` (SRIF kinematics, LLR scores, Reid's
+recursion) -> :mod:`topotrack.tracking.metrics`.
+"""
+
+from .measurements import CLUTTER, Scan, simulate_scans
+from .mht import Hypothesis, MultipleHypothesisTracker, ScanResult, TrackNode, TrackReport
+from .motion import ConstantVelocity
+from .murty import k_best_assignments
+from .scoring import MultiRateTerm, ScoreTerm, TypeTerm
+from .sensor import AirborneEOSensor, PlanarTerrain, SpeedDetectionModel, wrap_angle
+from .srif import InformationState, from_moments, predict, update, update_nonlinear
+from .synthetic import Truth, crossing_truth, stop_and_go_truth
+
+__all__ = [
+    "CLUTTER",
+    "AirborneEOSensor",
+    "ConstantVelocity",
+    "Hypothesis",
+    "InformationState",
+    "MultiRateTerm",
+    "MultipleHypothesisTracker",
+    "PlanarTerrain",
+    "Scan",
+    "ScanResult",
+    "ScoreTerm",
+    "SpeedDetectionModel",
+    "TrackNode",
+    "TrackReport",
+    "Truth",
+    "TypeTerm",
+    "crossing_truth",
+    "from_moments",
+    "k_best_assignments",
+    "predict",
+    "simulate_scans",
+    "stop_and_go_truth",
+    "update",
+    "update_nonlinear",
+    "wrap_angle",
+]

@@ -1,0 +1,168 @@
+"""Scans of angle measurements generated from ground truth."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+__all__ = ["CLUTTER", "Scan", "simulate_scans"]
+
+CLUTTER = -1
+"""Origin label of a false alarm."""
+
+
+@dataclass(frozen=True, eq=False)
+class Scan:
+    """One frame of measurements.
+
+    Attributes
+    ----------
+    time : float
+        Seconds.
+    measurements : (m, 2) float array
+        Azimuth and elevation, radians.
+    origins : (m,) int array
+        Truth index of the vehicle that made each measurement, or ``CLUTTER``
+        (-1). For evaluation only: the tracker never reads it.
+    volume : float
+        Area (rad^2) of the sensor footprint in measurement space.
+    features : (m,) int array or None
+        Target-type feature (classifier output) of each measurement.
+    """
+
+    time: float
+    measurements: np.ndarray
+    origins: np.ndarray
+    volume: float
+    features: np.ndarray | None = None
+
+
+def _check_truth(times, positions):
+    times = np.asarray(times, dtype=float)
+    positions = np.asarray(positions, dtype=float)
+    if times.ndim != 1 or times.size < 2:
+        raise ValueError(f"times must be a 1-D array of length >= 2, got shape {times.shape}")
+    if not np.all(np.isfinite(times)) or np.any(np.diff(times) <= 0):
+        raise ValueError("times must be finite and strictly increasing")
+    if positions.ndim != 3 or positions.shape[1] != times.size or positions.shape[2] not in (2, 3):
+        raise ValueError(
+            f"positions must have shape (n_targets, {times.size}, 2 or 3), got {positions.shape}"
+        )
+    if not np.all(np.isfinite(positions)):
+        raise ValueError("positions must be finite")
+    return times, positions
+
+
+def simulate_scans(
+    *,
+    times,
+    positions,
+    sensor,
+    seed,
+    target_types=None,
+    type_confusion=None,
+    false_target_features=None,
+):
+    r"""Seeded scans of the ``sensor`` observing ground truth.
+
+    Frames are at :math:`t_0 + k / f` (``sensor.frame_rate`` :math:`f`) up to the
+    last truth time; truth positions are linearly interpolated to them and
+    speeds come from central differences. Vehicle :math:`i` is detected with
+    probability :math:`P_D(v_i)` (``sensor.detection``) and measured as
+    :math:`h(p_i) + \mathcal N(0, \sigma^2 I)`; then a Poisson number of false
+    alarms is added (``sensor.sample_clutter``) and the scan is shuffled.
+
+    Parameters
+    ----------
+    times : (T,) array
+        Truth times, seconds, strictly increasing.
+    positions : (n_targets, T, 2 or 3) array
+        East, north (and up) in metres; a third column is the ground height the
+        sensor sees, otherwise the sensor's terrain gives it.
+    sensor : AirborneEOSensor
+    seed : int or numpy.random.Generator
+    target_types : (n_targets,) int array, optional
+        True type of each vehicle; with ``type_confusion`` each detection gets a
+        feature drawn from row ``type_confusion[type]``.
+    type_confusion : (n_types, n_features) array, optional
+        Rows are :math:`p(\text{feature} \mid \text{type})`.
+    false_target_features : (n_features,) array, optional
+        :math:`p(\text{feature} \mid \text{false target})`, default uniform.
+
+    Returns
+    -------
+    list of Scan
+
+    Examples
+    --------
+    >>> from topotrack.tracking.sensor import AirborneEOSensor
+    >>> t = np.linspace(0.0, 2.0, 3)
+    >>> pos = np.stack([np.column_stack([10.0 * t, 0.0 * t])])
+    >>> scans = simulate_scans(times=t, positions=pos,
+    ...                        sensor=AirborneEOSensor(frame_rate=2.0), seed=0)
+    >>> len(scans), scans[1].time
+    (5, 0.5)
+    """
+    times, positions = _check_truth(times, positions)
+    rng = seed if isinstance(seed, np.random.Generator) else np.random.default_rng(seed)
+    n_targets = positions.shape[0]
+    with_types = type_confusion is not None
+    if with_types:
+        C = np.asarray(type_confusion, dtype=float)
+        types = np.asarray(target_types, dtype=int)
+        if C.ndim != 2 or np.any(C < 0) or not np.allclose(C.sum(axis=1), 1.0):
+            raise ValueError("type_confusion must be a 2-D array of probability rows")
+        if types.shape != (n_targets,) or types.min() < 0 or types.max() >= C.shape[0]:
+            raise ValueError(
+                f"target_types must be {n_targets} integers in [0, {C.shape[0]}), got {types!r}"
+            )
+        if false_target_features is None:
+            fa = np.full(C.shape[1], 1.0 / C.shape[1])
+        else:
+            fa = np.asarray(false_target_features, dtype=float)
+            if fa.shape != (C.shape[1],) or np.any(fa < 0) or not np.isclose(fa.sum(), 1.0):
+                raise ValueError(
+                    f"false_target_features must be {C.shape[1]} probabilities summing to 1"
+                )
+    n_frames = int(np.floor((times[-1] - times[0]) * sensor.frame_rate + 1e-9)) + 1
+    frame_times = times[0] + np.arange(n_frames) / sensor.frame_rate
+    velocities = np.gradient(positions[:, :, :2], times, axis=1)
+    L = sensor.noise_cholesky
+    scans = []
+    for t in frame_times:
+        p = np.stack(
+            [
+                [np.interp(t, times, positions[i, :, c]) for c in range(positions.shape[2])]
+                for i in range(n_targets)
+            ]
+        )
+        v = np.stack(
+            [[np.interp(t, times, velocities[i, :, c]) for c in range(2)] for i in range(n_targets)]
+        )
+        pd = sensor.detection.pd(np.hypot(v[:, 0], v[:, 1]))
+        detected = np.flatnonzero(rng.random(n_targets) < pd)
+        heights = p[detected, 2] if positions.shape[2] == 3 else None
+        z = sensor.measure_points(p[detected, :2], t, heights)
+        z = z + rng.standard_normal(z.shape) @ L.T
+        z[:, 0] = (z[:, 0] + np.pi) % (2 * np.pi) - np.pi
+        clutter = sensor.sample_clutter(t, rng)
+        meas = np.vstack([z, clutter])
+        origins = np.concatenate([detected, np.full(len(clutter), CLUTTER)]).astype(int)
+        features = None
+        if with_types:
+            features = np.empty(len(meas), dtype=int)
+            for j, o in enumerate(origins):
+                probs = fa if o == CLUTTER else C[types[o]]
+                features[j] = rng.choice(probs.size, p=probs)
+        order = rng.permutation(len(meas))
+        scans.append(
+            Scan(
+                time=float(t),
+                measurements=meas[order],
+                origins=origins[order],
+                volume=float(sensor.volume(t)),
+                features=None if features is None else features[order],
+            )
+        )
+    return scans

@@ -1,0 +1,492 @@
+r"""Reid's hypothesis-oriented multiple hypothesis tracker with LLR track scores.
+
+Each scan :math:`Z(k)` updates the multi-track hypotheses :math:`\Omega^{k-1}_g`
+by Reid's recursion (paper, eq. reid): every parent spawns its best children
+:math:`\Psi_h`, whose log-weight is the parent's plus the sum of track-score
+changes (Bar-Shalom, Willett and Tian 2011; Blackman and Popoli 1999, ch. 6):
+
+.. math::
+
+    \Delta L = \begin{cases}
+      \ln P_D + \ln \mathcal N(\nu; 0, S) - \ln \beta_{FA} + \sum_t \Delta L_t
+        & \text{track takes a measurement} \\
+      \ln(1 - P_D) + \sum_t \Delta L_t & \text{missed detection} \\
+      \ln(\beta_{NT} / \beta_{FA}) + \sum_t \Delta L_t & \text{new track}
+    \end{cases}
+
+with :math:`\ln \mathcal N(\nu; 0, S)` from the SRIF
+(:func:`~topotrack.tracking.srif.update_nonlinear`), :math:`P_D` the mean
+detection probability over the track's predicted velocity, and
+:math:`\Delta L_t` the extra :class:`~topotrack.tracking.scoring.ScoreTerm` s.
+A measurement no track takes starts a tentative track in every child (its score
+carries the odds of target against false alarm, so the new-track/false-alarm
+choice is not branched on); tentative tracks are confirmed or deleted by a
+sequential probability ratio test on their score gain since birth, confirmed
+tracks are deleted when their score falls ``deletion_drop`` below its maximum.
+
+Tracks are immutable nodes in a tree: children share their parent, and
+hypotheses share nodes, so a scan's work is done once per distinct node.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field, replace
+
+import numpy as np
+from scipy.linalg import cholesky
+from scipy.special import logsumexp
+from scipy.stats import chi2
+
+from .murty import k_best_assignments
+from .srif import InformationState, predict, update_nonlinear
+
+__all__ = [
+    "Hypothesis",
+    "MultipleHypothesisTracker",
+    "ScanResult",
+    "TrackNode",
+    "TrackReport",
+]
+
+
+_CONFIRM = float(np.log(0.9 / 1e-3))
+_DELETE = float(np.log(0.1 / 0.999))
+
+
+@dataclass(frozen=True, eq=False, slots=True)
+class TrackNode:
+    """One track's state after one scan; immutable, shared between hypotheses.
+
+    Attributes
+    ----------
+    track_id : int
+    time : float
+    info : InformationState
+    mean : (4,) array
+    score : float
+        The track's LLR.
+    birth_score : float
+    max_score : float
+    measurement : int
+        Row of the scan's measurement this node used, -1 for a miss.
+    term_states : tuple
+        One state per score term.
+    confirmed : bool
+    parent : TrackNode or None
+    """
+
+    track_id: int
+    time: float
+    info: InformationState
+    mean: np.ndarray
+    score: float
+    birth_score: float
+    max_score: float
+    measurement: int
+    term_states: tuple
+    confirmed: bool
+    parent: TrackNode | None = None
+
+    def history(self, window):
+        """``(times (w,), states (w, 4))`` of the track over the last ``window`` s, oldest first."""
+        times, states = [], []
+        node = self
+        while node is not None and node.time >= self.time - window - 1e-9:
+            times.append(node.time)
+            states.append(node.mean)
+            node = node.parent
+        return np.array(times[::-1]), np.array(states[::-1])
+
+
+@dataclass(frozen=True, eq=False)
+class Hypothesis:
+    """A multi-track hypothesis: its tracks and normalized log-probability."""
+
+    tracks: tuple
+    log_weight: float
+    hid: int
+    ancestors: tuple = ()
+
+    @property
+    def probability(self):
+        return float(np.exp(self.log_weight))
+
+
+@dataclass(frozen=True)
+class TrackReport:
+    """A track of the best hypothesis at one scan."""
+
+    track_id: int
+    state: np.ndarray
+    covariance: np.ndarray
+    score: float
+    measurement: int
+    confirmed: bool
+
+
+@dataclass(frozen=True)
+class ScanResult:
+    """The tracker's output for one scan.
+
+    Attributes
+    ----------
+    time : float
+    tracks : list of TrackReport
+        The best hypothesis's tracks (confirmed and tentative).
+    hypotheses : list of (float, tuple of int)
+        Every kept hypothesis: probability and its track ids, best first.
+    assignments : list of dict
+        For each kept hypothesis, track id -> measurement row (-1 miss).
+    """
+
+    time: float
+    tracks: list
+    hypotheses: list
+    assignments: list = field(default_factory=list)
+
+
+class MultipleHypothesisTracker:
+    r"""Hypothesis-oriented MHT on angle scans, with SRIF kinematics and pluggable terms.
+
+    Parameters
+    ----------
+    sensor : AirborneEOSensor
+        Measurement model :math:`h`, its Jacobian, noise, detection model and
+        back-projection (for starting tracks).
+    motion : ConstantVelocity
+    terms : sequence of ScoreTerm, default=()
+    max_hypotheses : int, default=10
+    k_best : int, optional
+        Children per parent (default ``max_hypotheses``).
+    gate_probability : float, default=0.9999
+        Chi-square gate on :math:`\nu^T S^{-1} \nu` (2 degrees of freedom).
+    clutter_rate : float, optional
+        Expected false alarms per scan, default ``sensor.clutter_rate``;
+        :math:`\beta_{FA}` = rate / ``scan.volume``.
+    birth_rate : float, default=0.05
+        Expected new targets per scan; :math:`\beta_{NT}` = rate / ``scan.volume``.
+    initial_speed_sigma : float, default=10.0
+        Standard deviation (m/s) of each velocity component of a new track.
+    confirm_threshold : float, default=ln(0.9 / 1e-3)
+        SPRT upper threshold on the gain since birth, :math:`\ln((1-\beta)/\alpha)`.
+    delete_threshold : float, default=ln(0.1 / 0.999)
+        SPRT lower threshold, :math:`\ln(\beta/(1-\alpha))`.
+    deletion_drop : float, default=15.0
+        A confirmed track is deleted when its score is this far below its maximum.
+    n_scan : int, optional
+        N-scan pruning: keep only hypotheses that agree with the best on all
+        decisions older than ``n_scan`` scans.
+    max_iterations : int, default=5
+        Gauss-Newton iterations of the angle update.
+    """
+
+    def __init__(
+        self,
+        *,
+        sensor,
+        motion,
+        terms=(),
+        max_hypotheses=10,
+        k_best=None,
+        gate_probability=0.9999,
+        clutter_rate=None,
+        birth_rate=0.05,
+        initial_speed_sigma=10.0,
+        confirm_threshold=_CONFIRM,
+        delete_threshold=_DELETE,
+        deletion_drop=15.0,
+        n_scan=None,
+        max_iterations=5,
+    ):
+        self.sensor = sensor
+        self.motion = motion
+        self.terms = tuple(terms)
+        self.max_hypotheses = max_hypotheses
+        self.k_best = k_best
+        self.gate_probability = gate_probability
+        self.clutter_rate = clutter_rate
+        self.birth_rate = birth_rate
+        self.initial_speed_sigma = initial_speed_sigma
+        self.confirm_threshold = confirm_threshold
+        self.delete_threshold = delete_threshold
+        self.deletion_drop = deletion_drop
+        self.n_scan = n_scan
+        self.max_iterations = max_iterations
+
+    # ------------------------------------------------------------------ setup
+    def _validate(self):
+        def need(name, ok, rule):
+            if not ok:
+                raise ValueError(f"{name} must be {rule}, got {getattr(self, name)!r}")
+
+        need("max_hypotheses", int(self.max_hypotheses) >= 1, "an integer >= 1")
+        need("k_best", self.k_best is None or int(self.k_best) >= 1, "None or an integer >= 1")
+        need("gate_probability", 0 < self.gate_probability < 1, "in (0, 1)")
+        rate = self.sensor.clutter_rate if self.clutter_rate is None else self.clutter_rate
+        if not rate > 0:
+            raise ValueError(f"clutter_rate must be > 0, got {rate!r}")
+        need("birth_rate", self.birth_rate > 0, "> 0")
+        need("initial_speed_sigma", self.initial_speed_sigma > 0, "> 0")
+        need("deletion_drop", self.deletion_drop > 0, "> 0")
+        need("delete_threshold", self.delete_threshold < self.confirm_threshold,
+             "below confirm_threshold")
+        need("n_scan", self.n_scan is None or int(self.n_scan) >= 1, "None or an integer >= 1")
+        need("max_iterations", int(self.max_iterations) >= 1, "an integer >= 1")
+        return rate
+
+    def reset(self):
+        """Forget all hypotheses; the next scan starts from nothing."""
+        self._rate_fa = self._validate()
+        self._gate = float(chi2.ppf(self.gate_probability, df=2))
+        self._next_track = 0
+        self._next_hyp = 1
+        self.hypotheses_ = [Hypothesis(tracks=(), log_weight=0.0, hid=0)]
+        self.time_ = None
+        return self
+
+    def run(self, scans):
+        """Process ``scans`` from a fresh start; returns a list of :class:`ScanResult`."""
+        self.reset()
+        return [self.step(scan) for scan in scans]
+
+    # ------------------------------------------------------------- per scan
+    def _check_scan(self, scan):
+        Z = np.asarray(scan.measurements, dtype=float)
+        if Z.ndim != 2 or Z.shape[1] != 2:
+            if Z.size == 0:
+                Z = np.empty((0, 2))
+            else:
+                raise ValueError(
+                    f"scan.measurements must have shape (m, 2), got {np.shape(scan.measurements)}"
+                )
+        if not np.all(np.isfinite(Z)):
+            raise ValueError("scan.measurements must be finite, got NaN or inf")
+        t = float(scan.time)
+        if not np.isfinite(t):
+            raise ValueError(f"scan.time must be finite, got {scan.time!r}")
+        if self.time_ is not None and t < self.time_:
+            raise ValueError(
+                f"scan.time must not go backwards: got {t!r} after {self.time_!r}"
+            )
+        if not (np.isfinite(scan.volume) and scan.volume > 0):
+            raise ValueError(f"scan.volume must be a finite number > 0, got {scan.volume!r}")
+        return Z, t
+
+    def _finish(self, node, *, score_delta, term_states, measurement):
+        """Attach score and status to a kinematically updated node."""
+        score = node.score + score_delta
+        return replace(
+            node,
+            score=score,
+            max_score=max(node.max_score, score),
+            term_states=tuple(term_states),
+            measurement=measurement,
+            confirmed=node.confirmed or score - node.birth_score >= self.confirm_threshold,
+        )
+
+    def _alive(self, node):
+        if node.confirmed:
+            return node.score >= node.max_score - self.deletion_drop
+        return node.score - node.birth_score >= self.delete_threshold
+
+    def _expand(self, node, Z, t, scan, ln_fa):
+        """Miss child, gated measurement rows and their update children of one node."""
+        sensor = self.sensor
+        dt = t - node.time
+        prior = predict(node.info, self.motion.transition(dt), self.motion.covariance(dt))
+        xbar = prior.mean
+        P = prior.covariance
+        pd = float(sensor.detection.expected(xbar[2:], P[2:, 2:]))
+        H = sensor.jacobian(xbar, t)
+        L = sensor.noise_cholesky
+        S = H @ P @ H.T + L @ L.T
+        base = replace(node, time=t, info=prior, mean=xbar, parent=node)
+        deltas, states = [], []
+        for term, st in zip(self.terms, node.term_states, strict=True):
+            d, s = term.miss(st, scan=scan, node=base)
+            deltas.append(d)
+            states.append(s)
+        miss = self._finish(
+            base, score_delta=float(np.log1p(-pd)) + sum(deltas), term_states=states,
+            measurement=-1,
+        )
+        updates = {}
+        if len(Z):
+            nu = sensor.residual(Z, sensor.measure(xbar, t)[None, :])
+            d2 = np.einsum("ij,ij->i", nu, np.linalg.solve(S, nu.T).T)
+            rows = np.flatnonzero(d2 <= self._gate)
+            for j in rows:
+                post, ll, _ = update_nonlinear(
+                    prior,
+                    lambda x: sensor.measure(x, t),
+                    lambda x: sensor.jacobian(x, t),
+                    Z[j],
+                    L,
+                    residual=sensor.residual,
+                    max_iterations=self.max_iterations,
+                )
+                child = replace(base, info=post, mean=post.mean)
+                delta = float(np.log(pd)) + ll - ln_fa
+                states = []
+                for term, st in zip(self.terms, node.term_states, strict=True):
+                    d, s = term.update(st, scan=scan, index=int(j), node=child)
+                    delta += d
+                    states.append(s)
+                updates[int(j)] = self._finish(
+                    child, score_delta=delta, term_states=states, measurement=int(j)
+                )
+        return miss, updates
+
+    def _birth(self, j, Z, t, scan, ln_ratio):
+        sensor = self.sensor
+        xy = sensor.back_project(Z[j], t)
+        x0 = np.array([xy[0], xy[1], 0.0, 0.0])
+        Hp = sensor.jacobian(x0, t)[:, :2]
+        L = sensor.noise_cholesky
+        Li = np.linalg.inv(L)
+        info = np.zeros((4, 4))
+        A = Li @ Hp
+        info[:2, :2] = A.T @ A
+        info[2:, 2:] = np.eye(2) / self.initial_speed_sigma**2
+        R = cholesky(info, lower=False)
+        node = TrackNode(
+            track_id=self._next_track, time=t, info=InformationState(R=R, z=R @ x0),
+            mean=x0, score=0.0, birth_score=0.0, max_score=0.0, measurement=int(j),
+            term_states=(), confirmed=False,
+        )
+        self._next_track += 1
+        delta, states = ln_ratio, []
+        for term in self.terms:
+            d, s = term.birth(scan=scan, index=int(j), node=node)
+            delta += d
+            states.append(s)
+        return replace(node, score=delta, birth_score=delta, max_score=delta,
+                       term_states=tuple(states))
+
+    def step(self, scan):
+        """Process one scan; returns its :class:`ScanResult`."""
+        if not hasattr(self, "hypotheses_"):
+            self.reset()
+        Z, t = self._check_scan(scan)
+        ln_fa = float(np.log(self._rate_fa / scan.volume))
+        ln_birth = float(np.log(self.birth_rate / self._rate_fa))
+        m = len(Z)
+
+        expanded = {}
+        for hyp in self.hypotheses_:
+            for node in hyp.tracks:
+                if id(node) not in expanded:
+                    expanded[id(node)] = self._expand(node, Z, t, scan, ln_fa)
+        births = {}
+
+        def birth(j):
+            if j not in births:
+                births[j] = self._birth(j, Z, t, scan, ln_birth)
+            return births[j]
+
+        k = int(self.k_best or self.max_hypotheses)
+        children = []
+        for hyp in self.hypotheses_:
+            for score, choice in self._children(hyp, expanded, m, k, birth):
+                children.append((hyp.log_weight + score, hyp, choice))
+        children.sort(key=lambda c: -c[0])
+
+        kept, index = [], {}
+        for lw, parent, tracks in children:
+            tracks = tuple(n for n in tracks if self._alive(n))
+            key = frozenset(id(n) for n in tracks)
+            if key in index:
+                i = index[key]
+                kept[i] = replace(kept[i], log_weight=float(np.logaddexp(kept[i].log_weight, lw)))
+                continue
+            if len(kept) >= self.max_hypotheses:
+                continue
+            index[key] = len(kept)
+            anc = ((parent.hid,) + parent.ancestors)[: int(self.n_scan or 1)]
+            kept.append(Hypothesis(tracks=tracks, log_weight=lw, hid=self._next_hyp,
+                                   ancestors=anc))
+            self._next_hyp += 1
+        if self.n_scan is not None and len(kept[0].ancestors) >= int(self.n_scan):
+            root = kept[0].ancestors[int(self.n_scan) - 1]
+            kept = [h for h in kept if h.ancestors[int(self.n_scan) - 1] == root]
+        total = logsumexp([h.log_weight for h in kept])
+        self.hypotheses_ = [replace(h, log_weight=float(h.log_weight - total)) for h in kept]
+        self.time_ = t
+        return self._result(t)
+
+    def _children(self, hyp, expanded, m, k, birth):
+        """The k best (score change, tracks) children of one parent, by cluster."""
+        tracks = hyp.tracks
+        n = len(tracks)
+        # union-find over tracks (0..n-1) and measurements (n..n+m-1)
+        parent = list(range(n + m))
+
+        def find(a):
+            while parent[a] != a:
+                parent[a] = parent[parent[a]]
+                a = parent[a]
+            return a
+
+        for i, node in enumerate(tracks):
+            for j in expanded[id(node)][1]:
+                ra, rb = find(i), find(n + j)
+                if ra != rb:
+                    parent[max(ra, rb)] = min(ra, rb)
+        clusters = {}
+        for a in range(n + m):
+            clusters.setdefault(find(a), ([], []))[0 if a < n else 1].append(a if a < n else a - n)
+
+        options = [(0.0, {})]  # (score, {track position or ('b', j): node})
+        for tr, ms in clusters.values():
+            opts = self._cluster_options(tracks, tr, ms, expanded, k, birth)
+            merged = [
+                (s1 + s2, {**c1, **c2}) for s1, c1 in options for s2, c2 in opts
+            ]
+            merged.sort(key=lambda o: -o[0])
+            options = merged[:k]
+        out = []
+        for score, choice in options:
+            tr_nodes = [choice[i] for i in range(n)]
+            new = [choice[key] for key in sorted(kk for kk in choice if isinstance(kk, tuple))]
+            out.append((score, tr_nodes + new))
+        return out
+
+    def _cluster_options(self, tracks, tr, ms, expanded, k, birth):
+        miss = {i: expanded[id(tracks[i])][0] for i in tr}
+        base = sum(miss[i].score - tracks[i].score for i in tr)
+        if not ms:
+            return [(base, dict(miss))]
+        nt, nm = len(tr), len(ms)
+        C = np.full((nm, nt + nm), np.inf)
+        for a, j in enumerate(ms):
+            b = birth(j)
+            C[a, nt + a] = -b.score
+            for c, i in enumerate(tr):
+                upd = expanded[id(tracks[i])][1].get(j)
+                if upd is not None:
+                    C[a, c] = -((upd.score - tracks[i].score) - (miss[i].score - tracks[i].score))
+        opts = []
+        for cost, cols in k_best_assignments(C, k):
+            choice = dict(miss)
+            for a, col in enumerate(cols):
+                j = ms[a]
+                if col < nt:
+                    choice[tr[col]] = expanded[id(tracks[tr[col]])][1][j]
+                else:
+                    choice[("b", j)] = birth(j)
+            opts.append((base - cost, choice))
+        return opts
+
+    def _result(self, t):
+        best = self.hypotheses_[0]
+        reports = [
+            TrackReport(
+                track_id=n.track_id, state=n.mean.copy(), covariance=n.info.covariance,
+                score=n.score, measurement=n.measurement, confirmed=n.confirmed,
+            )
+            for n in sorted(best.tracks, key=lambda n: n.track_id)
+        ]
+        hyps = [(h.probability, tuple(sorted(n.track_id for n in h.tracks)))
+                for h in self.hypotheses_]
+        assigns = [{n.track_id: n.measurement for n in h.tracks} for h in self.hypotheses_]
+        return ScanResult(time=t, tracks=reports, hypotheses=hyps, assignments=assigns)

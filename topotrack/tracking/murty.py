@@ -1,0 +1,92 @@
+"""k best assignments by Murty's algorithm on scipy's ``linear_sum_assignment``."""
+
+from __future__ import annotations
+
+import heapq
+
+import numpy as np
+from scipy.optimize import linear_sum_assignment
+
+__all__ = ["k_best_assignments"]
+
+
+def _solve(C):
+    """Optimal (cost, cols) of C or None if infeasible; cols[i] is row i's column."""
+    try:
+        rows, cols = linear_sum_assignment(C)
+    except ValueError:
+        return None
+    cost = float(C[rows, cols].sum())
+    if not np.isfinite(cost):
+        return None
+    out = np.empty(C.shape[0], dtype=int)
+    out[rows] = cols
+    return cost, out
+
+
+def k_best_assignments(cost, k):
+    r"""The ``k`` lowest-cost assignments of every row of ``cost`` to a distinct column.
+
+    Solves, for the :math:`k` best :math:`\sigma`, the problem
+    :math:`\min_\sigma \sum_i C_{i\sigma(i)}` over injective maps
+    :math:`\sigma` from rows to columns of :math:`C` (``cost``, shape (n, m),
+    :math:`n \le m`; ``inf`` marks a forbidden pair). Murty (1968): the best
+    solution is found by ``scipy.optimize.linear_sum_assignment``; the solution
+    space left is partitioned, for each row in turn, into the subproblem that
+    keeps the earlier rows' columns and forbids this row's, and the best of all
+    open subproblems is the next solution. Ties are broken by discovery order,
+    so results are deterministic.
+
+    Parameters
+    ----------
+    cost : (n, m) array
+    k : int
+        At least 1.
+
+    Returns
+    -------
+    list of (float, (n,) int array)
+        Costs in non-decreasing order with each row's column; fewer than ``k``
+        when fewer feasible assignments exist.
+
+    Examples
+    --------
+    >>> C = np.array([[1.0, 2.0], [2.0, 4.0]])
+    >>> [(c, a.tolist()) for c, a in k_best_assignments(C, 3)]
+    [(4.0, [1, 0]), (5.0, [0, 1])]
+    """
+    C = np.array(cost, dtype=float)
+    if C.ndim != 2 or C.shape[0] > C.shape[1]:
+        raise ValueError(f"cost must be a 2-D array with rows <= columns, got shape {C.shape}")
+    if np.any(np.isnan(C)) or np.any(C == -np.inf):
+        raise ValueError("cost must not contain NaN or -inf")
+    if int(k) < 1:
+        raise ValueError(f"k must be an integer >= 1, got {k!r}")
+    n = C.shape[0]
+    if n == 0:
+        return [(0.0, np.empty(0, dtype=int))]
+    first = _solve(C)
+    if first is None:
+        return []
+    counter = 0
+    # heap entries: (cost, order, assignment, matrix, first free row)
+    heap = [(first[0], counter, first[1], C, 0)]
+    out = []
+    while heap and len(out) < int(k):
+        c, _, sol, M, start = heapq.heappop(heap)
+        out.append((c, sol))
+        M = M.copy()
+        for i in range(start, n):
+            sub = M.copy()
+            sub[i, sol[i]] = np.inf
+            res = _solve(sub)
+            if res is not None:
+                counter += 1
+                heapq.heappush(heap, (res[0], counter, res[1], sub, i))
+            # force row i to its current column for the following subproblems
+            j = sol[i]
+            keep = M[i, j]
+            M[i, :] = np.inf
+            M[:, j] = np.inf
+            M[i, j] = keep
+    return out

@@ -1,0 +1,332 @@
+r"""Airborne electro-optical sensor: angle measurements, detection and clutter.
+
+A platform flies a circular orbit of radius :math:`\rho_0` at altitude
+:math:`h_0` around the scene centre :math:`c`. A ground target at
+:math:`(p_x, p_y)` sits at height :math:`g(p_x, p_y)` given by the terrain
+(flat by default; the paper uses terrain elevation data, "The Tracker"). With
+:math:`d = (p_x, p_y, g(p_x, p_y)) - s(t)`, :math:`s(t)` the platform position,
+the sensor measures
+
+.. math::
+
+    h(x) = \begin{pmatrix} \operatorname{atan2}(d_y, d_x) \\
+           \operatorname{atan2}(d_z, \sqrt{d_x^2 + d_y^2}) \end{pmatrix}
+    + v, \qquad v \sim \mathcal N(0, \sigma^2 I_2),
+
+azimuth counter-clockwise from east and elevation (negative, looking down), in
+radians, :math:`\sigma` being ``sigma_angle``.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+__all__ = ["AirborneEOSensor", "PlanarTerrain", "SpeedDetectionModel", "wrap_angle"]
+
+
+def wrap_angle(a):
+    """Wrap angles to :math:`[-\\pi, \\pi)`.
+
+    Examples
+    --------
+    >>> float(wrap_angle(3 * np.pi / 2))
+    -1.5707963267948966
+    """
+    return (np.asarray(a, dtype=float) + np.pi) % (2.0 * np.pi) - np.pi
+
+
+def _positive(name, value, *, allow_zero=False):
+    v = float(value)
+    if not np.isfinite(v) or v < 0 or (v == 0 and not allow_zero):
+        rule = ">= 0" if allow_zero else "> 0"
+        raise ValueError(f"{name} must be a finite number {rule}, got {value!r}")
+    return v
+
+
+class PlanarTerrain:
+    r"""Ground height :math:`g(x, y) = g_0 + a x + b y` (metres).
+
+    The default is flat ground at height 0. Any object with the same two
+    methods (``height``, ``gradient``) can stand in for terrain elevation data.
+
+    Parameters
+    ----------
+    height0 : float, default=0.0
+        :math:`g_0`.
+    slope : (2,) float, default=(0, 0)
+        :math:`(a, b)`.
+
+    Examples
+    --------
+    >>> float(PlanarTerrain(height0=5.0, slope=(0.1, 0.0)).height(10.0, 3.0))
+    6.0
+    """
+
+    def __init__(self, *, height0=0.0, slope=(0.0, 0.0)):
+        self.height0 = float(height0)
+        slope = np.asarray(slope, dtype=float)
+        if slope.shape != (2,) or not np.all(np.isfinite(slope)):
+            raise ValueError(f"slope must be two finite numbers, got {slope!r}")
+        self.slope = slope
+
+    def height(self, x, y):
+        """:math:`g(x, y)`, broadcasting."""
+        return self.height0 + self.slope[0] * np.asarray(x) + self.slope[1] * np.asarray(y)
+
+    def gradient(self, x, y):
+        """:math:`(\\partial g/\\partial x, \\partial g/\\partial y)`, each broadcast like x."""
+        shape = np.broadcast(np.asarray(x), np.asarray(y)).shape
+        return np.full(shape, self.slope[0]), np.full(shape, self.slope[1])
+
+
+class SpeedDetectionModel:
+    r"""Probability of detection as a function of ground speed.
+
+    Motion detection fails on slow and stopped vehicles (paper, "Tracker
+    Numerical Examples"); the paper does not give the function, so we use
+
+    .. math::
+
+        P_D(v) = P_{\min} + (P_{\max} - P_{\min})\left(1 - e^{-v^2/v_0^2}\right),
+
+    near :math:`P_{\min}` at standstill and near :math:`P_{\max}` above
+    :math:`2 v_0`. A tracker knows the velocity only as a Gaussian
+    :math:`\mathcal N(\mu, \Sigma)`; :meth:`expected` returns the exact mean of
+    :math:`P_D` under it,
+
+    .. math::
+
+        \mathbb E[e^{-|v|^2/v_0^2}] = \det(I + 2\Sigma/v_0^2)^{-1/2}
+        \exp\!\left(-\mu^T (v_0^2 I + 2\Sigma)^{-1} \mu\right),
+
+    which tends to :math:`P_D(|\mu|)` as :math:`\Sigma \to 0`.
+
+    Parameters
+    ----------
+    p_max : float, default=0.95
+    p_min : float, default=0.02
+        Strictly positive so a missed detection of a stopped car costs little
+        but an update never has :math:`\ln 0`.
+    v_ref : float, default=2.0
+        :math:`v_0`, metres per second.
+
+    Examples
+    --------
+    >>> m = SpeedDetectionModel(p_max=0.9, p_min=0.1, v_ref=2.0)
+    >>> float(m.pd(0.0)), round(float(m.pd(10.0)), 6)
+    (0.1, 0.9)
+    >>> float(m.expected([0.0, 0.0], np.zeros((2, 2))))
+    0.1
+    """
+
+    def __init__(self, *, p_max=0.95, p_min=0.02, v_ref=2.0):
+        self.p_max = _positive("p_max", p_max)
+        self.p_min = _positive("p_min", p_min)
+        self.v_ref = _positive("v_ref", v_ref)
+        if not self.p_min <= self.p_max < 1.0:
+            raise ValueError(
+                f"need 0 < p_min <= p_max < 1, got p_min={p_min!r}, p_max={p_max!r}"
+            )
+
+    def pd(self, speed):
+        """:math:`P_D(v)` for speeds ``speed`` (any shape, m/s)."""
+        v = np.asarray(speed, dtype=float)
+        return self.p_min + (self.p_max - self.p_min) * (1.0 - np.exp(-((v / self.v_ref) ** 2)))
+
+    def expected(self, velocity_mean, velocity_covariance):
+        """:math:`\mathbb E[P_D(|v|)]` for :math:`v \sim \mathcal N(\mu, \Sigma)`."""
+        mu = np.asarray(velocity_mean, dtype=float)
+        S = np.asarray(velocity_covariance, dtype=float)
+        v2 = self.v_ref**2
+        det = np.linalg.det(np.eye(2) + 2.0 * S / v2)
+        quad = mu @ np.linalg.solve(v2 * np.eye(2) + 2.0 * S, mu)
+        e = np.exp(-quad) / np.sqrt(det)
+        return self.p_min + (self.p_max - self.p_min) * (1.0 - e)
+
+
+class AirborneEOSensor:
+    r"""An EO sensor on a platform in a circular orbit, measuring azimuth and elevation.
+
+    The platform position is
+    :math:`s(t) = (c_x + \rho_0 \cos(\omega t + \phi), c_y + \rho_0 \sin(\omega t +
+    \phi), h_0)` with :math:`\omega = 2\pi / T_{\mathrm{orbit}}`. False alarms are
+    a Poisson number with mean ``clutter_rate`` per frame, uniform in the
+    angular box that bounds the ground footprint (the square of half-width
+    ``footprint_half_width`` around the centre); its area in rad^2 is
+    :meth:`volume`, so the false-alarm density is ``clutter_rate / volume``.
+
+    Parameters
+    ----------
+    sigma_angle : float, default=2e-4
+        :math:`\sigma`, radians (the Monte Carlo variable of the paper).
+    frame_rate : float, default=5.0
+        Frames per second.
+    orbit_radius : float, default=4000.0
+    altitude : float, default=3000.0
+    orbit_period : float, default=600.0
+        Seconds per orbit.
+    orbit_phase : float, default=0.0
+    center : (2,) float, default=(0, 0)
+    footprint_half_width : float, default=300.0
+        Metres.
+    clutter_rate : float, default=10.0
+        Mean false alarms per frame.
+    detection : SpeedDetectionModel, optional
+    terrain : PlanarTerrain-like, optional
+
+    Examples
+    --------
+    >>> s = AirborneEOSensor(orbit_radius=4000.0, altitude=3000.0)
+    >>> s.platform_position(0.0)
+    array([4000.,    0., 3000.])
+    >>> np.round(s.measure(np.array([[0.0, 0.0, 0.0, 0.0]]), 0.0), 4)
+    array([[ 3.1416, -0.6435]])
+    """
+
+    ndim_measurement = 2
+
+    def __init__(
+        self,
+        *,
+        sigma_angle=2e-4,
+        frame_rate=5.0,
+        orbit_radius=4000.0,
+        altitude=3000.0,
+        orbit_period=600.0,
+        orbit_phase=0.0,
+        center=(0.0, 0.0),
+        footprint_half_width=300.0,
+        clutter_rate=10.0,
+        detection=None,
+        terrain=None,
+    ):
+        self.sigma_angle = _positive("sigma_angle", sigma_angle)
+        self.frame_rate = _positive("frame_rate", frame_rate)
+        self.orbit_radius = _positive("orbit_radius", orbit_radius, allow_zero=True)
+        self.altitude = _positive("altitude", altitude)
+        self.orbit_period = _positive("orbit_period", orbit_period)
+        self.orbit_phase = float(orbit_phase)
+        center = np.asarray(center, dtype=float)
+        if center.shape != (2,) or not np.all(np.isfinite(center)):
+            raise ValueError(f"center must be two finite numbers, got {center!r}")
+        self.center = center
+        self.footprint_half_width = _positive("footprint_half_width", footprint_half_width)
+        self.clutter_rate = _positive("clutter_rate", clutter_rate, allow_zero=True)
+        self.detection = SpeedDetectionModel() if detection is None else detection
+        self.terrain = PlanarTerrain() if terrain is None else terrain
+
+    @property
+    def noise_cholesky(self):
+        """:math:`L = \\sigma I_2`, the Cholesky factor of the measurement noise."""
+        return self.sigma_angle * np.eye(2)
+
+    def platform_position(self, t):
+        """:math:`s(t)`, shape (3,)."""
+        a = 2.0 * np.pi * float(t) / self.orbit_period + self.orbit_phase
+        return np.array(
+            [
+                self.center[0] + self.orbit_radius * np.cos(a),
+                self.center[1] + self.orbit_radius * np.sin(a),
+                self.altitude,
+            ]
+        )
+
+    def _deltas(self, xy, t, heights=None):
+        xy = np.asarray(xy, dtype=float)
+        s = self.platform_position(t)
+        g = self.terrain.height(xy[..., 0], xy[..., 1]) if heights is None else heights
+        return xy[..., 0] - s[0], xy[..., 1] - s[1], g - s[2]
+
+    def measure_points(self, xy, t, heights=None):
+        """Noise-free (az, el) of ground points ``xy`` (..., 2) at ``t``, optional ``heights``."""
+        dx, dy, dz = self._deltas(xy, t, heights)
+        return np.stack([np.arctan2(dy, dx), np.arctan2(dz, np.hypot(dx, dy))], axis=-1)
+
+    def measure(self, states, t):
+        """:math:`h(x)` for states (..., 4) at time ``t``: (..., 2)."""
+        return self.measure_points(np.asarray(states)[..., :2], t)
+
+    def jacobian(self, states, t):
+        r""":math:`\partial h / \partial x` for states (..., 4): (..., 2, 4).
+
+        With :math:`\rho^2 = d_x^2 + d_y^2`, :math:`r^2 = \rho^2 + d_z^2` and the
+        terrain slope :math:`(g_x, g_y)`:
+        :math:`\partial\,\mathrm{az}/\partial p = (-d_y, d_x)/\rho^2`,
+        :math:`\partial\,\mathrm{el}/\partial p = (-d_z d_x/(\rho r^2) + g_x \rho/r^2,
+        -d_z d_y/(\rho r^2) + g_y \rho/r^2)`; velocity columns are zero.
+        """
+        states = np.asarray(states, dtype=float)
+        dx, dy, dz = self._deltas(states[..., :2], t)
+        gx, gy = self.terrain.gradient(states[..., 0], states[..., 1])
+        rho2 = dx**2 + dy**2
+        rho = np.sqrt(rho2)
+        r2 = rho2 + dz**2
+        J = np.zeros(states.shape[:-1] + (2, 4))
+        J[..., 0, 0] = -dy / rho2
+        J[..., 0, 1] = dx / rho2
+        J[..., 1, 0] = -dz * dx / (rho * r2) + gx * rho / r2
+        J[..., 1, 1] = -dz * dy / (rho * r2) + gy * rho / r2
+        return J
+
+    @staticmethod
+    def residual(measured, predicted):
+        """Measurement minus prediction, azimuth wrapped to :math:`[-\\pi, \\pi)`."""
+        r = np.asarray(measured, dtype=float) - np.asarray(predicted, dtype=float)
+        r[..., 0] = wrap_angle(r[..., 0])
+        return r
+
+    def back_project(self, measurement, t, *, iterations=20):
+        r"""The ground point :math:`(p_x, p_y)` seen at angles ``measurement`` (2,) at time ``t``.
+
+        The line of sight :math:`s + \lambda u`,
+        :math:`u = (\cos e \cos a, \cos e \sin a, \sin e)`, is intersected with the
+        terrain by Newton's method on
+        :math:`f(\lambda) = s_z + \lambda u_z - g(s_x + \lambda u_x, s_y + \lambda u_y)`
+        (exact in one step on planar terrain).
+        """
+        a, e = (float(v) for v in measurement)
+        if e >= 0:
+            raise ValueError(f"measurement elevation must be < 0 (looking down), got {e!r}")
+        s = self.platform_position(t)
+        u = np.array([np.cos(e) * np.cos(a), np.cos(e) * np.sin(a), np.sin(e)])
+        lam = (float(self.terrain.height(self.center[0], self.center[1])) - s[2]) / u[2]
+        for _ in range(iterations):
+            p = s + lam * u
+            g = float(self.terrain.height(p[0], p[1]))
+            gx, gy = (float(v) for v in self.terrain.gradient(p[0], p[1]))
+            f = p[2] - g
+            df = u[2] - gx * u[0] - gy * u[1]
+            step = f / df
+            lam -= step
+            if abs(step) < 1e-9 * (1.0 + abs(lam)):
+                break
+        p = s + lam * u
+        return p[:2]
+
+    def footprint_box(self, t):
+        """Angular box ``(az_centre, az_lo, az_hi, el_lo, el_hi)`` bounding the ground footprint.
+
+        ``az_lo`` and ``az_hi`` are offsets from ``az_centre`` (wrapped), so the box
+        never straddles the :math:`\\pm\\pi` cut.
+        """
+        w = self.footprint_half_width
+        corners = self.center + np.array([[-w, -w], [w, -w], [w, w], [-w, w]])
+        ang = self.measure_points(corners, t)
+        az_c = float(self.measure_points(self.center, t)[0])
+        off = wrap_angle(ang[:, 0] - az_c)
+        return az_c, float(off.min()), float(off.max()), float(ang[:, 1].min()), float(
+            ang[:, 1].max()
+        )
+
+    def volume(self, t):
+        """Area (rad^2) of the angular footprint box at time ``t``."""
+        _, lo, hi, elo, ehi = self.footprint_box(t)
+        return (hi - lo) * (ehi - elo)
+
+    def sample_clutter(self, t, rng):
+        """A Poisson(``clutter_rate``) number of false alarms (k, 2), uniform in the box."""
+        az_c, lo, hi, elo, ehi = self.footprint_box(t)
+        k = int(rng.poisson(self.clutter_rate))
+        az = wrap_angle(az_c + rng.uniform(lo, hi, size=k))
+        el = rng.uniform(elo, ehi, size=k)
+        return np.column_stack([az, el])

@@ -1,0 +1,288 @@
+r"""Square Root Information Filter (SRIF).
+
+The estimate is held as an information pair :math:`(R, z)` with :math:`R` upper
+triangular and :math:`R x = z + v`, :math:`v \sim \mathcal N(0, I)`; hence the
+state estimate is :math:`\hat x = R^{-1} z` and its covariance
+:math:`P = R^{-1} R^{-T}`. Time and measurement updates are orthogonal (QR,
+Householder) transformations of stacked whitened equations (Bierman 1977;
+Bierman 1990, cited by the paper in "The Tracker").
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.linalg import cholesky, solve_triangular
+
+__all__ = [
+    "InformationState",
+    "from_moments",
+    "predict",
+    "update",
+    "update_nonlinear",
+]
+
+_LOG_2PI = float(np.log(2.0 * np.pi))
+
+
+@dataclass(frozen=True, eq=False)
+class InformationState:
+    """A square-root information pair: ``R`` (n, n) upper triangular, ``z`` (n,).
+
+    Examples
+    --------
+    >>> s = from_moments([1.0, 2.0], [[4.0, 0.0], [0.0, 1.0]])
+    >>> s.mean
+    array([1., 2.])
+    >>> s.covariance
+    array([[4., 0.],
+           [0., 1.]])
+    """
+
+    R: np.ndarray
+    z: np.ndarray
+
+    @property
+    def mean(self):
+        """The state estimate :math:`R^{-1} z`."""
+        return solve_triangular(self.R, self.z, lower=False)
+
+    @property
+    def covariance(self):
+        """The error covariance :math:`R^{-1} R^{-T}`."""
+        Rinv = solve_triangular(self.R, np.eye(self.R.shape[0]), lower=False)
+        return Rinv @ Rinv.T
+
+
+def _triangularize(A):
+    """Upper-triangular factor of ``A`` by Householder QR, rows signed so the diagonal is >= 0."""
+    T = np.linalg.qr(A, mode="r")
+    signs = np.where(np.diag(T) < 0, -1.0, 1.0)
+    signs = np.concatenate([signs, np.ones(T.shape[0] - signs.size)])
+    return T * signs[:, None]
+
+
+def from_moments(mean, covariance):
+    """The information pair of a Gaussian with the given ``mean`` (n,) and ``covariance`` (n, n).
+
+    :math:`R` is the inverse of the lower Cholesky factor's transpose:
+    :math:`P = L L^T`, :math:`R = L^{-1}` made upper by a QR, :math:`z = R \\hat x`.
+    """
+    mean = np.asarray(mean, dtype=float)
+    P = np.asarray(covariance, dtype=float)
+    if mean.ndim != 1 or P.shape != (mean.size, mean.size):
+        raise ValueError(
+            f"covariance must have shape ({mean.size}, {mean.size}) for a mean of shape "
+            f"{mean.shape}, got {P.shape}"
+        )
+    info = np.linalg.inv(P)
+    R = cholesky(0.5 * (info + info.T), lower=False)
+    return InformationState(R=R, z=R @ mean)
+
+
+def predict(state, transition, noise_covariance):
+    r"""Time update :math:`x_{k+1} = F x_k + w`, :math:`w \sim \mathcal N(0, Q)`.
+
+    With :math:`Q = L_Q L_Q^T` and :math:`R_w = L_Q^{-1}`, the prior equations
+    in the unknowns :math:`(w, x_{k+1})` are
+
+    .. math::
+
+        \begin{pmatrix} R_w & 0 \\ -R F^{-1} & R F^{-1} \end{pmatrix}
+        \begin{pmatrix} w \\ x_{k+1} \end{pmatrix} =
+        \begin{pmatrix} 0 \\ z \end{pmatrix},
+
+    and a QR of the stacked matrix leaves the predicted pair
+    :math:`(\bar R, \bar z)` in its lower-right block. A zero :math:`Q`
+    (a zero step) reduces to :math:`\bar R = R F^{-1}`.
+
+    Parameters
+    ----------
+    state : InformationState
+        :math:`(R, z)` at time :math:`k`.
+    transition : (n, n) array
+        :math:`F`, invertible.
+    noise_covariance : (n, n) array
+        :math:`Q`, symmetric positive definite or exactly zero.
+    """
+    F = np.asarray(transition, dtype=float)
+    Q = np.asarray(noise_covariance, dtype=float)
+    n = state.R.shape[0]
+    RFinv = np.linalg.solve(F.T, state.R.T).T
+    if not np.any(Q):
+        T = _triangularize(np.column_stack([RFinv, state.z]))
+        return InformationState(R=T[:n, :n], z=T[:n, n])
+    Lq = cholesky(Q, lower=True)
+    Rw = solve_triangular(Lq, np.eye(n), lower=True)
+    A = np.zeros((2 * n, 2 * n + 1))
+    A[:n, :n] = Rw
+    A[n:, :n] = -RFinv
+    A[n:, n : 2 * n] = RFinv
+    A[n:, 2 * n] = state.z
+    T = _triangularize(A)
+    return InformationState(R=T[n : 2 * n, n : 2 * n], z=T[n : 2 * n, 2 * n])
+
+
+def _whitened_update(state, H, y, L):
+    """QR of the prior stacked over the whitened measurement rows; returns (posterior, |e|^2)."""
+    n = state.R.shape[0]
+    Hw = solve_triangular(L, H, lower=True)
+    yw = solve_triangular(L, y, lower=True)
+    A = np.vstack(
+        [np.column_stack([state.R, state.z]), np.column_stack([Hw, yw])]
+    )
+    T = _triangularize(A)
+    post = InformationState(R=T[:n, :n], z=T[:n, n])
+    return post, float(T[n, n] ** 2)
+
+
+def _log_likelihood(prior, post, L, e2):
+    m = L.shape[0]
+    return float(
+        -0.5 * m * _LOG_2PI
+        - np.sum(np.log(np.abs(np.diag(L))))
+        - np.sum(np.log(np.abs(np.diag(post.R))))
+        + np.sum(np.log(np.abs(np.diag(prior.R))))
+        - 0.5 * e2
+    )
+
+
+def _check_measurement(y, L, m_expected=None):
+    y = np.asarray(y, dtype=float)
+    L = np.asarray(L, dtype=float)
+    if y.ndim != 1 or (m_expected is not None and y.size != m_expected):
+        raise ValueError(
+            f"measurement must be a vector of length {m_expected}, got shape {y.shape}"
+        )
+    if not np.all(np.isfinite(y)):
+        raise ValueError(f"measurement must be finite, got {y!r}")
+    if L.shape != (y.size, y.size):
+        raise ValueError(
+            f"noise_cholesky must have shape ({y.size}, {y.size}), got {L.shape}"
+        )
+    return y, L
+
+
+def update(state, measurement_matrix, measurement, noise_cholesky):
+    r"""Linear measurement update :math:`y = H x + v`, :math:`v \sim \mathcal N(0, L L^T)`.
+
+    The whitened rows :math:`L^{-1} H x = L^{-1} y` are stacked under the
+    prior and triangularized,
+
+    .. math::
+
+        Q^T \begin{pmatrix} \bar R & \bar z \\ L^{-1} H & L^{-1} y \end{pmatrix}
+        = \begin{pmatrix} \hat R & \hat z \\ 0 & e \end{pmatrix},
+
+    and the measurement log-likelihood :math:`\ln \mathcal N(y; H\bar x, S)`,
+    :math:`S = H \bar P H^T + L L^T`, is, in SRIF quantities,
+
+    .. math::
+
+        \ln p(y) = -\tfrac m2 \ln 2\pi - \sum_i \ln|L_{ii}|
+                   - \sum_i \ln|\hat R_{ii}| + \sum_i \ln|\bar R_{ii}|
+                   - \tfrac12 \lVert e \rVert^2 ,
+
+    since :math:`\det S = \det(L)^2 \det(\hat R)^2 / \det(\bar R)^2` and
+    :math:`\lVert e \rVert^2 = \nu^T S^{-1} \nu`. The paper's equation (eq:srif)
+    prints :math:`-\tfrac12(e^T e + 2 \log\det R_{k/k} / \log\det R_{k/k-1})`, a
+    ratio of log-determinants where their difference belongs (and without the
+    noise and :math:`2\pi` constants, which matter when comparing with the
+    false-alarm density); we use the difference.
+
+    Parameters
+    ----------
+    state : InformationState
+        The prior :math:`(\bar R, \bar z)`.
+    measurement_matrix : (m, n) array
+        :math:`H`.
+    measurement : (m,) array
+        :math:`y`.
+    noise_cholesky : (m, m) array
+        :math:`L`, lower triangular with :math:`L L^T` the noise covariance.
+
+    Returns
+    -------
+    posterior : InformationState
+    log_likelihood : float
+
+    Examples
+    --------
+    >>> prior = from_moments([0.0], [[1.0]])
+    >>> post, ll = update(prior, [[1.0]], [1.0], [[1.0]])
+    >>> post.mean, post.covariance
+    (array([0.5]), array([[0.5]]))
+    >>> bool(np.isclose(ll, -0.5 * np.log(2 * np.pi * 2.0) - 0.25))
+    True
+    """
+    H = np.asarray(measurement_matrix, dtype=float)
+    y, L = _check_measurement(measurement, noise_cholesky, H.shape[0])
+    post, e2 = _whitened_update(state, H, y, L)
+    return post, _log_likelihood(state, post, L, e2)
+
+
+def update_nonlinear(
+    state,
+    measurement_function,
+    jacobian,
+    measurement,
+    noise_cholesky,
+    *,
+    residual=None,
+    max_iterations=10,
+    tolerance=1e-9,
+):
+    r"""Nonlinear measurement update :math:`y = h(x) + v` by Gauss-Newton iterations.
+
+    Each iteration linearizes at the current iterate :math:`x_i`,
+    :math:`h(x) \approx h(x_i) + H_i (x - x_i)`, and makes the linear update of
+    :func:`update` from the *prior* with the pseudo-measurement
+    :math:`y - h(x_i) + H_i x_i`; this minimizes
+    :math:`\lVert \bar R x - \bar z\rVert^2 + \lVert L^{-1}(y - h(x))\rVert^2`
+    (the iterated EKF of Bell and Cathey 1993, in square-root form). Iterations
+    stop when the step is below ``tolerance * (1 + |x|)`` or after
+    ``max_iterations``. The log-likelihood is that of the last linearization.
+
+    Parameters
+    ----------
+    state : InformationState
+        The prior; its mean is the first linearization point.
+    measurement_function : callable
+        ``h(x) -> (m,)``.
+    jacobian : callable
+        ``H(x) -> (m, n)``.
+    measurement : (m,) array
+        :math:`y`.
+    noise_cholesky : (m, m) array
+        :math:`L`.
+    residual : callable, optional
+        ``residual(y, h(x)) -> (m,)``; default ``y - h(x)``. Angle measurements
+        pass a wrapping residual.
+    max_iterations : int, default=10
+    tolerance : float, default=1e-9
+
+    Returns
+    -------
+    posterior : InformationState
+    log_likelihood : float
+    iterations : int
+    """
+    y, L = _check_measurement(measurement, noise_cholesky)
+    if int(max_iterations) < 1:
+        raise ValueError(f"max_iterations must be an integer >= 1, got {max_iterations!r}")
+    x = state.mean
+    post, e2 = state, 0.0
+    it = 0
+    while it < int(max_iterations):
+        it += 1
+        H = np.asarray(jacobian(x), dtype=float)
+        hx = np.asarray(measurement_function(x), dtype=float)
+        r = y - hx if residual is None else np.asarray(residual(y, hx), dtype=float)
+        post, e2 = _whitened_update(state, H, r + H @ x, L)
+        x_new = post.mean
+        step = float(np.linalg.norm(x_new - x))
+        x = x_new
+        if step <= tolerance * (1.0 + float(np.linalg.norm(x))):
+            break
+    return post, _log_likelihood(state, post, L, e2), it
