@@ -134,7 +134,7 @@ class SpeedDetectionModel:
         return self.p_min + (self.p_max - self.p_min) * (1.0 - np.exp(-((v / self.v_ref) ** 2)))
 
     def expected(self, velocity_mean, velocity_covariance):
-        """:math:`\mathbb E[P_D(|v|)]` for :math:`v \sim \mathcal N(\mu, \Sigma)`."""
+        r""":math:`\mathbb E[P_D(|v|)]` for :math:`v \sim \mathcal N(\mu, \Sigma)`."""
         mu = np.asarray(velocity_mean, dtype=float)
         S = np.asarray(velocity_covariance, dtype=float)
         v2 = self.v_ref**2
