@@ -50,7 +50,7 @@ def sumo_version() -> str:
     out = subprocess.run(
         [sumo_binary("sumo"), "--version"], capture_output=True, text=True, check=True
     ).stdout
-    match = re.search(r"Version (\S+)", out)
+    match = re.search(r"\b(\d+\.\d+\.\d+\S*)", out)
     return match.group(1) if match else out.splitlines()[0]
 
 

@@ -335,6 +335,7 @@ def generate_behavior_dataset(
         "driver_classes": {k: {p: list(v) for p, v in d.items()} for k, d in
                            DRIVER_CLASSES.items()},
         "sumo_version": sumo_version(),
+        "libsumo_version": _libsumo_version(),
     }  # fmt: skip
     return Bunch(
         positions=positions,
@@ -351,6 +352,12 @@ def generate_behavior_dataset(
         params=gen_params,
         DESCR=describe(gen_params),
     )
+
+
+def _libsumo_version():
+    import libsumo
+
+    return libsumo.getVersion()[1]
 
 
 def describe(params):
