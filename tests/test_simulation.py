@@ -215,7 +215,7 @@ def test_trial_is_confusing_at_the_light(trials):
     for t in trials:
         k = int(round(t.t_intersection * 10))
         gap = np.linalg.norm(t.positions[0, k, :2] - t.positions[1, k, :2])
-        assert gap < 5.0  # side by side, one lane apart
+        assert gap == pytest.approx(3.2, abs=0.05)  # side by side, one lane (3.2 m) apart
         assert t.speeds[:, k].max() < 0.1  # both at a standstill
         assert np.all(t.positions[:, k, 0] < 0)  # before the stop line, on the west arm
 

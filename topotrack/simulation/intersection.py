@@ -328,6 +328,8 @@ def _simulate(libsumo, step, duration_after, dwell, roads_radius):
     while True:
         libsumo.simulationStep()
         now = libsumo.simulation.getTime()
+        for vid in libsumo.simulation.getDepartedIDList():
+            libsumo.vehicle.setLaneChangeMode(vid, 0)  # no lane changes: stay side by side
         present = set(libsumo.vehicle.getIDList())
         if frames and not present.issuperset(ids):
             break  # one vehicle has left the network: crop here
