@@ -346,7 +346,7 @@ class PoissonNB(ClassifierMixin, BaseEstimator):
         return self.classes_[np.argmax(joint, axis=1)]
 
 
-def logistic_regression(*, seed=0, alpha=1e-4, max_iter=1000, tol=1e-4):
+def logistic_regression(*, seed=0, alpha=1e-3, max_iter=1000, tol=1e-3):
     """Logistic regression by stochastic gradient descent, as in the paper.
 
     .. math::
@@ -363,11 +363,11 @@ def logistic_regression(*, seed=0, alpha=1e-4, max_iter=1000, tol=1e-4):
     ----------
     seed : int, default=0
         Seed of the shuffling between epochs (``random_state``).
-    alpha : float, default=1e-4
+    alpha : float, default=1e-3
         :math:`\\ell_2` regularization strength.
     max_iter : int, default=1000
         Maximum number of epochs.
-    tol : float, default=1e-4
+    tol : float, default=1e-3
         Stopping tolerance on the loss.
 
     Returns
@@ -438,7 +438,7 @@ def multinomial(*, alpha=1.0):
     return MultinomialNB(alpha=alpha, force_alpha=True)
 
 
-def make_models(*, seed=0, poisson_alpha=0.1, multinomial_alpha=1.0, logistic_alpha=1e-4):
+def make_models(*, seed=0, poisson_alpha=0.1, multinomial_alpha=1.0, logistic_alpha=1e-3):
     """The paper's three models, unfitted, keyed by :data:`MODEL_NAMES`.
 
     Parameters
@@ -449,7 +449,7 @@ def make_models(*, seed=0, poisson_alpha=0.1, multinomial_alpha=1.0, logistic_al
         Pseudo-count of :class:`PoissonNB`.
     multinomial_alpha : float, default=1.0
         Smoothing of the multinomial model.
-    logistic_alpha : float, default=1e-4
+    logistic_alpha : float, default=1e-3
         :math:`\\ell_2` penalty of the logistic regression.
 
     Returns
