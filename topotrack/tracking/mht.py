@@ -15,14 +15,23 @@ changes (Bar-Shalom, Willett and Tian 2011; Blackman and Popoli 1999, ch. 6):
     \end{cases}
 
 with :math:`\ln \mathcal N(\nu; 0, S)` from the SRIF
-(:func:`~topotrack.tracking.srif.update_nonlinear`), :math:`P_D` the mean
-detection probability over the track's predicted velocity, and
+(:func:`~topotrack.tracking.srif.update_nonlinear`), :math:`P_D` the detection
+probability at the track's predicted speed, and
 :math:`\Delta L_t` the extra :class:`~topotrack.tracking.scoring.ScoreTerm` s.
 A measurement no track takes starts a tentative track in every child (its score
 carries the odds of target against false alarm, so the new-track/false-alarm
 choice is not branched on); tentative tracks are confirmed or deleted by a
 sequential probability ratio test on their score gain since birth, confirmed
 tracks are deleted when their score falls ``deletion_drop`` below its maximum.
+
+:math:`P_D` of a confirmed track is :math:`P_D(|\hat v|)` at its predicted
+speed, as the paper's setting asks: a stopped car is rarely detected, so its
+track survives the stop. A tentative track's velocity is barely known (a new
+track starts at zero velocity with ``initial_speed_sigma``), and
+:math:`P_D(0)` would make tracks born on false alarms immortal; for those we use
+the mean of :math:`P_D` over the predicted velocity distribution
+(:meth:`~topotrack.tracking.sensor.SpeedDetectionModel.expected`). The paper
+does not say how its tracker handles this; this is our choice.
 
 Tracks are immutable nodes in a tree: children share their parent, and
 hypotheses share nodes, so a scan's work is done once per distinct node.
@@ -296,7 +305,10 @@ class MultipleHypothesisTracker:
         prior = predict(node.info, self.motion.transition(dt), self.motion.covariance(dt))
         xbar = prior.mean
         P = prior.covariance
-        pd = float(sensor.detection.expected(xbar[2:], P[2:, 2:]))
+        if node.confirmed:
+            pd = float(sensor.detection.pd(np.hypot(xbar[2], xbar[3])))
+        else:
+            pd = float(sensor.detection.expected(xbar[2:], P[2:, 2:]))
         H = sensor.jacobian(xbar, t)
         L = sensor.noise_cholesky
         S = H @ P @ H.T + L @ L.T
@@ -406,6 +418,7 @@ class MultipleHypothesisTracker:
             kept.append(Hypothesis(tracks=tracks, log_weight=lw, hid=self._next_hyp,
                                    ancestors=anc))
             self._next_hyp += 1
+        kept.sort(key=lambda h: -h.log_weight)  # merging duplicates can reorder
         if self.n_scan is not None and len(kept[0].ancestors) >= int(self.n_scan):
             root = kept[0].ancestors[int(self.n_scan) - 1]
             kept = [h for h in kept if h.ancestors[int(self.n_scan) - 1] == root]

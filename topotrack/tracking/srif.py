@@ -11,9 +11,10 @@ Bierman 1990, cited by the paper in "The Tracker").
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
-from scipy.linalg import cholesky, solve_triangular
+from scipy.linalg import cholesky
 
 __all__ = [
     "InformationState",
@@ -43,15 +44,15 @@ class InformationState:
     R: np.ndarray
     z: np.ndarray
 
-    @property
+    @cached_property
     def mean(self):
         """The state estimate :math:`R^{-1} z`."""
-        return solve_triangular(self.R, self.z, lower=False)
+        return np.linalg.solve(self.R, self.z)
 
-    @property
+    @cached_property
     def covariance(self):
         """The error covariance :math:`R^{-1} R^{-T}`."""
-        Rinv = solve_triangular(self.R, np.eye(self.R.shape[0]), lower=False)
+        Rinv = np.linalg.inv(self.R)
         return Rinv @ Rinv.T
 
 
@@ -113,8 +114,7 @@ def predict(state, transition, noise_covariance):
     if not np.any(Q):
         T = _triangularize(np.column_stack([RFinv, state.z]))
         return InformationState(R=T[:n, :n], z=T[:n, n])
-    Lq = cholesky(Q, lower=True)
-    Rw = solve_triangular(Lq, np.eye(n), lower=True)
+    Rw = np.linalg.inv(cholesky(Q, lower=True))
     A = np.zeros((2 * n, 2 * n + 1))
     A[:n, :n] = Rw
     A[n:, :n] = -RFinv
@@ -127,8 +127,9 @@ def predict(state, transition, noise_covariance):
 def _whitened_update(state, H, y, L):
     """QR of the prior stacked over the whitened measurement rows; returns (posterior, |e|^2)."""
     n = state.R.shape[0]
-    Hw = solve_triangular(L, H, lower=True)
-    yw = solve_triangular(L, y, lower=True)
+    # small dense solves: LAPACK gesv beats the per-call overhead of solve_triangular here
+    Hw = np.linalg.solve(L, H)
+    yw = np.linalg.solve(L, y)
     A = np.vstack(
         [np.column_stack([state.R, state.z]), np.column_stack([Hw, yw])]
     )
