@@ -79,8 +79,10 @@ def main(argv=None):
             best[name] = min(best[name], time.perf_counter() - t0)
 
     ours = best["topotrack sublevel_diagrams"]
-    print(f"{args.signals} random-walk signals of {args.samples} samples, "
-          f"best of {args.repeats} warm repeats")
+    print(
+        f"{args.signals} random-walk signals of {args.samples} samples, "
+        f"best of {args.repeats} warm repeats"
+    )
     print(f"{'method':32s} {'time [ms]':>10s} {'ratio to topotrack':>19s}")
     for name, t in best.items():
         print(f"{name:32s} {1e3 * t:10.2f} {t / ours:19.2f}")

@@ -237,9 +237,7 @@ def _split(a, b):
 
 
 def _reindex(pairs, ia, ib):
-    return [
-        (int(ia[i]) if i >= 0 else -1, int(ib[j]) if j >= 0 else -1, d) for i, j, d in pairs
-    ]
+    return [(int(ia[i]) if i >= 0 else -1, int(ib[j]) if j >= 0 else -1, d) for i, j, d in pairs]
 
 
 def _bottleneck(a, b, q, matching):
