@@ -11,7 +11,9 @@ def test_freeway_profiles_share_top_speed_but_not_shape():
     assert p["normal"].max() == p["aggressive"].max() == 70.0
     normal, aggressive = (sublevel_diagram(p[k]) for k in ("normal", "aggressive"))
     # By hand from the control points: minima 25 (start), 67.5 (sag), 30 (exit); maxima 69, 70.
-    np.testing.assert_array_equal(normal, [[25.0, 70.0], [30.0, 70.0], [67.5, 69.0]])
+    np.testing.assert_array_equal(
+        normal[np.lexsort((normal[:, 1], normal[:, 0]))], [[25.0, 70.0], [30.0, 70.0], [67.5, 69.0]]
+    )
     assert len(aggressive) == 6
     # The most persistent dot is the same for both: (global min, global max).
     for d in (normal, aggressive):

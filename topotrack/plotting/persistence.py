@@ -16,11 +16,21 @@ __all__ = [
     "plot_skewed",
     "plot_partition",
     "plot_stability",
+    "plot_bin_image",
 ]
 
 
 def plot_function(
-    times, values, *, ax=None, label=None, color=None, critical=None, letters=None, units=""
+    times,
+    values,
+    *,
+    ax=None,
+    label=None,
+    color=None,
+    critical=None,
+    letters=None,
+    ylabel="value",
+    units="",
 ):
     """Draw a sampled function; optionally mark and letter its critical points.
 
@@ -37,6 +47,8 @@ def plot_function(
         minima as triangles pointing up (births), maxima pointing down (deaths).
     letters : str, default=None
         Letters for the critical points in time order (default A, B, C, ...).
+    ylabel : str, default="value"
+        What the function measures, for the value axis' label.
     units : str, default=""
         The value axis' units, for its label.
 
@@ -69,7 +81,7 @@ def plot_function(
             )
         ax.set_ylim(values.min() - 0.08 * span, values.max() + 0.08 * span)
     ax.set_xlabel("time (s)")
-    ax.set_ylabel(f"value ({units})" if units else "value")
+    ax.set_ylabel(f"{ylabel} ({units})" if units else ylabel)
     return ax
 
 
@@ -187,8 +199,8 @@ def plot_partition(binner, *, ax=None, diagram=None, counts=True, units="", colo
     pts = skew(diagram) if diagram is not None else np.empty((0, 2))
     pts_f = pts[np.isfinite(pts[:, 1])]
     width = a1 - a0
-    x_lo = min(a0 - 0.35 * width, pts_f[:, 0].min() if len(pts_f) else np.inf)
-    x_hi = max(a1 + 0.35 * width, pts_f[:, 0].max() if len(pts_f) else -np.inf)
+    x_lo = min(a0 - 0.35 * width, pts_f[:, 0].min() - 0.05 * width if len(pts_f) else np.inf)
+    x_hi = max(a1 + 0.35 * width, pts_f[:, 0].max() + 0.05 * width if len(pts_f) else -np.inf)
     y_hi = max(1.3 * beta, 1.05 * pts_f[:, 1].max() if len(pts_f) else 0.0)
     shade = {"color": "0.85", "zorder": 0, "lw": 0}
     ax.add_patch(mpatches.Rectangle((x_lo, 0), a0 - x_lo, y_hi, **shade))
@@ -209,7 +221,7 @@ def plot_partition(binner, *, ax=None, diagram=None, counts=True, units="", colo
             for i, j in zip(*np.nonzero(grid), strict=True):
                 ax.text(
                     0.5 * (xs[j] + xs[j + 1]),
-                    0.5 * (ys[i] + ys[i + 1]),
+                    ys[i] + 0.75 * (ys[i + 1] - ys[i]),
                     str(grid[i, j]),
                     ha="center",
                     va="center",
@@ -250,4 +262,50 @@ def plot_stability(table, *, ax=None, units=""):
     ax.set_xlabel(rf"$\|f - g\|_\infty${suffix}")
     ax.set_ylabel(f"distance between diagrams{suffix}")
     ax.legend()
+    return ax
+
+
+def plot_bin_image(image, *, ax=None, annotate=True, cmap="Greys", label="count", fmt="{:d}"):
+    """Draw an ``(r_v, r_h)`` bin grid (counts, rates, weights) as an image.
+
+    Row 0 (shortest lifetimes) is at the bottom, as in :func:`plot_partition`;
+    the outer columns and the top row are the overflow bins.
+
+    Parameters
+    ----------
+    image : (r_v, r_h) array-like
+        One value per bin, e.g. ``BinnedDiagram.to_images(X)[0]``.
+    annotate : bool, default=True
+        Write each non-zero value in its cell with ``fmt``.
+    label : str, default="count"
+        Colorbar label.
+
+    Returns
+    -------
+    Axes
+    """
+    ax = new_axes(ax)
+    image = np.asarray(image)
+    r_v, r_h = image.shape
+    im = ax.imshow(image, origin="lower", cmap=cmap, aspect="auto")
+    ax.figure.colorbar(im, ax=ax, label=label)
+    if annotate:
+        top = image.max() if image.size else 0
+        for i, j in zip(*np.nonzero(image), strict=True):
+            value = image[i, j].item()
+            dark = top and value > 0.6 * top
+            ax.text(
+                j,
+                i,
+                fmt.format(value),
+                ha="center",
+                va="center",
+                fontsize=8,
+                color="w" if dark else "k",
+            )
+    ax.set_xticks(range(r_h))
+    ax.set_yticks(range(r_v))
+    ax.set_xlabel("birth bin (0 and last: overflow)")
+    ax.set_ylabel("lifetime bin (last: overflow)")
+    ax.grid(False)
     return ax
