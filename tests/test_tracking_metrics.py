@@ -1,0 +1,108 @@
+"""Tracking metrics against brute force and hand-computed cases."""
+
+import itertools
+
+import numpy as np
+import pytest
+
+from topotrack.tracking import (
+    AirborneEOSensor,
+    ConstantVelocity,
+    MultipleHypothesisTracker,
+    crossing_truth,
+    simulate_scans,
+)
+from topotrack.tracking.metrics import (
+    association_correct,
+    clear_mot_matches,
+    evaluate_tracking,
+    idf1,
+)
+
+
+def _random_case(rng, n_truth, n_tracks, K):
+    truth = rng.uniform(0, 10, size=(n_truth, K, 2))
+    truth[rng.random((n_truth, K)) < 0.2] = np.nan
+    frames = []
+    for _ in range(K):
+        fr = {}
+        for h in range(n_tracks):
+            if rng.random() < 0.7:
+                fr[100 + h] = rng.uniform(0, 10, size=2)
+        frames.append(fr)
+    return truth, frames
+
+
+def _brute_idf1(truth, frames, d):
+    ids = sorted({h for fr in frames for h in fr})
+    n = truth.shape[0]
+
+    def tp(v, h):
+        return sum(1 for k, fr in enumerate(frames) if h in fr and np.all(np.isfinite(truth[v, k]))
+                   and np.linalg.norm(truth[v, k] - fr[h]) <= d)
+
+    best = 0
+    slots = ids + [None] * n
+    for perm in itertools.permutations(slots, n):
+        hs = [h for h in perm if h is not None]
+        if len(set(hs)) != len(hs):
+            continue
+        best = max(best, sum(tp(v, h) for v, h in enumerate(perm) if h is not None))
+    n_truth = int(np.sum(np.all(np.isfinite(truth), axis=2)))
+    n_track = sum(len(fr) for fr in frames)
+    return 2 * best / (n_truth + n_track)
+
+
+@pytest.mark.parametrize("seed", range(12))
+def test_idf1_matches_brute_force(seed):
+    rng = np.random.default_rng(seed)
+    truth, frames = _random_case(rng, int(rng.integers(1, 4)), int(rng.integers(1, 4)), 6)
+    got, _ = idf1(truth, frames, max_distance=4.0)
+    assert got == pytest.approx(_brute_idf1(truth, frames, 4.0))
+
+
+def test_hand_computed_swap():
+    # two truths moving apart along x; tracks 1 and 2 swap halfway
+    truth = np.zeros((2, 4, 2))
+    truth[0, :, 1] = 0.0
+    truth[1, :, 1] = 10.0
+    frames = [{1: [0, 0], 2: [0, 10]}, {1: [0, 0], 2: [0, 10]},
+              {2: [0, 0], 1: [0, 10]}, {2: [0, 0], 1: [0, 10]}]
+    m, switches = clear_mot_matches(truth, frames, max_distance=1.0)
+    assert m.tolist() == [[1, 2], [1, 2], [2, 1], [2, 1]]
+    assert switches == 2
+    score, match = idf1(truth, frames, max_distance=1.0)
+    assert score == pytest.approx(2 * 4 / 16)
+    assert association_correct(m, [0.0, 1.0, 2.0, 3.0], 1.5).tolist() == [False, False]
+    assert association_correct(m, [0.0, 1.0, 2.0, 3.0], 0.5).tolist() == [False, False]
+    assert association_correct(m, [0.0, 1.0, 2.0, 3.0], 2.5).tolist() == [True, True]
+
+
+def test_previous_match_is_kept_while_valid():
+    truth = np.array([[[0.0, 0.0], [0.0, 0.0]]])
+    # frame 2: track 5 is farther than track 6 but still inside the radius: no switch
+    frames = [{5: [0.1, 0.0]}, {5: [0.9, 0.0], 6: [0.0, 0.0]}]
+    m, switches = clear_mot_matches(truth, frames, max_distance=1.0)
+    assert m[:, 0].tolist() == [5, 5] and switches == 0
+
+
+def test_tracker_on_separated_crossing_scores_perfectly():
+    truth = crossing_truth(offset=60.0, duration=12.0)
+    sensor = AirborneEOSensor(clutter_rate=5.0)
+    scans = simulate_scans(times=truth.times, positions=truth.positions, sensor=sensor, seed=0)
+    res = MultipleHypothesisTracker(sensor=sensor, motion=ConstantVelocity()).run(scans)
+    m = evaluate_tracking(truth_times=truth.times, truth_positions=truth.positions,
+                          results=res, max_distance=5.0, t_intersection=truth.t_intersection)
+    assert m.id_switches == 0 and m.false_tracks == 0 and m.missed_truths == 0
+    assert m.idf1 > 0.9
+    assert m.position_rmse < 3.0
+    assert m.association_correct.tolist() == [True, True]
+
+
+def test_bad_input():
+    with pytest.raises(ValueError, match="truth must have shape"):
+        clear_mot_matches(np.zeros((1, 3, 2)), [{}], max_distance=1.0)
+    with pytest.raises(ValueError, match="max_distance must be a finite number > 0"):
+        idf1(np.zeros((1, 1, 2)), [{}], max_distance=0.0)
+    with pytest.raises(ValueError, match="frame_times must have shape"):
+        association_correct(np.zeros((2, 1), int), [0.0], 0.5)

@@ -1,0 +1,244 @@
+r"""Tracking metrics: CLEAR-MOT matching, identity switches, IDF1, intersection association.
+
+Frames :math:`k = 1..K`; truth :math:`v` at :math:`p_v(k)`, track :math:`h` (when
+reported) at :math:`\hat p_h(k)`; a pair may match when
+:math:`\lVert p_v(k) - \hat p_h(k) \rVert \le d_{\max}` (``max_distance``).
+
+* Per-frame matching follows CLEAR-MOT (Bernardin and Stiefelhagen 2008), as
+  motmetrics does: a pair matched at the previous frame stays matched while it
+  is within :math:`d_{\max}`; the rest are matched by minimum total distance
+  (Hungarian). An identity switch is counted when truth :math:`v` is matched to
+  a track other than the one it was last matched to.
+* IDF1 (Ristani et al. 2016): truths and tracks are matched once for the whole
+  run, maximizing the number of frames :math:`\mathrm{IDTP}` in which matched
+  pairs are within :math:`d_{\max}`;
+  :math:`\mathrm{IDF1} = 2\,\mathrm{IDTP} / (N_{\mathrm{truth}} + N_{\mathrm{track}})`,
+  the denominators counting truth and track frames.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.optimize import linear_sum_assignment
+
+__all__ = [
+    "TrackingMetrics",
+    "association_correct",
+    "clear_mot_matches",
+    "evaluate_tracking",
+    "idf1",
+    "track_frames",
+]
+
+
+def track_frames(results, *, confirmed_only=True):
+    """Per scan, ``{track_id: (x, y)}`` of the best hypothesis's tracks."""
+    return [
+        {t.track_id: np.asarray(t.state[:2], dtype=float) for t in r.tracks
+         if t.confirmed or not confirmed_only}
+        for r in results
+    ]
+
+
+def _check(truth, frames, max_distance):
+    truth = np.asarray(truth, dtype=float)
+    if truth.ndim != 3 or truth.shape[2] != 2 or truth.shape[1] != len(frames):
+        raise ValueError(
+            f"truth must have shape (n_truth, {len(frames)}, 2) for {len(frames)} frames, "
+            f"got {truth.shape}"
+        )
+    if not (np.isfinite(max_distance) and max_distance > 0):
+        raise ValueError(f"max_distance must be a finite number > 0, got {max_distance!r}")
+    return truth
+
+
+def clear_mot_matches(truth, frames, *, max_distance):
+    """CLEAR-MOT matching.
+
+    Parameters
+    ----------
+    truth : (n_truth, K, 2) array
+        Truth positions at the K frames (NaN where a truth is absent).
+    frames : list of K dicts
+        ``{track_id: (2,) position}`` per frame.
+    max_distance : float
+
+    Returns
+    -------
+    matches : (K, n_truth) int array
+        The track id matched to each truth at each frame, -1 for none.
+    switches : int
+
+    Examples
+    --------
+    >>> truth = np.array([[[0.0, 0.0], [1.0, 0.0]]])
+    >>> m, s = clear_mot_matches(truth, [{7: [0.1, 0.0]}, {8: [1.0, 0.2]}], max_distance=1.0)
+    >>> m.tolist(), s
+    ([[7], [8]], 1)
+    """
+    truth = _check(truth, frames, max_distance)
+    n = truth.shape[0]
+    K = len(frames)
+    matches = np.full((K, n), -1, dtype=int)
+    previous = {}  # truth -> track at the previous frame
+    last = {}  # truth -> last track ever matched
+    switches = 0
+    for k, fr in enumerate(frames):
+        ids = list(fr)
+        pos = np.array([fr[i] for i in ids], dtype=float).reshape(-1, 2)
+        present = [v for v in range(n) if np.all(np.isfinite(truth[v, k]))]
+        D = np.full((n, len(ids)), np.inf)
+        for v in present:
+            d = np.linalg.norm(pos - truth[v, k], axis=1)
+            D[v, d <= max_distance] = d[d <= max_distance]
+        used_v, used_h = set(), set()
+        for v, h in previous.items():
+            if h in fr and v in present and np.isfinite(D[v, ids.index(h)]):
+                matches[k, v] = h
+                used_v.add(v)
+                used_h.add(h)
+        rv = [v for v in present if v not in used_v]
+        rh = [j for j, h in enumerate(ids) if h not in used_h]
+        if rv and rh:
+            sub = D[np.ix_(rv, rh)]
+            big = 1e6 * (1.0 + max_distance)
+            rows, cols = linear_sum_assignment(np.where(np.isfinite(sub), sub, big))
+            for a, b in zip(rows, cols, strict=True):
+                if np.isfinite(sub[a, b]):
+                    matches[k, rv[a]] = ids[rh[b]]
+        previous = {}
+        for v in range(n):
+            h = int(matches[k, v])
+            if h >= 0:
+                if v in last and last[v] != h:
+                    switches += 1
+                last[v] = h
+                previous[v] = h
+    return matches, switches
+
+
+def _idtp_matrix(truth, frames, max_distance):
+    ids = sorted({h for fr in frames for h in fr})
+    col = {h: j for j, h in enumerate(ids)}
+    M = np.zeros((truth.shape[0], len(ids)))
+    for k, fr in enumerate(frames):
+        for h, p in fr.items():
+            d = np.linalg.norm(truth[:, k] - np.asarray(p, dtype=float), axis=1)
+            M[np.isfinite(d) & (d <= max_distance), col[h]] += 1
+    return M, ids
+
+
+def idf1(truth, frames, *, max_distance):
+    """IDF1 and the global truth -> track id matching ``{truth: track}``.
+
+    Examples
+    --------
+    >>> truth = np.array([[[0.0, 0.0], [1.0, 0.0]]])
+    >>> score, match = idf1(truth, [{7: [0.1, 0.0]}, {8: [1.0, 0.2]}], max_distance=1.0)
+    >>> score, match
+    (0.5, {0: 7})
+    """
+    truth = _check(truth, frames, max_distance)
+    M, ids = _idtp_matrix(truth, frames, max_distance)
+    n_truth = int(np.sum(np.all(np.isfinite(truth), axis=2)))
+    n_track = sum(len(fr) for fr in frames)
+    if n_truth + n_track == 0:
+        return 1.0, {}
+    if M.size == 0:
+        return 0.0, {}
+    rows, cols = linear_sum_assignment(-M)
+    idtp = float(M[rows, cols].sum())
+    match = {int(r): ids[c] for r, c in zip(rows, cols, strict=True) if M[r, c] > 0}
+    return 2.0 * idtp / (n_truth + n_track), match
+
+
+def association_correct(matches, frame_times, t_intersection):
+    """Per truth, whether the track holding it at the last matched frame before
+    ``t_intersection`` also holds it at its last matched frame of the run.
+
+    A truth never matched before (or after) the intersection counts as wrong.
+
+    Examples
+    --------
+    >>> m = np.array([[3, 4], [3, 4], [4, 3]])
+    >>> association_correct(m, [0.0, 1.0, 2.0], 0.5).tolist()
+    [False, False]
+    """
+    matches = np.asarray(matches)
+    t = np.asarray(frame_times, dtype=float)
+    if t.shape != (matches.shape[0],):
+        raise ValueError(
+            f"frame_times must have shape ({matches.shape[0]},), got {t.shape}"
+        )
+    out = np.zeros(matches.shape[1], dtype=bool)
+    for v in range(matches.shape[1]):
+        before = np.flatnonzero((t < t_intersection) & (matches[:, v] >= 0))
+        after = np.flatnonzero((t >= t_intersection) & (matches[:, v] >= 0))
+        if before.size and after.size:
+            out[v] = matches[before[-1], v] == matches[after[-1], v]
+    return out
+
+
+@dataclass(frozen=True)
+class TrackingMetrics:
+    """Summary of one run (see :func:`evaluate_tracking`)."""
+
+    idf1: float
+    id_switches: int
+    position_rmse: float
+    false_tracks: int
+    missed_truths: int
+    missed_frames: int
+    false_frames: int
+    association_correct: np.ndarray | None
+    matches: np.ndarray
+
+
+def evaluate_tracking(*, truth_times, truth_positions, results, max_distance=5.0,
+                      t_intersection=None, confirmed_only=True):
+    """All metrics of a tracker run against truth.
+
+    Truth (``truth_times`` (T,), ``truth_positions`` (n, T, 2 or 3)) is linearly
+    interpolated to the scan times (NaN outside its time span). False tracks are
+    track ids never matched to a truth; missed truths are truths never matched.
+
+    Examples
+    --------
+    >>> from types import SimpleNamespace as NS
+    >>> res = [NS(time=0.0, tracks=[NS(track_id=1, state=np.zeros(4), confirmed=True)])]
+    >>> m = evaluate_tracking(truth_times=[0.0, 1.0], truth_positions=np.zeros((1, 2, 2)),
+    ...                       results=res)
+    >>> m.idf1, m.id_switches, m.false_tracks
+    (1.0, 0, 0)
+    """
+    tt = np.asarray(truth_times, dtype=float)
+    tp = np.asarray(truth_positions, dtype=float)
+    times = np.array([r.time for r in results], dtype=float)
+    truth = np.full((tp.shape[0], len(times), 2), np.nan)
+    inside = (times >= tt[0] - 1e-9) & (times <= tt[-1] + 1e-9)
+    for v in range(tp.shape[0]):
+        for c in range(2):
+            truth[v, inside, c] = np.interp(times[inside], tt, tp[v, :, c])
+    frames = track_frames(results, confirmed_only=confirmed_only)
+    matches, switches = clear_mot_matches(truth, frames, max_distance=max_distance)
+    score, _ = idf1(truth, frames, max_distance=max_distance)
+    err = [np.linalg.norm(frames[k][h] - truth[v, k])
+           for k in range(len(frames)) for v, h in enumerate(matches[k]) if h >= 0]
+    all_ids = {h for fr in frames for h in fr}
+    matched_ids = {int(h) for h in matches.ravel() if h >= 0}
+    present = np.all(np.isfinite(truth), axis=2).T  # (K, n)
+    n_matched = int(np.sum(matches >= 0))
+    return TrackingMetrics(
+        idf1=score,
+        id_switches=switches,
+        position_rmse=float(np.sqrt(np.mean(np.square(err)))) if err else float("nan"),
+        false_tracks=len(all_ids - matched_ids),
+        missed_truths=int(np.sum(np.all(matches < 0, axis=0))),
+        missed_frames=int(np.sum(present)) - n_matched,
+        false_frames=sum(len(fr) for fr in frames) - n_matched,
+        association_correct=None if t_intersection is None
+        else association_correct(matches, times, t_intersection),
+        matches=matches,
+    )
