@@ -129,3 +129,12 @@ def test_strip_outputs_drops_images_and_stderr():
     reproduce.strip_outputs(nb)
     assert [o.get("text") for o in nb.cells[0].outputs] == ["kept\n"]
     assert "papermill" not in nb.cells[0].metadata
+
+
+def test_unknown_yaml_parameter_is_an_error(folders):
+    nbs, figs, build = folders
+    _notebook(nbs, "01_demo", DRAW, ["line"], {"scael": 3})
+    with pytest.raises(ValueError, match=r"parameters \['scael'\] are not in the notebook"):
+        reproduce.reproduce(
+            None, figure_dir=figs, build_dir=build, notebook_dir=nbs, progress_bar=False, echo=print
+        )

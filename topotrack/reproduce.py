@@ -115,6 +115,14 @@ def run_notebook(spec, output_path, *, parameters=None, progress_bar=True):
     import papermill
     from papermill.exceptions import PapermillExecutionError
 
+    if parameters:
+        declared = papermill.inspect_notebook(str(spec.path))
+        unknown = sorted(set(parameters) - set(declared))
+        if unknown:
+            raise ValueError(
+                f"{spec.name}: parameters {unknown} are not in the notebook's parameters cell "
+                f"(it declares {sorted(declared)})"
+            )
     output_path = Path(output_path)
     output_path.parent.mkdir(parents=True, exist_ok=True)
     try:
