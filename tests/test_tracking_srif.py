@@ -161,3 +161,44 @@ def test_bad_measurement_input():
         ConstantVelocity(noise_intensity=0.0)
     with pytest.raises(ValueError, match="covariance must have shape"):
         from_moments([0.0, 0.0], np.eye(3))
+
+
+def test_batched_predict_and_angle_update_equal_the_single_problem_functions():
+    from topotrack.tracking.srif import predict_batch, update_nonlinear_batch
+
+    rng = np.random.default_rng(9)
+    sensor = AirborneEOSensor(sigma_angle=5e-4)
+    model = ConstantVelocity(noise_intensity=0.7)
+    t, dt = 3.0, 0.2
+    states = []
+    for _ in range(6):
+        x = np.array([*rng.uniform(-200, 200, 2), *rng.normal(0, 8, 2)])
+        B = rng.normal(size=(4, 4))
+        states.append(from_moments(x, B @ B.T + np.diag([25.0, 25.0, 4.0, 4.0])))
+    R = np.stack([s.R for s in states])
+    z = np.stack([s.z for s in states])
+    Rb, zb = predict_batch(R, z, model.transition(dt), model.covariance(dt))
+    Y = np.empty((6, 2))
+    for i, s in enumerate(states):
+        p = predict(s, model.transition(dt), model.covariance(dt))
+        np.testing.assert_allclose(Rb[i], p.R, atol=1e-12)
+        np.testing.assert_allclose(zb[i], p.z, atol=1e-9)
+        Y[i] = sensor.measure(p.mean, t) + rng.normal(0, 5e-4, 2)
+    h = lambda x: sensor.measure(x, t)  # noqa: E731
+    jac = lambda x: sensor.jacobian(x, t)  # noqa: E731
+    Rp, zp, xp, ll, its = update_nonlinear_batch(
+        Rb, zb, h, jac, Y, sensor.noise_cholesky, residual=sensor.residual, max_iterations=6
+    )
+    for i in range(6):
+        from topotrack.tracking.srif import InformationState
+
+        post, lli, iti = update_nonlinear(
+            InformationState(R=Rb[i], z=zb[i]), h, jac, Y[i], sensor.noise_cholesky,
+            residual=sensor.residual, max_iterations=6,
+        )
+        assert its[i] == iti
+        np.testing.assert_allclose(xp[i], post.mean, rtol=1e-10, atol=1e-9)
+        np.testing.assert_allclose(Rp[i], post.R, rtol=1e-10, atol=1e-9)
+        assert ll[i] == pytest.approx(lli, abs=1e-9)
+    with pytest.raises(ValueError, match="measurements must be finite"):
+        update_nonlinear_batch(Rb, zb, h, jac, np.full((6, 2), np.nan), sensor.noise_cholesky)

@@ -42,12 +42,11 @@ from __future__ import annotations
 from dataclasses import dataclass, field, replace
 
 import numpy as np
-from scipy.linalg import cholesky
 from scipy.special import logsumexp
 from scipy.stats import chi2
 
 from .murty import k_best_assignments
-from .srif import InformationState, predict, update_nonlinear
+from .srif import InformationState, predict_batch, update_nonlinear_batch
 
 __all__ = [
     "Hypothesis",
@@ -60,6 +59,15 @@ __all__ = [
 
 _CONFIRM = float(np.log(0.9 / 1e-3))
 _DELETE = float(np.log(0.1 / 0.999))
+
+
+def _information(R, z, mean, covariance=None):
+    """An InformationState with its already computed mean (and covariance) cached."""
+    info = InformationState(R=R, z=z)
+    info.__dict__["mean"] = mean
+    if covariance is not None:
+        info.__dict__["covariance"] = covariance
+    return info
 
 
 @dataclass(frozen=True, eq=False, slots=True)
@@ -298,82 +306,112 @@ class MultipleHypothesisTracker:
             return node.score >= node.max_score - self.deletion_drop
         return node.score - node.birth_score >= self.delete_threshold
 
-    def _expand(self, node, Z, t, scan, ln_fa):
-        """Miss child, gated measurement rows and their update children of one node."""
-        sensor = self.sensor
-        dt = t - node.time
-        prior = predict(node.info, self.motion.transition(dt), self.motion.covariance(dt))
-        xbar = prior.mean
-        P = prior.covariance
-        if node.confirmed:
-            pd = float(sensor.detection.pd(np.hypot(xbar[2], xbar[3])))
-        else:
-            pd = float(sensor.detection.expected(xbar[2:], P[2:, 2:]))
-        H = sensor.jacobian(xbar, t)
-        L = sensor.noise_cholesky
-        S = H @ P @ H.T + L @ L.T
-        base = replace(node, time=t, info=prior, mean=xbar, parent=node)
-        deltas, states = [], []
-        for term, st in zip(self.terms, node.term_states, strict=True):
-            d, s = term.miss(st, scan=scan, node=base)
-            deltas.append(d)
-            states.append(s)
-        miss = self._finish(
-            base, score_delta=float(np.log1p(-pd)) + sum(deltas), term_states=states,
-            measurement=-1,
-        )
-        updates = {}
-        if len(Z):
-            nu = sensor.residual(Z, sensor.measure(xbar, t)[None, :])
-            d2 = np.einsum("ij,ij->i", nu, np.linalg.solve(S, nu.T).T)
-            rows = np.flatnonzero(d2 <= self._gate)
-            for j in rows:
-                post, ll, _ = update_nonlinear(
-                    prior,
-                    lambda x: sensor.measure(x, t),
-                    lambda x: sensor.jacobian(x, t),
-                    Z[j],
-                    L,
-                    residual=sensor.residual,
-                    max_iterations=self.max_iterations,
-                )
-                child = replace(base, info=post, mean=post.mean)
-                delta = float(np.log(pd)) + ll - ln_fa
-                states = []
-                for term, st in zip(self.terms, node.term_states, strict=True):
-                    d, s = term.update(st, scan=scan, index=int(j), node=child)
-                    delta += d
-                    states.append(s)
-                updates[int(j)] = self._finish(
-                    child, score_delta=delta, term_states=states, measurement=int(j)
-                )
-        return miss, updates
+    def _expand_all(self, nodes, Z, t, scan, ln_fa):
+        """For each distinct node: its miss child and ``{row: update child}`` for gated rows.
 
-    def _birth(self, j, Z, t, scan, ln_ratio):
+        The prediction, gating and Gauss-Newton updates of all nodes and gated
+        pairs are done as stacked (batched) linear algebra.
+        """
         sensor = self.sensor
-        xy = sensor.back_project(Z[j], t)
-        x0 = np.array([xy[0], xy[1], 0.0, 0.0])
-        Hp = sensor.jacobian(x0, t)[:, :2]
+        out = {}
+        if not nodes:
+            return out
         L = sensor.noise_cholesky
-        Li = np.linalg.inv(L)
-        info = np.zeros((4, 4))
-        A = Li @ Hp
-        info[:2, :2] = A.T @ A
-        info[2:, 2:] = np.eye(2) / self.initial_speed_sigma**2
-        R = cholesky(info, lower=False)
-        node = TrackNode(
-            track_id=self._next_track, time=t, info=InformationState(R=R, z=R @ x0),
-            mean=x0, score=0.0, birth_score=0.0, max_score=0.0, measurement=int(j),
-            term_states=(), confirmed=False,
+        dts = np.array([t - nd.time for nd in nodes])
+        Rb = np.empty((len(nodes), 4, 4))
+        zb = np.empty((len(nodes), 4))
+        for dt in np.unique(dts):
+            sel = np.flatnonzero(dts == dt)
+            Rs = np.stack([nodes[i].info.R for i in sel])
+            zs = np.stack([nodes[i].info.z for i in sel])
+            Rb[sel], zb[sel] = predict_batch(
+                Rs, zs, self.motion.transition(dt), self.motion.covariance(dt)
+            )
+        Rinv = np.linalg.inv(Rb)
+        P = Rinv @ np.swapaxes(Rinv, 1, 2)
+        xbar = np.einsum("kij,kj->ki", Rinv, zb)
+        confirmed = np.array([nd.confirmed for nd in nodes])
+        pd = np.where(
+            confirmed,
+            sensor.detection.pd(np.hypot(xbar[:, 2], xbar[:, 3])),
+            sensor.detection.expected(xbar[:, 2:], P[:, 2:, 2:]),
         )
-        self._next_track += 1
-        delta, states = ln_ratio, []
-        for term in self.terms:
-            d, s = term.birth(scan=scan, index=int(j), node=node)
-            delta += d
-            states.append(s)
-        return replace(node, score=delta, birth_score=delta, max_score=delta,
-                       term_states=tuple(states))
+        ln_pd, ln_miss = np.log(pd), np.log1p(-pd)
+        pairs = np.empty((0, 2), dtype=int)
+        if len(Z):
+            H = sensor.jacobian(xbar, t)
+            S = H @ P @ np.swapaxes(H, 1, 2) + L @ L.T
+            nu = sensor.residual(Z[None, :, :], sensor.measure(xbar, t)[:, None, :])
+            d2 = np.einsum("kmi,kij,kmj->km", nu, np.linalg.inv(S), nu)
+            pairs = np.argwhere(d2 <= self._gate)
+        if len(pairs):
+            k, j = pairs[:, 0], pairs[:, 1]
+            Rp, zp, xp, ll, _ = update_nonlinear_batch(
+                Rb[k], zb[k],
+                lambda x: sensor.measure(x, t),
+                lambda x: sensor.jacobian(x, t),
+                Z[j], L,
+                residual=sensor.residual,
+                max_iterations=self.max_iterations,
+            )
+        prior_nodes = []
+        for a, nd in enumerate(nodes):
+            prior = _information(Rb[a], zb[a], xbar[a], P[a])
+            base = replace(nd, time=t, info=prior, mean=xbar[a], parent=nd)
+            prior_nodes.append(base)
+            delta, states = float(ln_miss[a]), []
+            for term, st in zip(self.terms, nd.term_states, strict=True):
+                d, s_ = term.miss(st, scan=scan, node=base)
+                delta += d
+                states.append(s_)
+            out[id(nd)] = (
+                self._finish(base, score_delta=delta, term_states=states, measurement=-1),
+                {},
+            )
+        for q, (a, jj) in enumerate(pairs.tolist()):
+            nd = nodes[a]
+            child = replace(prior_nodes[a], info=_information(Rp[q], zp[q], xp[q]), mean=xp[q])
+            delta = float(ln_pd[a] + ll[q] - ln_fa)
+            states = []
+            for term, st in zip(self.terms, nd.term_states, strict=True):
+                d, s_ = term.update(st, scan=scan, index=jj, node=child)
+                delta += d
+                states.append(s_)
+            out[id(nd)][1][jj] = self._finish(
+                child, score_delta=delta, term_states=states, measurement=jj
+            )
+        return out
+
+    def _births(self, Z, t, scan, ln_ratio):
+        """New-track nodes for every measurement row (back-projection, batched)."""
+        sensor = self.sensor
+        if not len(Z):
+            return []
+        xy = sensor.back_project(Z, t)
+        x0 = np.column_stack([xy, np.zeros((len(Z), 2))])
+        A = np.linalg.solve(sensor.noise_cholesky, sensor.jacobian(x0, t)[:, :, :2])
+        info = np.zeros((len(Z), 4, 4))
+        info[:, :2, :2] = np.swapaxes(A, 1, 2) @ A
+        info[:, 2, 2] = info[:, 3, 3] = 1.0 / self.initial_speed_sigma**2
+        R = np.swapaxes(np.linalg.cholesky(info), 1, 2)
+        zz = np.einsum("kij,kj->ki", R, x0)
+        out = []
+        for j in range(len(Z)):
+            node = TrackNode(
+                track_id=self._next_track + j, time=t,
+                info=_information(R[j], zz[j], x0[j]), mean=x0[j], score=0.0,
+                birth_score=0.0, max_score=0.0, measurement=j, term_states=(),
+                confirmed=False,
+            )
+            delta, states = ln_ratio, []
+            for term in self.terms:
+                d, s_ = term.birth(scan=scan, index=j, node=node)
+                delta += d
+                states.append(s_)
+            out.append(replace(node, score=delta, birth_score=delta, max_score=delta,
+                               term_states=tuple(states)))
+        self._next_track += len(Z)
+        return out
 
     def step(self, scan):
         """Process one scan; returns its :class:`ScanResult`."""
@@ -384,28 +422,29 @@ class MultipleHypothesisTracker:
         ln_birth = float(np.log(self.birth_rate / self._rate_fa))
         m = len(Z)
 
-        expanded = {}
+        distinct = {}
         for hyp in self.hypotheses_:
             for node in hyp.tracks:
-                if id(node) not in expanded:
-                    expanded[id(node)] = self._expand(node, Z, t, scan, ln_fa)
-        births = {}
-
-        def birth(j):
-            if j not in births:
-                births[j] = self._birth(j, Z, t, scan, ln_birth)
-            return births[j]
+                distinct.setdefault(id(node), node)
+        expanded = self._expand_all(list(distinct.values()), Z, t, scan, ln_fa)
+        births = self._births(Z, t, scan, ln_birth)
+        birth = births.__getitem__
+        cache = {}
 
         k = int(self.k_best or self.max_hypotheses)
         children = []
         for hyp in self.hypotheses_:
-            for score, choice in self._children(hyp, expanded, m, k, birth):
+            for score, choice in self._children(hyp, expanded, m, k, birth, cache):
                 children.append((hyp.log_weight + score, hyp, choice))
         children.sort(key=lambda c: -c[0])
 
+        alive = {}
         kept, index = [], {}
         for lw, parent, tracks in children:
-            tracks = tuple(n for n in tracks if self._alive(n))
+            for nd in tracks:
+                if id(nd) not in alive:
+                    alive[id(nd)] = self._alive(nd)
+            tracks = tuple(nd for nd in tracks if alive[id(nd)])
             key = frozenset(id(n) for n in tracks)
             if key in index:
                 i = index[key]
@@ -427,7 +466,7 @@ class MultipleHypothesisTracker:
         self.time_ = t
         return self._result(t)
 
-    def _children(self, hyp, expanded, m, k, birth):
+    def _children(self, hyp, expanded, m, k, birth, cache):
         """The k best (score change, tracks) children of one parent, by cluster."""
         tracks = hyp.tracks
         n = len(tracks)
@@ -449,9 +488,19 @@ class MultipleHypothesisTracker:
         for a in range(n + m):
             clusters.setdefault(find(a), ([], []))[0 if a < n else 1].append(a if a < n else a - n)
 
+        # clusters with a single option are fixed; the others' option lists are
+        # combined into the k best joint options
+        fixed, fixed_score = {}, 0.0
         options = [(0.0, {})]  # (score, {track position or ('b', j): node})
         for tr, ms in clusters.values():
-            opts = self._cluster_options(tracks, tr, ms, expanded, k, birth)
+            key = (tuple(id(tracks[i]) for i in tr), tuple(ms))
+            if key not in cache:  # the same cluster recurs in other parents
+                cache[key] = self._cluster_options(tracks, tr, ms, expanded, k, birth)
+            opts = cache[key]
+            if len(opts) == 1:
+                fixed_score += opts[0][0]
+                fixed.update(opts[0][1])
+                continue
             merged = [
                 (s1 + s2, {**c1, **c2}) for s1, c1 in options for s2, c2 in opts
             ]
@@ -459,14 +508,17 @@ class MultipleHypothesisTracker:
             options = merged[:k]
         out = []
         for score, choice in options:
-            tr_nodes = [choice[i] for i in range(n)]
+            choice = {**fixed, **choice}
+            tr_nodes = [choice[id(nd)] for nd in tracks]
             new = [choice[key] for key in sorted(kk for kk in choice if isinstance(kk, tuple))]
-            out.append((score, tr_nodes + new))
+            out.append((fixed_score + score, tr_nodes + new))
         return out
 
     def _cluster_options(self, tracks, tr, ms, expanded, k, birth):
-        miss = {i: expanded[id(tracks[i])][0] for i in tr}
-        base = sum(miss[i].score - tracks[i].score for i in tr)
+        if not tr:  # a lone measurement: it starts a track
+            return [(birth(ms[0]).score, {("b", ms[0]): birth(ms[0])})]
+        miss = {id(tracks[i]): expanded[id(tracks[i])][0] for i in tr}
+        base = sum(expanded[id(tracks[i])][0].score - tracks[i].score for i in tr)
         if not ms:
             return [(base, dict(miss))]
         nt, nm = len(tr), len(ms)
@@ -477,14 +529,15 @@ class MultipleHypothesisTracker:
             for c, i in enumerate(tr):
                 upd = expanded[id(tracks[i])][1].get(j)
                 if upd is not None:
-                    C[a, c] = -((upd.score - tracks[i].score) - (miss[i].score - tracks[i].score))
+                    C[a, c] = -(upd.score - miss[id(tracks[i])].score)
         opts = []
         for cost, cols in k_best_assignments(C, k):
             choice = dict(miss)
             for a, col in enumerate(cols):
                 j = ms[a]
                 if col < nt:
-                    choice[tr[col]] = expanded[id(tracks[tr[col]])][1][j]
+                    nd = tracks[tr[col]]
+                    choice[id(nd)] = expanded[id(nd)][1][j]
                 else:
                     choice[("b", j)] = birth(j)
             opts.append((base - cost, choice))

@@ -134,12 +134,13 @@ class SpeedDetectionModel:
         return self.p_min + (self.p_max - self.p_min) * (1.0 - np.exp(-((v / self.v_ref) ** 2)))
 
     def expected(self, velocity_mean, velocity_covariance):
-        r""":math:`\mathbb E[P_D(|v|)]` for :math:`v \sim \mathcal N(\mu, \Sigma)`."""
+        r""":math:`\mathbb E[P_D(|v|)]`, :math:`v \sim \mathcal N(\mu, \Sigma)`, batched."""
         mu = np.asarray(velocity_mean, dtype=float)
         S = np.asarray(velocity_covariance, dtype=float)
         v2 = self.v_ref**2
         det = np.linalg.det(np.eye(2) + 2.0 * S / v2)
-        quad = mu @ np.linalg.solve(v2 * np.eye(2) + 2.0 * S, mu)
+        sol = np.linalg.solve(v2 * np.eye(2) + 2.0 * S, mu[..., None])[..., 0]
+        quad = np.sum(mu * sol, axis=-1)
         e = np.exp(-quad) / np.sqrt(det)
         return self.p_min + (self.p_max - self.p_min) * (1.0 - e)
 
@@ -276,32 +277,32 @@ class AirborneEOSensor:
         return r
 
     def back_project(self, measurement, t, *, iterations=20):
-        r"""The ground point :math:`(p_x, p_y)` seen at angles ``measurement`` (2,) at time ``t``.
+        r"""Ground points :math:`(p_x, p_y)` seen at angles ``measurement`` (..., 2) at ``t``.
 
         The line of sight :math:`s + \lambda u`,
         :math:`u = (\cos e \cos a, \cos e \sin a, \sin e)`, is intersected with the
         terrain by Newton's method on
         :math:`f(\lambda) = s_z + \lambda u_z - g(s_x + \lambda u_x, s_y + \lambda u_y)`
-        (exact in one step on planar terrain).
+        (exact in one step on planar terrain). Returns shape (..., 2).
         """
-        a, e = (float(v) for v in measurement)
-        if e >= 0:
-            raise ValueError(f"measurement elevation must be < 0 (looking down), got {e!r}")
+        zm = np.asarray(measurement, dtype=float)
+        a, e = zm[..., 0], zm[..., 1]
+        if np.any(e >= 0):
+            raise ValueError(f"measurement elevation must be < 0 (looking down), got {zm!r}")
         s = self.platform_position(t)
-        u = np.array([np.cos(e) * np.cos(a), np.cos(e) * np.sin(a), np.sin(e)])
-        lam = (float(self.terrain.height(self.center[0], self.center[1])) - s[2]) / u[2]
+        u = np.stack([np.cos(e) * np.cos(a), np.cos(e) * np.sin(a), np.sin(e)], axis=-1)
+        g0 = float(self.terrain.height(self.center[0], self.center[1]))
+        lam = (g0 - s[2]) / u[..., 2]
         for _ in range(iterations):
-            p = s + lam * u
-            g = float(self.terrain.height(p[0], p[1]))
-            gx, gy = (float(v) for v in self.terrain.gradient(p[0], p[1]))
-            f = p[2] - g
-            df = u[2] - gx * u[0] - gy * u[1]
-            step = f / df
-            lam -= step
-            if abs(step) < 1e-9 * (1.0 + abs(lam)):
+            p = s + lam[..., None] * u
+            g = self.terrain.height(p[..., 0], p[..., 1])
+            gx, gy = self.terrain.gradient(p[..., 0], p[..., 1])
+            step = (p[..., 2] - g) / (u[..., 2] - gx * u[..., 0] - gy * u[..., 1])
+            lam = lam - step
+            if np.all(np.abs(step) < 1e-9 * (1.0 + np.abs(lam))):
                 break
-        p = s + lam * u
-        return p[:2]
+        p = s + lam[..., None] * u
+        return p[..., :2]
 
     def footprint_box(self, t):
         """Angular box ``(az_centre, az_lo, az_hi, el_lo, el_hi)`` bounding the ground footprint.

@@ -20,8 +20,10 @@ __all__ = [
     "InformationState",
     "from_moments",
     "predict",
+    "predict_batch",
     "update",
     "update_nonlinear",
+    "update_nonlinear_batch",
 ]
 
 _LOG_2PI = float(np.log(2.0 * np.pi))
@@ -287,3 +289,115 @@ def update_nonlinear(
         if step <= tolerance * (1.0 + float(np.linalg.norm(x))):
             break
     return post, _log_likelihood(state, post, L, e2), it
+
+
+def _triangularize_batch(A):
+    """:func:`_triangularize` over a stack (N, rows, cols) of matrices."""
+    T = np.linalg.qr(A, mode="r")
+    k = min(T.shape[1], T.shape[2])
+    d = np.diagonal(T[:, :k, :k], axis1=1, axis2=2)
+    signs = np.ones(T.shape[:2])
+    signs[:, :k] = np.where(d < 0, -1.0, 1.0)
+    return T * signs[:, :, None]
+
+
+def predict_batch(R, z, transition, noise_covariance):
+    """:func:`predict` for a stack of pairs ``R`` (N, n, n), ``z`` (N, n); returns (R, z).
+
+    One :math:`F` and :math:`Q` for the whole stack; the same stacked QR as
+    :func:`predict`, done by one batched LAPACK call.
+    """
+    R = np.asarray(R, dtype=float)
+    z = np.asarray(z, dtype=float)
+    F = np.asarray(transition, dtype=float)
+    Q = np.asarray(noise_covariance, dtype=float)
+    N, n = z.shape
+    RFinv = R @ np.linalg.inv(F)
+    if not np.any(Q):
+        T = _triangularize_batch(np.concatenate([RFinv, z[:, :, None]], axis=2))
+        return T[:, :n, :n], T[:, :n, n]
+    Rw = np.linalg.inv(cholesky(Q, lower=True))
+    A = np.zeros((N, 2 * n, 2 * n + 1))
+    A[:, :n, :n] = Rw
+    A[:, n:, :n] = -RFinv
+    A[:, n:, n : 2 * n] = RFinv
+    A[:, n:, 2 * n] = z
+    T = _triangularize_batch(A)
+    return T[:, n : 2 * n, n : 2 * n], T[:, n : 2 * n, 2 * n]
+
+
+def update_nonlinear_batch(
+    R,
+    z,
+    measurement_function,
+    jacobian,
+    measurements,
+    noise_cholesky,
+    *,
+    residual=None,
+    max_iterations=10,
+    tolerance=1e-9,
+):
+    """:func:`update_nonlinear` for N independent problems at once.
+
+    ``R`` (N, n, n), ``z`` (N, n) are the priors, ``measurements`` (N, m);
+    ``measurement_function`` maps (K, n) states to (K, m) and ``jacobian`` to
+    (K, m, n). Each problem iterates until its own step is small, exactly as the
+    single-problem function does.
+
+    Returns
+    -------
+    R_post : (N, n, n)
+    z_post : (N, n)
+    mean : (N, n)
+    log_likelihood : (N,)
+    iterations : (N,) int
+    """
+    R = np.asarray(R, dtype=float)
+    z = np.asarray(z, dtype=float)
+    Y = np.asarray(measurements, dtype=float)
+    L = np.asarray(noise_cholesky, dtype=float)
+    N, n = z.shape
+    m = L.shape[0]
+    if Y.shape != (N, m) or not np.all(np.isfinite(Y)):
+        raise ValueError(f"measurements must be finite with shape ({N}, {m}), got {Y.shape}")
+    Linv = np.linalg.inv(L)
+    x = np.linalg.solve(R, z[:, :, None])[:, :, 0]
+    R_post = R.copy()
+    z_post = z.copy()
+    e2 = np.zeros(N)
+    iters = np.zeros(N, dtype=int)
+    active = np.arange(N)
+    for _ in range(int(max_iterations)):
+        xa = x[active]
+        H = np.asarray(jacobian(xa), dtype=float)
+        hx = np.asarray(measurement_function(xa), dtype=float)
+        Ya = Y[active]
+        r = Ya - hx if residual is None else np.asarray(residual(Ya, hx), dtype=float)
+        y = r + np.einsum("kij,kj->ki", H, xa)
+        A = np.zeros((len(active), n + m, n + 1))
+        A[:, :n, :n] = R[active]
+        A[:, :n, n] = z[active]
+        A[:, n:, :n] = Linv @ H
+        A[:, n:, n] = y @ Linv.T
+        T = _triangularize_batch(A)
+        R_post[active] = T[:, :n, :n]
+        z_post[active] = T[:, :n, n]
+        e2[active] = T[:, n, n] ** 2
+        x_new = np.linalg.solve(T[:, :n, :n], T[:, :n, n][:, :, None])[:, :, 0]
+        step = np.linalg.norm(x_new - xa, axis=1)
+        x[active] = x_new
+        iters[active] += 1
+        done = step <= tolerance * (1.0 + np.linalg.norm(x_new, axis=1))
+        active = active[~done]
+        if active.size == 0:
+            break
+    logdiag = lambda M: np.sum(np.log(np.abs(np.diagonal(M, axis1=1, axis2=2))), axis=1)  # noqa: E731
+    ll = (
+        -0.5 * m * _LOG_2PI
+        - np.sum(np.log(np.abs(np.diag(L))))
+        - logdiag(R_post)
+        + logdiag(R)
+        - 0.5 * e2
+    )
+    return R_post, z_post, x, ll, iters
