@@ -292,13 +292,11 @@ class MultipleHypothesisTracker:
     def _finish(self, node, *, score_delta, term_states, measurement):
         """Attach score and status to a kinematically updated node."""
         score = node.score + score_delta
-        return replace(
-            node,
-            score=score,
-            max_score=max(node.max_score, score),
-            term_states=tuple(term_states),
-            measurement=measurement,
-            confirmed=node.confirmed or score - node.birth_score >= self.confirm_threshold,
+        return TrackNode(
+            node.track_id, node.time, node.info, node.mean, score, node.birth_score,
+            max(node.max_score, score), measurement, tuple(term_states),
+            node.confirmed or score - node.birth_score >= self.confirm_threshold,
+            node.parent,
         )
 
     def _alive(self, node):
@@ -354,11 +352,10 @@ class MultipleHypothesisTracker:
                 residual=sensor.residual,
                 max_iterations=self.max_iterations,
             )
-        prior_nodes = []
         for a, nd in enumerate(nodes):
             prior = _information(Rb[a], zb[a], xbar[a], P[a])
-            base = replace(nd, time=t, info=prior, mean=xbar[a], parent=nd)
-            prior_nodes.append(base)
+            base = TrackNode(nd.track_id, t, prior, xbar[a], nd.score, nd.birth_score,
+                             nd.max_score, nd.measurement, nd.term_states, nd.confirmed, nd)
             delta, states = float(ln_miss[a]), []
             for term, st in zip(self.terms, nd.term_states, strict=True):
                 d, s_ = term.miss(st, scan=scan, node=base)
@@ -370,7 +367,9 @@ class MultipleHypothesisTracker:
             )
         for q, (a, jj) in enumerate(pairs.tolist()):
             nd = nodes[a]
-            child = replace(prior_nodes[a], info=_information(Rp[q], zp[q], xp[q]), mean=xp[q])
+            child = TrackNode(nd.track_id, t, _information(Rp[q], zp[q], xp[q]), xp[q],
+                              nd.score, nd.birth_score, nd.max_score, jj, nd.term_states,
+                              nd.confirmed, nd)
             delta = float(ln_pd[a] + ll[q] - ln_fa)
             states = []
             for term, st in zip(self.terms, nd.term_states, strict=True):
@@ -434,13 +433,23 @@ class MultipleHypothesisTracker:
         k = int(self.k_best or self.max_hypotheses)
         children = []
         for hyp in self.hypotheses_:
-            for score, choice in self._children(hyp, expanded, m, k, birth, cache):
-                children.append((hyp.log_weight + score, hyp, choice))
+            for score, build in self._children(hyp, expanded, m, k, birth, cache):
+                children.append((hyp.log_weight + score, hyp, build))
         children.sort(key=lambda c: -c[0])
+        n_scan = int(self.n_scan or 1)
+        if self.n_scan is not None:
+            # N-scan pruning: decisions older than n_scan scans follow the best child
+            best = (children[0][1].hid,) + children[0][1].ancestors
+            if len(best) >= n_scan:
+                children = [c for c in children
+                            if ((c[1].hid,) + c[1].ancestors)[n_scan - 1] == best[n_scan - 1]]
 
         alive = {}
         kept, index = [], {}
-        for lw, parent, tracks in children:
+        for lw, parent, build in children:
+            if len(kept) >= self.max_hypotheses:
+                break  # children below the cut are dropped (duplicates of kept ones too)
+            tracks = build()
             for nd in tracks:
                 if id(nd) not in alive:
                     alive[id(nd)] = self._alive(nd)
@@ -450,24 +459,23 @@ class MultipleHypothesisTracker:
                 i = index[key]
                 kept[i] = replace(kept[i], log_weight=float(np.logaddexp(kept[i].log_weight, lw)))
                 continue
-            if len(kept) >= self.max_hypotheses:
-                continue
             index[key] = len(kept)
-            anc = ((parent.hid,) + parent.ancestors)[: int(self.n_scan or 1)]
+            anc = ((parent.hid,) + parent.ancestors)[:n_scan]
             kept.append(Hypothesis(tracks=tracks, log_weight=lw, hid=self._next_hyp,
                                    ancestors=anc))
             self._next_hyp += 1
         kept.sort(key=lambda h: -h.log_weight)  # merging duplicates can reorder
-        if self.n_scan is not None and len(kept[0].ancestors) >= int(self.n_scan):
-            root = kept[0].ancestors[int(self.n_scan) - 1]
-            kept = [h for h in kept if h.ancestors[int(self.n_scan) - 1] == root]
         total = logsumexp([h.log_weight for h in kept])
         self.hypotheses_ = [replace(h, log_weight=float(h.log_weight - total)) for h in kept]
         self.time_ = t
         return self._result(t)
 
     def _children(self, hyp, expanded, m, k, birth, cache):
-        """The k best (score change, tracks) children of one parent, by cluster."""
+        """The k best (score change, build) children of one parent, by cluster.
+
+        ``build()`` returns the child's track nodes; it is called only for
+        children that make the cut.
+        """
         tracks = hyp.tracks
         n = len(tracks)
         # union-find over tracks (0..n-1) and measurements (n..n+m-1)
@@ -506,13 +514,16 @@ class MultipleHypothesisTracker:
             ]
             merged.sort(key=lambda o: -o[0])
             options = merged[:k]
-        out = []
-        for score, choice in options:
-            choice = {**fixed, **choice}
-            tr_nodes = [choice[id(nd)] for nd in tracks]
-            new = [choice[key] for key in sorted(kk for kk in choice if isinstance(kk, tuple))]
-            out.append((fixed_score + score, tr_nodes + new))
-        return out
+        def builder(choice):
+            def build():
+                full = {**fixed, **choice}
+                tr_nodes = [full[id(nd)] for nd in tracks]
+                new = sorted((kk[1], v) for kk, v in full.items() if isinstance(kk, tuple))
+                return tr_nodes + [v for _, v in new]
+
+            return build
+
+        return [(fixed_score + score, builder(choice)) for score, choice in options]
 
     def _cluster_options(self, tracks, tr, ms, expanded, k, birth):
         if not tr:  # a lone measurement: it starts a track
