@@ -202,3 +202,31 @@ def test_batched_predict_and_angle_update_equal_the_single_problem_functions():
         assert ll[i] == pytest.approx(lli, abs=1e-9)
     with pytest.raises(ValueError, match="measurements must be finite"):
         update_nonlinear_batch(Rb, zb, h, jac, np.full((6, 2), np.nan), sensor.noise_cholesky)
+
+
+def test_angle_model_nees_inside_chi_square_bounds():
+    rng = np.random.default_rng(77)
+    sensor = AirborneEOSensor(sigma_angle=5e-4)
+    model = ConstantVelocity(noise_intensity=0.2)
+    runs, steps, dt = 100, 20, 0.2
+    F, Q = model.transition(dt), model.covariance(dt)
+    Lq = np.linalg.cholesky(Q)
+    P0 = np.diag([100.0, 100.0, 9.0, 9.0])
+    nees = np.zeros(runs)
+    for r in range(runs):
+        x = np.array([0.0, 0.0, 8.0, -3.0])
+        s = from_moments(x + rng.multivariate_normal(np.zeros(4), P0), P0)
+        t = 0.0
+        for _ in range(steps):
+            t += dt
+            x = F @ x + Lq @ rng.standard_normal(4)
+            y = sensor.measure(x, t) + sensor.sigma_angle * rng.standard_normal(2)
+            s = predict(s, F, Q)
+            s, _, _ = update_nonlinear(
+                s, lambda v, t=t: sensor.measure(v, t), lambda v, t=t: sensor.jacobian(v, t),
+                y, sensor.noise_cholesky, residual=sensor.residual,
+            )
+        e = x - s.mean
+        nees[r] = e @ np.linalg.solve(s.covariance, e)
+    lo, hi = chi2.ppf([0.005, 0.995], runs * 4) / runs
+    assert lo < nees.mean() < hi
