@@ -164,6 +164,10 @@ def test_summarize_by_hand_and_wilson_against_scipy():
     assert row["log_loss_mean"] == pytest.approx(0.2) and row["brier_mean"] == pytest.approx(0.05)
     assert row["n_repeats"] == 3
     np.testing.assert_allclose(wilson_interval(0.04, 100), [ci.low, ci.high])
+    # At an error of 0 the interval starts exactly at 0 (no round-off below or above it).
+    low, high = wilson_interval(0.0, 300)
+    assert low == 0.0 and high == pytest.approx(stats.binomtest(0, 300).proportion_ci(
+        method="wilson").high)
     with pytest.raises(ValueError, match=r"confidence must be in \(0, 1\); got 1.5"):
         summarize(records, confidence=1.5)
 

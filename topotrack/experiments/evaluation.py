@@ -190,7 +190,8 @@ def wilson_interval(rate, n, *, confidence=0.95):
     z = stats.norm.ppf(0.5 + confidence / 2)
     centre = (rate + z**2 / (2 * n)) / (1 + z**2 / n)
     half = z * np.sqrt(rate * (1 - rate) / n + z**2 / (4 * n**2)) / (1 + z**2 / n)
-    return np.array([centre - half, centre + half])
+    # The interval always contains the rate; at a rate of 0 or 1 round-off could miss it by 1e-18.
+    return np.array([min(centre - half, rate), max(centre + half, rate)])
 
 
 def summarize(records, *, confidence=0.95):
