@@ -197,7 +197,7 @@ def test_logistic_log_likelihood_is_posterior_over_prior():
     ll = class_log_likelihood(clf, X)
     assert np.all(np.isfinite(ll))  # scikit-learn's log(predict_proba) underflows to -inf here
     proba = clf.predict_proba(X)
-    finite = proba > 1e-300
+    finite = proba > 1e-8  # scikit-learn computes 1 - p, which loses digits below that
     np.testing.assert_allclose(ll[finite], np.log(proba[finite]) + np.log(2), rtol=1e-6)
     # For two classes the log-likelihood ratio is the decision function (uniform prior) ...
     np.testing.assert_allclose(ll[:, 1] - ll[:, 0], clf.decision_function(X), atol=1e-9)
@@ -246,6 +246,27 @@ def test_log_likelihood_through_a_pipeline():
     np.testing.assert_allclose(
         class_log_likelihood(pipe, [[1, 1]]), direct.log_likelihood([[2, 2]])
     )
+
+
+def test_signals_to_diagrams_to_bins_to_poisson_pipeline():
+    """The end-to-end Pipeline of the design: signals -> diagrams -> bins -> PoissonNB."""
+    from topotrack.features import BinnedDiagram, SublevelDiagrams
+
+    rng = np.random.default_rng(2)
+    t = np.linspace(0, 1, 60)
+    y = np.repeat([0, 1], 20)
+    signals = np.array(
+        [np.sin(2 * np.pi * (2 + 4 * c) * t + rng.uniform(0, 6)) + rng.normal(0, 0.1, 60)
+         for c in y]
+    )  # fmt: skip
+    pipe = Pipeline(
+        [("diagrams", SublevelDiagrams()), ("bins", BinnedDiagram(r_v=5, r_h=6)),
+         ("clf", PoissonNB())]
+    ).fit(signals, y)  # fmt: skip
+    assert pipe.score(signals, y) >= 0.9
+    ll = class_log_likelihood(pipe, signals)
+    bins = pipe[:-1].transform(signals)
+    np.testing.assert_allclose(ll, pipe[-1].log_likelihood(bins))
 
 
 def test_make_models_names_and_types():
