@@ -195,6 +195,26 @@ class MultipleHypothesisTracker:
         decisions older than ``n_scan`` scans.
     max_iterations : int, default=5
         Gauss-Newton iterations of the angle update.
+
+    Attributes
+    ----------
+    hypotheses_ : list of Hypothesis
+        The kept hypotheses after the last scan, best first.
+    time_ : float
+        Time of the last scan.
+
+    Examples
+    --------
+    >>> from topotrack.tracking import (AirborneEOSensor, ConstantVelocity,
+    ...                                 crossing_truth, simulate_scans)
+    >>> truth = crossing_truth(offset=60.0, duration=4.0)
+    >>> sensor = AirborneEOSensor(clutter_rate=2.0)
+    >>> scans = simulate_scans(times=truth.times, positions=truth.positions,
+    ...                        sensor=sensor, seed=0)
+    >>> mht = MultipleHypothesisTracker(sensor=sensor, motion=ConstantVelocity())
+    >>> results = mht.run(scans)
+    >>> sum(t.confirmed for t in results[-1].tracks)
+    2
     """
 
     def __init__(
