@@ -246,3 +246,62 @@ def test_error_grid_rejects_unknown_model_and_statistic():
         error_grid(rows, "m", statistic="nope")
     with pytest.raises(ValueError, match="records must not be empty"):
         summarize_windows([])
+
+
+# ---------------------------------------------------------------------------- the invariance
+
+
+def test_poisson_decision_ignores_the_scale_of_equal_total_counts():
+    # Augmented diagrams of windows of length a all have a points, so with balanced classes the
+    # total rates of the two classes agree and the Poisson rule reduces to the sign of
+    # x . log(rate_1 / rate_0): multiplying a test vector by a window-length ratio keeps its class.
+    rng = np.random.default_rng(0)
+    p0, p1 = rng.dirichlet(np.ones(12)), rng.dirichlet(np.ones(12))
+    X = np.vstack([rng.multinomial(20, p0, size=50), rng.multinomial(20, p1, size=50)])
+    y = np.repeat([0, 1], 50)
+    model = PoissonNB(alpha=0.1).fit(X, y)
+    X_test = np.vstack([rng.multinomial(5, p0, size=100), rng.multinomial(5, p1, size=100)])
+    np.testing.assert_array_equal(model.predict(X_test), model.predict(6 * X_test))
+
+
+# ---------------------------------------------------------------------------- the figures
+
+
+def test_heat_map_is_annotated_in_percent_with_a_labelled_colorbar():
+    import matplotlib.pyplot as plt
+
+    from topotrack.plotting.windows import plot_error_grid
+
+    signals, y = _noisy()
+    summary = summarize_windows(window_length_grid(signals, y, train_lengths=[5, 10], n_runs=2))
+    grid = error_grid(summary, "logistic")
+    fig, ax = plt.subplots()
+    plot_error_grid(grid, ax=ax)
+    texts = [float(t.get_text()) for t in ax.texts]
+    np.testing.assert_allclose(texts, np.round(100 * grid.values.ravel(), 1))
+    assert ax.get_xlabel().startswith("test window length")
+    assert ax.get_ylabel().startswith("training window length")
+    colorbars = [a for a in fig.axes if a is not ax]
+    assert colorbars and colorbars[0].get_ylabel() == "mean test error (%)"
+    plt.close(fig)
+
+
+def test_error_curve_draws_matched_lengths_only():
+    import matplotlib.pyplot as plt
+
+    from topotrack.plotting.windows import plot_error_curve
+
+    rows = [
+        {"model": "poisson", "train_length": a, "test_length": b, "error_mean": 0.1 * a / 5,
+         "error_std": 0.0}
+        for a in (5, 10) for b in (5, 10)
+    ]
+    fig, ax = plt.subplots()
+    plot_error_curve(rows, ax=ax)
+    (container,) = ax.containers  # one errorbar per model
+    line = container.lines[0]
+    np.testing.assert_allclose(np.asarray(line.get_xdata(), dtype=float), [5, 10])
+    np.testing.assert_allclose(np.asarray(line.get_ydata(), dtype=float), [10.0, 20.0])
+    plt.close(fig)
+    with pytest.raises(ValueError, match="train_length == test_length"):
+        plot_error_curve([r for r in rows if r["train_length"] != r["test_length"]])

@@ -51,6 +51,15 @@ def plot_error_grid(
     Returns
     -------
     Axes
+
+    Examples
+    --------
+    >>> from topotrack.experiments.windows import ErrorGrid
+    >>> grid = ErrorGrid(model="poisson", statistic="error_mean", train_lengths=(5, 10),
+    ...                  test_lengths=(5, 10), values=np.array([[0.3, 0.2], [0.31, np.nan]]))
+    >>> ax = plot_error_grid(grid)
+    >>> [t.get_text() for t in ax.texts]  # percent; the cell that was not run stays blank
+    ['30.0', '20.0', '31.0']
     """
     ax = new_axes(ax)
     values = 100.0 * np.asarray(grid.values, dtype=float)
@@ -95,6 +104,14 @@ def plot_error_curve(summary, *, ax=None, models=None, log_x=True):
     Returns
     -------
     Axes
+
+    Examples
+    --------
+    >>> rows = [{"model": "poisson", "train_length": w, "test_length": w, "error_mean": e,
+    ...          "error_std": 0.01} for w, e in ((5, 0.4), (30, 0.3))]
+    >>> ax = plot_error_curve(rows)
+    >>> ax.get_lines()[0].get_ydata().tolist()
+    [40.0, 30.0]
     """
     ax = new_axes(ax)
     rows = [r for r in summary if r["train_length"] == r["test_length"]]
