@@ -375,7 +375,7 @@ class MultipleHypothesisTracker:
         for a, nd in enumerate(nodes):
             prior = _information(Rb[a], zb[a], xbar[a], P[a])
             base = TrackNode(nd.track_id, t, prior, xbar[a], nd.score, nd.birth_score,
-                             nd.max_score, nd.measurement, nd.term_states, nd.confirmed, nd)
+                             nd.max_score, -1, nd.term_states, nd.confirmed, nd)
             delta, states = float(ln_miss[a]), []
             for term, st in zip(self.terms, nd.term_states, strict=True):
                 d, s_ = term.miss(st, scan=scan, node=base)

@@ -25,6 +25,10 @@ class ScoreTerm:
     :class:`~topotrack.tracking.measurements.Scan`, ``index`` the measurement
     row, ``node`` the new track node (kinematics already updated; its
     ``parent`` chain is the track's past).
+
+    A state is shared by every hypothesis that holds the track, so a term must
+    never modify a state in place: it returns a new object (as
+    :class:`TypeTerm` returns a new posterior array).
     """
 
     def birth(self, *, scan, index, node):
