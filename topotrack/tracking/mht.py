@@ -451,9 +451,13 @@ class MultipleHypothesisTracker:
         cache = {}
 
         k = int(self.k_best or self.max_hypotheses)
+        gated = sorted({j for miss_upd in expanded.values() for j in miss_upd[1]})
+        gated_set = set(gated)
+        lone = {("b", j): births[j] for j in range(m) if j not in gated_set}
+        lone_rows = (gated, sum(b.score for b in lone.values()), lone)
         children = []
         for hyp in self.hypotheses_:
-            for score, build in self._children(hyp, expanded, m, k, birth, cache):
+            for score, build in self._children(hyp, expanded, lone_rows, k, birth, cache):
                 children.append((hyp.log_weight + score, hyp, build))
         children.sort(key=lambda c: -c[0])
         n_scan = int(self.n_scan or 1)
@@ -490,7 +494,7 @@ class MultipleHypothesisTracker:
         self.time_ = t
         return self._result(t)
 
-    def _children(self, hyp, expanded, m, k, birth, cache):
+    def _children(self, hyp, expanded, rows, k, birth, cache):
         """The k best (score change, build) children of one parent, by cluster.
 
         ``build()`` returns the child's track nodes; it is called only for
@@ -498,8 +502,10 @@ class MultipleHypothesisTracker:
         """
         tracks = hyp.tracks
         n = len(tracks)
-        # union-find over tracks (0..n-1) and measurements (n..n+m-1)
-        parent = list(range(n + m))
+        rows, lone_score, lone = rows  # rows some track gates; the rest start tracks anyway
+        pos = {j: n + q for q, j in enumerate(rows)}
+        # union-find over tracks (0..n-1) and gated measurements (n..)
+        parent = list(range(n + len(rows)))
 
         def find(a):
             while parent[a] != a:
@@ -509,16 +515,19 @@ class MultipleHypothesisTracker:
 
         for i, node in enumerate(tracks):
             for j in expanded[id(node)][1]:
-                ra, rb = find(i), find(n + j)
+                ra, rb = find(i), find(pos[j])
                 if ra != rb:
                     parent[max(ra, rb)] = min(ra, rb)
         clusters = {}
-        for a in range(n + m):
-            clusters.setdefault(find(a), ([], []))[0 if a < n else 1].append(a if a < n else a - n)
+        for a in range(n + len(rows)):
+            if a < n:
+                clusters.setdefault(find(a), ([], []))[0].append(a)
+            else:
+                clusters.setdefault(find(a), ([], []))[1].append(rows[a - n])
 
         # clusters with a single option are fixed; the others' option lists are
         # combined into the k best joint options
-        fixed, fixed_score = {}, 0.0
+        fixed, fixed_score = dict(lone), lone_score
         options = [(0.0, {})]  # (score, {track position or ('b', j): node})
         for tr, ms in clusters.values():
             key = (tuple(id(tracks[i]) for i in tr), tuple(ms))
