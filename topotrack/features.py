@@ -364,10 +364,12 @@ class BinnedDiagram(TransformerMixin, BaseEstimator):
         """Count matrix ``(n_diagrams, r_v * r_h)``: int64, or CSR if ``sparse_output``."""
         check_is_fitted(self)
         diagrams = _check_diagram_list(X)
-        out = np.zeros((len(diagrams), self.n_features_out_), dtype=np.int64)
-        for n, d in enumerate(diagrams):
-            rows, cols = self.bin_indices(d)
-            np.add.at(out[n], rows * self.r_h + cols, 1)
+        sizes = np.array([len(d) for d in diagrams])
+        rows, cols = self.bin_indices(np.concatenate(diagrams))  # one pass over all points
+        owner = np.repeat(np.arange(len(diagrams)), sizes)
+        flat = owner * self.n_features_out_ + rows * self.r_h + cols
+        total = len(diagrams) * self.n_features_out_
+        out = np.bincount(flat, minlength=total).astype(np.int64).reshape(len(diagrams), -1)
         return sparse.csr_matrix(out) if self.sparse_output else out
 
     def to_images(self, counts):
