@@ -19,7 +19,7 @@ import matplotlib.pyplot as plt
 
 from topotrack import paths
 
-__all__ = ["STYLE", "COLORS", "use_style", "style", "save_figure", "new_axes"]
+__all__ = ["STYLE", "COLORS", "use_style", "style", "save_figure", "new_axes", "axis_label"]
 
 STYLE = {
     "figure.figsize": (6.4, 4.0),
@@ -73,6 +73,11 @@ def new_axes(ax=None, **subplots_kw):
     return ax
 
 
+def axis_label(quantity, units=""):
+    """``"speed (m/s)"`` from ``"speed"`` and ``"m/s"``; just the quantity without units."""
+    return f"{quantity} ({units})" if units else quantity
+
+
 def save_figure(fig, name, figure_dir=None, *, formats=("png",)):
     """Write ``fig`` as ``<figure_dir>/<name>.<fmt>`` for each format and return the paths.
 
@@ -111,3 +116,41 @@ def _metadata(fmt):
     if fmt in ("pdf", "svg"):
         return {"Creator": None, "Date": None} if fmt == "pdf" else {"Date": None}
     return None
+
+
+# The figure families, re-exported (imported last: they use the names above).
+from topotrack.plotting.classifiers import (  # noqa: E402
+    MODEL_LABELS,
+    MODEL_MARKERS,
+    plot_baselines,
+    plot_diagrams,
+    plot_learning_curves,
+    plot_profiles,
+    plot_reliability,
+)
+from topotrack.plotting.persistence import (  # noqa: E402
+    plot_bin_image,
+    plot_diagram,
+    plot_function,
+    plot_matching,
+    plot_partition,
+    plot_skewed,
+    plot_stability,
+)
+
+__all__ += [
+    "MODEL_LABELS",
+    "MODEL_MARKERS",
+    "plot_baselines",
+    "plot_bin_image",
+    "plot_diagram",
+    "plot_diagrams",
+    "plot_function",
+    "plot_learning_curves",
+    "plot_matching",
+    "plot_partition",
+    "plot_profiles",
+    "plot_reliability",
+    "plot_skewed",
+    "plot_stability",
+]

@@ -9,9 +9,9 @@ model green circles.
 from __future__ import annotations
 
 import numpy as np
-from matplotlib.colors import LogNorm
 
-from topotrack.plotting import COLORS, new_axes
+from topotrack.plotting import COLORS, axis_label, new_axes
+from topotrack.plotting.persistence import plot_bin_image, plot_diagram
 
 __all__ = [
     "MODEL_LABELS",
@@ -33,10 +33,6 @@ MODEL_LABELS = {
     "multinomial": "multinomial",
 }
 """Legend labels of the three models."""
-
-
-def _suffix(units):
-    return f" ({units})" if units else ""
 
 
 def plot_profiles(times, signals, *, ax=None, color=None, label=None, units="", time_units="s"):
@@ -66,8 +62,8 @@ def plot_profiles(times, signals, *, ax=None, color=None, label=None, units="", 
     times = np.asarray(times, dtype=float)
     for k, row in enumerate(signals):
         ax.plot(times, row, color=color, lw=0.8, alpha=0.8, label=label if k == 0 else None)
-    ax.set_xlabel(f"time{_suffix(time_units)}")
-    ax.set_ylabel(f"value{_suffix(units)}")
+    ax.set_xlabel(axis_label("time", time_units))
+    ax.set_ylabel(axis_label("value", units))
     if label is not None:
         ax.legend(loc="upper right")
     return ax
@@ -95,90 +91,13 @@ def plot_diagrams(diagrams, *, ax=None, color=None, label=None, units="", size=8
     -------
     Axes
     """
-    ax = new_axes(ax)
     points = np.vstack([np.asarray(d, dtype=float).reshape(-1, 2) for d in diagrams])
-    points = points[np.all(np.isfinite(points), axis=1)]
-    if lim is None:
-        lo, hi = (points.min(), points.max()) if points.size else (0.0, 1.0)
-        pad = 0.05 * (hi - lo or 1.0)
-        lim = (lo - pad, hi + pad)
-    ax.plot(lim, lim, color=COLORS["diagonal"], lw=1, zorder=0)
-    ax.scatter(points[:, 0], points[:, 1], s=size, color=color, alpha=0.4, lw=0, label=label)
-    ax.set_xlim(*lim)
-    ax.set_ylim(*lim)
-    ax.set_aspect("equal")
-    ax.set_xlabel(f"birth{_suffix(units)}")
-    ax.set_ylabel(f"death{_suffix(units)}")
+    ax = plot_diagram(
+        points[np.all(np.isfinite(points), axis=1)], ax=ax, color=color, label=label, size=size,
+        lim=lim, units=units, alpha=0.4,
+    )  # fmt: skip
     if label is not None:
         ax.legend(loc="lower right")
-    return ax
-
-
-def _edge_labels(edges):
-    return ["-inf" if e == -np.inf else "inf" if e == np.inf else f"{e:.3g}" for e in edges]
-
-
-def plot_bin_image(
-    image, binner, *, ax=None, cmap="viridis", diverging=False, log_scale=False,
-    colorbar_label="", units="", title=None,
-):
-    """Draw values on the bin grid of a fitted binner: counts, rates, probabilities, coefficients.
-
-    Row ``i`` of ``image`` is drawn at height ``i`` (lowest lifetimes at the
-    bottom), column ``j`` at ``j`` (earliest births left); the ticks are the
-    bin edges (``alpha0 ... alpha1`` across, ``0 ... beta`` up), the outer
-    cells being the overflow bins.
-
-    Parameters
-    ----------
-    image : (r_v, r_h) array-like or (r_v * r_h,) array-like
-        One value per bin (a row of the count matrix, a model parameter).
-    binner : fitted :class:`topotrack.features.BinnedDiagram`
-        For the grid shape and edges.
-    ax : matplotlib Axes, default=None
-        Where to draw.
-    cmap : str, default="viridis"
-        Colour map (``"RdBu_r"`` is used when ``diverging``).
-    diverging : bool, default=False
-        Centre the colour scale at 0 (for logistic coefficients).
-    log_scale : bool, default=False
-        Logarithmic colour scale over the positive values (zeros are left
-        blank): the diagonal bins of augmented diagrams hold far more points
-        than the others.
-    colorbar_label : str, default=""
-        Label of the colour bar.
-    units : str, default=""
-        Units of births and lifetimes.
-    title : str, default=None
-        Axes title.
-
-    Returns
-    -------
-    Axes
-    """
-    ax = new_axes(ax)
-    image = np.asarray(image, dtype=float).reshape(binner.feature_shape_)
-    kwargs = {"cmap": cmap}
-    if diverging:
-        bound = float(np.max(np.abs(image))) or 1.0
-        kwargs = {"cmap": "RdBu_r", "vmin": -bound, "vmax": bound}
-    elif log_scale:
-        positive = image[image > 0]
-        if positive.size:
-            kwargs["norm"] = LogNorm(vmin=positive.min(), vmax=positive.max())
-            image = np.ma.masked_less_equal(image, 0)
-    mesh = ax.imshow(image, origin="lower", aspect="auto", interpolation="nearest", **kwargs)
-    r_v, r_h = binner.feature_shape_
-    ax.set_xticks(np.arange(r_h + 1) - 0.5, _edge_labels(binner.birth_edges_), rotation=60)
-    ax.set_yticks(np.arange(r_v + 1) - 0.5, _edge_labels(binner.lifetime_edges_))
-    ax.tick_params(labelsize=7)
-    ax.grid(False)
-    ax.set_xlabel(f"birth{_suffix(units)}")
-    ax.set_ylabel(f"lifetime{_suffix(units)}")
-    if title is not None:
-        ax.set_title(title)
-    colorbar = ax.figure.colorbar(mesh, ax=ax)
-    colorbar.set_label(colorbar_label)
     return ax
 
 

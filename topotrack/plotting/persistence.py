@@ -6,8 +6,9 @@ import string
 
 import matplotlib.patches as mpatches
 import numpy as np
+from matplotlib.colors import LogNorm
 
-from topotrack.plotting import COLORS, new_axes
+from topotrack.plotting import COLORS, axis_label, new_axes
 
 __all__ = [
     "plot_function",
@@ -81,7 +82,7 @@ def plot_function(
             )
         ax.set_ylim(values.min() - 0.08 * span, values.max() + 0.08 * span)
     ax.set_xlabel("time (s)")
-    ax.set_ylabel(f"{ylabel} ({units})" if units else ylabel)
+    ax.set_ylabel(axis_label(ylabel, units))
     return ax
 
 
@@ -96,7 +97,7 @@ def _finite_range(*diagrams):
 
 
 def plot_diagram(
-    diagram, *, ax=None, label=None, color=None, marker="o", size=30, lim=None, units=""
+    diagram, *, ax=None, label=None, color=None, marker="o", size=30, lim=None, units="", alpha=1.0
 ):
     """Draw a persistence diagram (birth, death) with the diagonal.
 
@@ -113,19 +114,23 @@ def plot_diagram(
     lo, hi = lim if lim is not None else _finite_range(d)
     ax.plot([lo, hi], [lo, hi], color=COLORS["diagonal"], lw=1, zorder=0)
     finite = np.isfinite(d[:, 1])
-    ax.scatter(d[finite, 0], d[finite, 1], s=size, marker=marker, color=color, label=label)
+    ax.scatter(
+        d[finite, 0], d[finite, 1], s=size, marker=marker, color=color, label=label, alpha=alpha
+    )
     if (~finite).any():
         top = hi + 0.04 * (hi - lo)
         ax.axhline(top, color=COLORS["diagonal"], ls="--", lw=1)
-        ax.scatter(d[~finite, 0], np.full((~finite).sum(), top), s=size, marker=marker, color=color)
+        ax.scatter(
+            d[~finite, 0], np.full((~finite).sum(), top), s=size, marker=marker, color=color,
+            alpha=alpha,
+        )  # fmt: skip
         ax.annotate("inf", (lo, top), xytext=(2, 2), textcoords="offset points", fontsize=8)
         hi = top + 0.03 * (hi - lo)
     ax.set_xlim(lo, hi)
     ax.set_ylim(lo, hi)
     ax.set_aspect("equal")
-    suffix = f" ({units})" if units else ""
-    ax.set_xlabel(f"birth{suffix}")
-    ax.set_ylabel(f"death{suffix}")
+    ax.set_xlabel(axis_label("birth", units))
+    ax.set_ylabel(axis_label("death", units))
     return ax
 
 
@@ -174,9 +179,8 @@ def plot_skewed(diagram, *, ax=None, label=None, color=None, marker="o", size=30
     s = s[np.isfinite(s[:, 1])]
     ax.scatter(s[:, 0], s[:, 1], s=size, marker=marker, color=color, label=label)
     ax.axhline(0.0, color=COLORS["diagonal"], lw=1, zorder=0)
-    suffix = f" ({units})" if units else ""
-    ax.set_xlabel(f"birth{suffix}")
-    ax.set_ylabel(f"lifetime{suffix}")
+    ax.set_xlabel(axis_label("birth", units))
+    ax.set_ylabel(axis_label("lifetime", units))
     return ax
 
 
@@ -232,9 +236,8 @@ def plot_partition(binner, *, ax=None, diagram=None, counts=True, units="", colo
     ax.set_xlim(x_lo, x_hi)
     ax.set_ylim(0, y_hi)
     ax.grid(False)
-    suffix = f" ({units})" if units else ""
-    ax.set_xlabel(f"birth{suffix}")
-    ax.set_ylabel(f"lifetime{suffix}")
+    ax.set_xlabel(axis_label("birth", units))
+    ax.set_ylabel(axis_label("lifetime", units))
     return ax
 
 
@@ -258,54 +261,83 @@ def plot_stability(table, *, ax=None, units=""):
     )
     top = float(np.max(x)) * 1.05 if x.size else 1.0
     ax.plot([0, top], [0, top], color="k", lw=1, ls="--", label=r"bound $\|f-g\|_\infty$")
-    suffix = f" ({units})" if units else ""
-    ax.set_xlabel(rf"$\|f - g\|_\infty${suffix}")
-    ax.set_ylabel(f"distance between diagrams{suffix}")
+    ax.set_xlabel(axis_label(r"$\|f - g\|_\infty$", units))
+    ax.set_ylabel(axis_label("distance between diagrams", units))
     ax.legend()
     return ax
 
 
-def plot_bin_image(image, *, ax=None, annotate=True, cmap="Greys", label="count", fmt="{:d}"):
-    """Draw an ``(r_v, r_h)`` bin grid (counts, rates, weights) as an image.
+def _edge_labels(edges):
+    return ["-inf" if e == -np.inf else "inf" if e == np.inf else f"{e:.3g}" for e in edges]
 
-    Row 0 (shortest lifetimes) is at the bottom, as in :func:`plot_partition`;
-    the outer columns and the top row are the overflow bins.
+
+def plot_bin_image(
+    image, binner, *, ax=None, cmap="viridis", diverging=False, log_scale=False,
+    colorbar_label="", units="", title=None, annotate=False, fmt="{:g}",
+):
+    """Draw values on the bin grid of a fitted binner: counts, rates, probabilities, coefficients.
+
+    Row ``i`` of ``image`` is drawn at height ``i`` (lowest lifetimes at the
+    bottom), column ``j`` at ``j`` (earliest births left); the ticks are the
+    bin edges (``alpha0 ... alpha1`` across, ``0 ... beta`` up), the outer
+    cells being the overflow bins.
 
     Parameters
     ----------
-    image : (r_v, r_h) array-like
-        One value per bin, e.g. ``BinnedDiagram.to_images(X)[0]``.
-    annotate : bool, default=True
-        Write each non-zero value in its cell with ``fmt``.
-    label : str, default="count"
-        Colorbar label.
+    image : (r_v, r_h) array-like or (r_v * r_h,) array-like
+        One value per bin (a row of the count matrix, a model parameter).
+    binner : fitted :class:`topotrack.features.BinnedDiagram`
+        For the grid shape and edges.
+    ax : matplotlib Axes, default=None
+        Where to draw.
+    cmap : str, default="viridis"
+        Colour map (``"RdBu_r"`` is used when ``diverging``).
+    diverging : bool, default=False
+        Centre the colour scale at 0 (for logistic coefficients).
+    log_scale : bool, default=False
+        Logarithmic colour scale over the positive values (zeros are left
+        blank): the diagonal bins of augmented diagrams hold far more points
+        than the others.
+    colorbar_label : str, default=""
+        Label of the colour bar.
+    units : str, default=""
+        Units of births and lifetimes.
+    title : str, default=None
+        Axes title.
+    annotate : bool, default=False
+        Write each non-zero value in its cell, formatted with ``fmt``.
+    fmt : str, default="{:g}"
+        Format of the annotations.
 
     Returns
     -------
     Axes
     """
     ax = new_axes(ax)
-    image = np.asarray(image)
-    r_v, r_h = image.shape
-    im = ax.imshow(image, origin="lower", cmap=cmap, aspect="auto")
-    ax.figure.colorbar(im, ax=ax, label=label)
-    if annotate:
-        top = image.max() if image.size else 0
-        for i, j in zip(*np.nonzero(image), strict=True):
-            value = image[i, j].item()
-            dark = top and value > 0.6 * top
-            ax.text(
-                j,
-                i,
-                fmt.format(value),
-                ha="center",
-                va="center",
-                fontsize=8,
-                color="w" if dark else "k",
-            )
-    ax.set_xticks(range(r_h))
-    ax.set_yticks(range(r_v))
-    ax.set_xlabel("birth bin (0 and last: overflow)")
-    ax.set_ylabel("lifetime bin (last: overflow)")
+    image = np.asarray(image, dtype=float).reshape(binner.feature_shape_)
+    kwargs = {"cmap": cmap}
+    if diverging:
+        bound = float(np.max(np.abs(image))) or 1.0
+        kwargs = {"cmap": "RdBu_r", "vmin": -bound, "vmax": bound}
+    elif log_scale:
+        positive = image[image > 0]
+        if positive.size:
+            kwargs["norm"] = LogNorm(vmin=positive.min(), vmax=positive.max())
+            image = np.ma.masked_less_equal(image, 0)
+    mesh = ax.imshow(image, origin="lower", aspect="auto", interpolation="nearest", **kwargs)
+    r_v, r_h = binner.feature_shape_
+    ax.set_xticks(np.arange(r_h + 1) - 0.5, _edge_labels(binner.birth_edges_), rotation=60)
+    ax.set_yticks(np.arange(r_v + 1) - 0.5, _edge_labels(binner.lifetime_edges_))
+    ax.tick_params(labelsize=7)
     ax.grid(False)
+    ax.set_xlabel(axis_label("birth", units))
+    ax.set_ylabel(axis_label("lifetime", units))
+    if title is not None:
+        ax.set_title(title)
+    if annotate:
+        for i, j in zip(*np.nonzero(np.ma.filled(image, 0)), strict=True):
+            ax.text(j, i, fmt.format(image[i, j]), ha="center", va="center", fontsize=7,
+                    color="w" if mesh.norm(image[i, j]) > 0.6 else "k")  # fmt: skip
+    colorbar = ax.figure.colorbar(mesh, ax=ax)
+    colorbar.set_label(colorbar_label)
     return ax
