@@ -4,7 +4,9 @@
 - :mod:`~topotrack.experiments.evaluation`: fit and score every model on every subset;
 - :mod:`~topotrack.experiments.learning_curves`: the paper's learning curves on binned diagrams;
 - :mod:`~topotrack.experiments.baselines`: summary statistics and persistence images;
-- :mod:`~topotrack.experiments.calibration`: reliability curves.
+- :mod:`~topotrack.experiments.calibration`: reliability curves;
+- :mod:`~topotrack.experiments.windows`: the window-length invariance grid;
+- :mod:`~topotrack.experiments.stability`: diagram distances against sup-norm noise.
 
 Records convert to a table with ``pandas.DataFrame(records)``.
 """
@@ -25,13 +27,35 @@ from topotrack.experiments.learning_curves import (
     learning_curves,
 )
 from topotrack.experiments.splits import HeldOutSplits, held_out_splits
+from topotrack.experiments.stability import stability_curve
+from topotrack.experiments.windows import (
+    LONG_LENGTHS,
+    PAPER_LENGTHS,
+    ErrorGrid,
+    error_grid,
+    random_windows,
+    summarize_windows,
+    window_diagrams,
+    window_length_curve,
+    window_length_grid,
+)
 
 __all__ = [
     "BEHAVIOR_KINDS",
+    "LONG_LENGTHS",
+    "PAPER_LENGTHS",
     "BinnedFeatures",
+    "ErrorGrid",
     "HeldOutSplits",
     "PersistenceImages",
     "baseline_curves",
+    "error_grid",
+    "random_windows",
+    "stability_curve",
+    "summarize_windows",
+    "window_diagrams",
+    "window_length_curve",
+    "window_length_grid",
     "behavior_diagrams",
     "best_errors",
     "evaluate",
