@@ -137,6 +137,7 @@ from topotrack.plotting.persistence import (  # noqa: E402
     plot_skewed,
     plot_stability,
 )
+from topotrack.plotting.windows import plot_error_curve, plot_error_grid  # noqa: E402
 
 __all__ += [
     "MODEL_LABELS",
@@ -145,6 +146,8 @@ __all__ += [
     "plot_bin_image",
     "plot_diagram",
     "plot_diagrams",
+    "plot_error_curve",
+    "plot_error_grid",
     "plot_function",
     "plot_learning_curves",
     "plot_matching",
