@@ -192,3 +192,29 @@ def test_bad_scans():
     with pytest.raises(ValueError, match="scan.features must be given"):
         typed.run([Scan(time=0.0, measurements=np.array([[np.pi, -0.6]]),
                         origins=np.array([0]), volume=1e-2)])
+
+
+def test_merging_leaves_no_equivalent_hypotheses():
+    truth = crossing_truth(angle=0.3, duration=10.0)
+    mht, scans, res = _run(truth, sigma=5e-4, clutter=5.0, seed=1, merge_threshold=1e-2)
+    hyps = mht.hypotheses_
+    for a in range(len(hyps)):
+        for b in range(a + 1, len(hyps)):
+            ta, tb = hyps[a].tracks, hyps[b].tracks
+            same_ids = [n.track_id for n in ta] == [n.track_id for n in tb]
+            assert not (same_ids and mht._equivalent(ta, tb))
+    for r in res:
+        assert sum(p for p, _ in r.hypotheses) == pytest.approx(1.0)
+    with pytest.raises(ValueError, match="merge_threshold must be >= 0"):
+        MultipleHypothesisTracker(sensor=AirborneEOSensor(), motion=ConstantVelocity(),
+                                  merge_threshold=-1.0).reset()
+
+
+def test_default_same_state():
+    from topotrack.tracking import ScoreTerm
+
+    t = ScoreTerm()
+    assert t.same_state((1.0, np.array([0.5, 0.5])), (1.0, np.array([0.5, 0.5])))
+    assert not t.same_state((1.0, np.array([0.5, 0.5])), (1.0, np.array([0.4, 0.6])))
+    assert not t.same_state(np.zeros(2), np.zeros(3))
+    assert not t.same_state(object(), object())

@@ -195,6 +195,16 @@ class MultipleHypothesisTracker:
         decisions older than ``n_scan`` scans.
     max_iterations : int, default=5
         Gauss-Newton iterations of the angle update.
+    merge_threshold : float, default=0.0
+        Two children with the same tracks (by id and status) merge, their
+        probabilities summed, when every pair of their track states is within
+        squared Mahalanobis distance ``merge_threshold`` and the score terms
+        report equal states (:meth:`ScoreTerm.same_state`). Without it, an old
+        decision that no longer changes any estimate (a false alarm taken or
+        missed many scans ago) can split the hypothesis budget in two for ever.
+        ``0`` (the default) merges identical children only: on the crossing of
+        ``benchmarks/tracker.py`` (30 seeds) ``1e-3`` and ``0`` gave the same
+        number of identity switches to within noise.
 
     Attributes
     ----------
@@ -234,6 +244,7 @@ class MultipleHypothesisTracker:
         deletion_drop=15.0,
         n_scan=None,
         max_iterations=5,
+        merge_threshold=0.0,
     ):
         self.sensor = sensor
         self.motion = motion
@@ -249,6 +260,7 @@ class MultipleHypothesisTracker:
         self.deletion_drop = deletion_drop
         self.n_scan = n_scan
         self.max_iterations = max_iterations
+        self.merge_threshold = merge_threshold
 
     # ------------------------------------------------------------------ setup
     def _validate(self):
@@ -269,6 +281,7 @@ class MultipleHypothesisTracker:
              "below confirm_threshold")
         need("n_scan", self.n_scan is None or int(self.n_scan) >= 1, "None or an integer >= 1")
         need("max_iterations", int(self.max_iterations) >= 1, "an integer >= 1")
+        need("merge_threshold", self.merge_threshold >= 0, ">= 0")
         return rate
 
     def reset(self):
@@ -477,13 +490,17 @@ class MultipleHypothesisTracker:
             for nd in tracks:
                 if id(nd) not in alive:
                     alive[id(nd)] = self._alive(nd)
-            tracks = tuple(nd for nd in tracks if alive[id(nd)])
-            key = frozenset(id(n) for n in tracks)
-            if key in index:
-                i = index[key]
-                kept[i] = replace(kept[i], log_weight=float(np.logaddexp(kept[i].log_weight, lw)))
+            tracks = tuple(sorted((nd for nd in tracks if alive[id(nd)]),
+                                  key=lambda nd: nd.track_id))
+            key = tuple((nd.track_id, nd.confirmed) for nd in tracks)
+            twin = next((i for i in index.get(key, ()) if self._equivalent(kept[i].tracks, tracks)),
+                        None)
+            if twin is not None:
+                kept[twin] = replace(
+                    kept[twin], log_weight=float(np.logaddexp(kept[twin].log_weight, lw))
+                )
                 continue
-            index[key] = len(kept)
+            index.setdefault(key, []).append(len(kept))
             anc = ((parent.hid,) + parent.ancestors)[:n_scan]
             kept.append(Hypothesis(tracks=tracks, log_weight=lw, hid=self._next_hyp,
                                    ancestors=anc))
@@ -493,6 +510,21 @@ class MultipleHypothesisTracker:
         self.hypotheses_ = [replace(h, log_weight=float(h.log_weight - total)) for h in kept]
         self.time_ = t
         return self._result(t)
+
+    def _equivalent(self, a, b):
+        """Whether two track tuples (same ids, same order) predict the same future."""
+        for na, nb in zip(a, b, strict=True):
+            if na is nb:
+                continue
+            if self.merge_threshold == 0:
+                return False
+            d = nb.info.R @ (na.mean - nb.mean)
+            if float(d @ d) > self.merge_threshold:
+                return False
+            for term, sa, sb in zip(self.terms, na.term_states, nb.term_states, strict=True):
+                if not term.same_state(sa, sb):
+                    return False
+        return True
 
     def _children(self, hyp, expanded, rows, k, birth, cache):
         """The k best (score change, build) children of one parent, by cluster.

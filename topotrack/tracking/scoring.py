@@ -17,6 +17,18 @@ import numpy as np
 __all__ = ["MultiRateTerm", "ScoreTerm", "TypeTerm"]
 
 
+def _same(a, b):
+    if a is b:
+        return True
+    if isinstance(a, (tuple, list)) and isinstance(b, (tuple, list)):
+        return len(a) == len(b) and all(_same(x, y) for x, y in zip(a, b, strict=True))
+    try:
+        x, y = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
+    except (TypeError, ValueError):
+        return False
+    return x.shape == y.shape and bool(np.allclose(x, y, rtol=0.0, atol=1e-9))
+
+
 class ScoreTerm:
     """Interface of a score term; the default contributes nothing.
 
@@ -34,6 +46,14 @@ class ScoreTerm:
     def birth(self, *, scan, index, node):
         """Contribution of a new track started by measurement ``index``."""
         return 0.0, None
+
+    def same_state(self, a, b):
+        """Whether two per-track states are interchangeable (for merging hypotheses).
+
+        Default: the same object, or equal numbers / arrays, recursively through
+        tuples and lists, to ``1e-9``.
+        """
+        return _same(a, b)
 
     def update(self, state, *, scan, index, node):
         """Contribution of the track taking measurement ``index`` (relative to a false alarm)."""
