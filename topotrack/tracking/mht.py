@@ -25,13 +25,26 @@ sequential probability ratio test on their score gain since birth, confirmed
 tracks are deleted when their score falls ``deletion_drop`` below its maximum.
 
 :math:`P_D` of a confirmed track is :math:`P_D(|\hat v|)` at its predicted
-speed, as the paper's setting asks: a stopped car is rarely detected, so its
-track survives the stop. A tentative track's velocity is barely known (a new
+speed, as the paper's setting asks: misses cost a track whose estimate has
+slowed almost nothing. (A track that did not see its car brake, because
+detections thin out as it slows, coasts on at speed and is deleted after a few
+seconds of misses: the confused tracklets at intersections the paper describes.)
+A tentative track's velocity is barely known (a new
 track starts at zero velocity with ``initial_speed_sigma``), and
 :math:`P_D(0)` would make tracks born on false alarms immortal; for those we use
 the mean of :math:`P_D` over the predicted velocity distribution
 (:meth:`~topotrack.tracking.sensor.SpeedDetectionModel.expected`). The paper
 does not say how its tracker handles this; this is our choice.
+
+Per parent, tracks and the measurements they gate form independent clusters
+(union-find); each cluster's :math:`m \times (n + m)` cost matrix (rows
+measurements; columns the :math:`n` tracks, cost :math:`-(\Delta L_{update} -
+\Delta L_{miss})` inside the gate, then one new-track column per measurement,
+cost :math:`-\Delta L_{new}`; an unused track column is a miss) gives its k best
+assignments by Murty's algorithm; the clusters' lists are combined into the
+parent's k best children. All children of all parents are ranked, N-scan pruned
+if asked, duplicates merged, and the best ``max_hypotheses`` kept (children
+below the cut are dropped, even a duplicate of a kept one) and normalized.
 
 Tracks are immutable nodes in a tree: children share their parent, and
 hypotheses share nodes, so a scan's work is done once per distinct node.
