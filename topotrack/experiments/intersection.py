@@ -1,0 +1,349 @@
+r"""One intersection trial, end to end: truth, one set of scans, each tracker variant on them.
+
+A trial (paper, "Tracker Numerical Examples", Figs. 22-26) is a speeder and a
+normal driver stopped side by side at a red light and leaving at green
+(:func:`~topotrack.simulation.intersection_scenario`), seen by an airborne EO
+sensor about 5 km away (:class:`~topotrack.tracking.AirborneEOSensor`, orbit
+radius 4 km at 3 km altitude) at ``frame_rate`` frames per second, with
+detection falling with speed (:class:`~topotrack.tracking.SpeedDetectionModel`)
+and Poisson clutter. One seed gives the truth and one set of scans; every
+requested tracker runs on those same scans (paired trials).
+
+Seeds: :class:`numpy.random.SeedSequence` ``(seed)`` spawns two children, one
+for the truth (the scenario's integer seed is drawn from it) and one for the
+measurements, so the two are independent and each is repeatable.
+
+Trackers (names of :func:`run_intersection_trial`'s ``trackers``):
+
+``"kinematic"``
+    The MHT with the kinematic (SRIF) score only.
+``"behavior"``
+    Plus the behavior term (:class:`~topotrack.tracking.behavior.BehaviorTerm`)
+    on persistence features of the track's estimated speed, window
+    :data:`DEFAULT_WINDOW` seconds.
+``"behavior-summary"``
+    The same term on mean / max speed features (the ablation baseline).
+``"behavior-w5"``, ``"behavior-summary-w20"``, ...
+    Another window length (seconds) among the fitted ones.
+
+The trial's correctness is :func:`~topotrack.tracking.metrics.association_correct`:
+each vehicle is held at the end of the trial by the track that held it just
+before the light turned green.
+"""
+
+from __future__ import annotations
+
+import re
+import time
+from dataclasses import dataclass
+
+import numpy as np
+
+__all__ = [
+    "DEFAULT_WINDOW",
+    "TrialRun",
+    "correction_time",
+    "parse_tracker",
+    "run_intersection_trial",
+    "simulate_trial",
+    "track_trial",
+]
+
+DEFAULT_WINDOW = 10.0
+"""Behavior window (seconds) of the ``"behavior"`` tracker."""
+
+_TRACKER = re.compile(r"^(kinematic|behavior)(-summary)?(?:-w(\d+(?:\.\d+)?))?$")
+
+
+def parse_tracker(name):
+    """``(kind, features, window)`` of a tracker name.
+
+    ``kind`` is ``"kinematic"`` or ``"behavior"``, ``features`` ``None``,
+    ``"persistence"`` or ``"summary"``, ``window`` seconds or ``None``.
+
+    Examples
+    --------
+    >>> parse_tracker("behavior-summary-w20")
+    ('behavior', 'summary', 20.0)
+    >>> parse_tracker("kinematic")
+    ('kinematic', None, None)
+    """
+    m = _TRACKER.match(str(name)) if isinstance(name, str) else None
+    if m is None or (m.group(1) == "kinematic" and (m.group(2) or m.group(3))):
+        raise ValueError(
+            "tracker must be 'kinematic' or 'behavior[-summary][-w<seconds>]' "
+            f"(e.g. 'behavior-w20'), got {name!r}"
+        )
+    if m.group(1) == "kinematic":
+        return "kinematic", None, None
+    features = "summary" if m.group(2) else "persistence"
+    window = float(m.group(3)) if m.group(3) else DEFAULT_WINDOW
+    return "behavior", features, window
+
+
+def _child_seeds(seed):
+    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
+        raise ValueError(f"seed must be a non-negative integer, got {seed!r}")
+    truth, meas = np.random.SeedSequence(int(seed)).spawn(2)
+    return int(truth.generate_state(1)[0] & 0x7FFFFFFF), np.random.default_rng(meas)
+
+
+def make_sensor(*, sigma_angle, frame_rate=2.0, clutter_rate=2.0, detection=None,
+                footprint_half_width=600.0):
+    """The trial's airborne EO sensor (orbit radius 4 km, altitude 3 km: about 5 km slant range).
+
+    Examples
+    --------
+    >>> round(float(np.hypot(4000.0, 3000.0)))
+    5000
+    >>> make_sensor(sigma_angle=3e-4).frame_rate
+    2.0
+    """
+    from topotrack.tracking import AirborneEOSensor
+
+    return AirborneEOSensor(
+        sigma_angle=sigma_angle, frame_rate=frame_rate, clutter_rate=clutter_rate,
+        detection=detection, footprint_half_width=footprint_half_width,
+        orbit_radius=4000.0, altitude=3000.0,
+    )  # fmt: skip
+
+
+def simulate_trial(seed, *, sigma_angle=3e-4, clutter_rate=2.0, detection=None,
+                   frame_rate=2.0, lead_time=25.0, duration_after=35.0, scenario_knobs=None):
+    """Truth and scans of one trial.
+
+    The truth is :func:`~topotrack.simulation.intersection_scenario` at 10 Hz
+    (``duration_after`` seconds after green), cropped to start ``lead_time``
+    seconds before the light turns green (or at its start, if later).
+
+    Returns
+    -------
+    trial : IntersectionTrial
+    keep : (T,) bool array
+        The truth frames kept.
+    scans : list of Scan
+    sensor : AirborneEOSensor
+    """
+    from topotrack.simulation import intersection_scenario
+    from topotrack.tracking import simulate_scans
+
+    for name, v in (("lead_time", lead_time), ("duration_after", duration_after)):
+        if not (np.isfinite(v) and v > 0):
+            raise ValueError(f"{name} must be a finite number > 0 seconds, got {v!r}")
+    truth_seed, rng = _child_seeds(seed)
+    knobs = dict(scenario_knobs or {})
+    knobs.setdefault("duration_after", duration_after)
+    trial = intersection_scenario(truth_seed, **knobs)
+    keep = trial.times >= trial.t_intersection - lead_time - 1e-9
+    sensor = make_sensor(sigma_angle=sigma_angle, frame_rate=frame_rate,
+                         clutter_rate=clutter_rate, detection=detection)
+    scans = simulate_scans(times=trial.times[keep], positions=trial.positions[:, keep],
+                           sensor=sensor, seed=rng)
+    return trial, keep, scans, sensor
+
+
+def correction_time(matches, frame_times, t_intersection):
+    """Seconds from ``t_intersection`` to the frame from which the association stays right.
+
+    Per truth, its track after the intersection is its last matched track so
+    far (carried over frames where it is unmatched); the association is right
+    at a frame when every truth's is the track that held it at its last
+    matched frame before ``t_intersection``. The result is the time of the
+    first frame at or after ``t_intersection`` from which it is right up to
+    the end, minus ``t_intersection``: 0 if it never went wrong, NaN if it is
+    wrong at the end (the same verdict as
+    :func:`~topotrack.tracking.metrics.association_correct`).
+
+    Examples
+    --------
+    >>> m = np.array([[3, 4], [3, 4], [4, 3], [3, 4]])
+    >>> correction_time(m, [0.0, 1.0, 2.0, 3.0], 0.5)
+    2.5
+    """
+    matches = np.asarray(matches)
+    t = np.asarray(frame_times, dtype=float)
+    if t.shape != (matches.shape[0],):
+        raise ValueError(f"frame_times must have shape ({matches.shape[0]},), got {t.shape}")
+    after = np.flatnonzero(t >= t_intersection)
+    if after.size == 0:
+        return float("nan")
+    right = np.ones(after.size, dtype=bool)
+    for v in range(matches.shape[1]):
+        before = np.flatnonzero((t < t_intersection) & (matches[:, v] >= 0))
+        if before.size == 0:
+            return float("nan")
+        held = matches[before[-1], v]
+        current = -1
+        for q, k in enumerate(after):
+            if matches[k, v] >= 0:
+                current = matches[k, v]
+            right[q] &= current == held
+    if not right[-1]:
+        return float("nan")
+    wrong = np.flatnonzero(~right)
+    first = 0 if wrong.size == 0 else wrong[-1] + 1
+    return float(t[after[first]] - t_intersection)
+
+
+@dataclass(frozen=True, eq=False)
+class TrialRun:
+    """One tracker on one trial's scans.
+
+    Attributes
+    ----------
+    tracker : str
+    results : list of ScanResult
+    p_speeder : list of dict
+        Per scan, ``{track_id: P(speeder)}`` of the best hypothesis's tracks
+        (0.5 for every track of a tracker without behavior term).
+    metrics : TrackingMetrics
+    correction_time : float
+    runtime : float
+        Seconds spent in the tracker.
+    behavior_updates : tuple of float
+        Scan times at which the behavior term updated some track (empty without one).
+    """
+
+    tracker: str
+    results: list
+    p_speeder: list
+    metrics: object
+    correction_time: float
+    runtime: float
+    behavior_updates: tuple = ()
+
+
+def _make_term(features, window, *, update_interval, model_path, models):
+    from topotrack.tracking.behavior import BehaviorTerm, load_behavior_models
+
+    if models is None:
+        models = load_behavior_models(model_path)
+    return BehaviorTerm(model=models.get(features=features, window=window),
+                        update_interval=update_interval, window=window)
+
+
+def track_trial(trial, keep, scans, sensor, *, tracker="kinematic", max_hypotheses=10,
+                update_interval=5.0, max_distance=10.0, model_path=None, models=None,
+                noise_intensity=1.0):
+    """Run one tracker variant on a trial's scans; returns a :class:`TrialRun`."""
+    from topotrack.tracking import ConstantVelocity, MultipleHypothesisTracker
+    from topotrack.tracking.metrics import evaluate_tracking
+
+    kind, features, window = parse_tracker(tracker)
+    terms = ()
+    if kind == "behavior":
+        terms = (_make_term(features, window, update_interval=update_interval,
+                            model_path=model_path, models=models),)
+    mht = MultipleHypothesisTracker(sensor=sensor, motion=ConstantVelocity(
+        noise_intensity=noise_intensity), terms=terms, max_hypotheses=max_hypotheses)
+    start = time.perf_counter()
+    mht.reset()
+    results, p_speeder, updates = [], [], []
+    for scan in scans:
+        results.append(mht.step(scan))
+        best = mht.hypotheses_[0].tracks
+        if terms:
+            p_speeder.append({nd.track_id: float(nd.term_states[0][1][1]) for nd in best})
+            if any(nd.term_states[0][0] == scan.time and nd.time == scan.time
+                   and nd.term_states[0][2] for nd in best):
+                updates.append(float(scan.time))
+        else:
+            p_speeder.append({nd.track_id: 0.5 for nd in best})
+    runtime = time.perf_counter() - start
+    m = evaluate_tracking(
+        truth_times=trial.times[keep], truth_positions=trial.positions[:, keep, :2],
+        results=results, max_distance=max_distance, t_intersection=trial.t_intersection,
+    )
+    ct = correction_time(m.matches, [r.time for r in results], trial.t_intersection)
+    return TrialRun(tracker=tracker, results=results, p_speeder=p_speeder, metrics=m,
+                    correction_time=ct, runtime=runtime, behavior_updates=tuple(updates))
+
+
+def run_intersection_trial(
+    seed, *, sigma_angle=3e-4, trackers=("kinematic", "behavior"), clutter_rate=2.0,
+    detection=None, max_hypotheses=10, scenario_knobs=None, frame_rate=2.0, lead_time=25.0,
+    duration_after=35.0, update_interval=5.0, max_distance=10.0, model_path=None, models=None,
+):  # fmt: skip
+    """One Monte Carlo trial: one truth, one set of scans, each tracker on them.
+
+    Parameters
+    ----------
+    seed : int
+        Non-negative; the truth and the scans come from it (see the module).
+    sigma_angle : float, default=3e-4
+        Angle noise, radians (300 microradians: about 1.5 m across the line
+        of sight at 5 km, half the 3.2 m lane spacing).
+    trackers : sequence of str, default=("kinematic", "behavior")
+        Variants (see :func:`parse_tracker`).
+    clutter_rate : float, default=2.0
+        Mean false alarms per frame over the 1.2 km square footprint.
+    detection : SpeedDetectionModel, optional
+        Default :class:`~topotrack.tracking.SpeedDetectionModel` ()
+        (:math:`P_D` from 0.02 stopped to 0.95 above about 4 m/s).
+    max_hypotheses : int, default=10
+        As in the paper.
+    scenario_knobs : dict, optional
+        Passed to :func:`~topotrack.simulation.intersection_scenario`.
+    frame_rate : float, default=2.0
+        Sensor frames per second.
+    lead_time, duration_after : float, default=25.0, 35.0
+        Seconds tracked before and after the light turns green.
+    update_interval : float, default=5.0
+        Seconds between behavior updates of a track.
+    max_distance : float, default=10.0
+        Metres: a track further than this from a vehicle does not hold it.
+    model_path : path-like, optional
+        Behavior models file (default the shipped ``data/`` one).
+    models : BehaviorModels, optional
+        Already loaded models (saves reloading in loops).
+
+    Returns
+    -------
+    list of dict
+        One flat record per tracker: ``seed``, ``sigma_angle``, ``tracker``,
+        ``correct`` (bool, both vehicles), ``id_switches``, ``idf1``,
+        ``correction_time`` (s after green, NaN if never), ``position_rmse``
+        (m), ``runtime`` (s, the tracker only), ``n_scans``,
+        ``t_intersection``, ``turns``, ``speeder_lane``, ``clutter_rate``,
+        ``max_hypotheses``, ``frame_rate``, ``lead_time``,
+        ``duration_after``, ``update_interval``, ``window`` (NaN for
+        kinematic), ``features``, ``scenario_knobs`` (a repr string).
+    """
+    if isinstance(trackers, str):
+        raise ValueError(f"trackers must be a sequence of names, got the string {trackers!r}")
+    trackers = tuple(trackers)
+    if not trackers:
+        raise ValueError("trackers must name at least one tracker, got ()")
+    parsed = [parse_tracker(t) for t in trackers]
+    trial, keep, scans, sensor = simulate_trial(
+        seed, sigma_angle=sigma_angle, clutter_rate=clutter_rate, detection=detection,
+        frame_rate=frame_rate, lead_time=lead_time, duration_after=duration_after,
+        scenario_knobs=scenario_knobs,
+    )  # fmt: skip
+    if models is None and any(p[0] == "behavior" for p in parsed):
+        from topotrack.tracking.behavior import load_behavior_models
+
+        models = load_behavior_models(model_path)
+    records = []
+    for name, (_, features, window) in zip(trackers, parsed, strict=True):
+        run = track_trial(trial, keep, scans, sensor, tracker=name,
+                          max_hypotheses=max_hypotheses, update_interval=update_interval,
+                          max_distance=max_distance, models=models)
+        m = run.metrics
+        records.append({
+            "seed": int(seed), "sigma_angle": float(sigma_angle), "tracker": name,
+            "correct": bool(np.all(m.association_correct)),
+            "id_switches": int(m.id_switches), "idf1": float(m.idf1),
+            "correction_time": float(run.correction_time),
+            "position_rmse": float(m.position_rmse), "runtime": float(run.runtime),
+            "n_scans": len(scans), "t_intersection": float(trial.t_intersection),
+            "turns": "/".join(trial.turns),
+            "speeder_lane": int(trial.lanes[int(np.argmax(trial.behavior))]),
+            "clutter_rate": float(clutter_rate), "max_hypotheses": int(max_hypotheses),
+            "frame_rate": float(frame_rate), "lead_time": float(lead_time),
+            "duration_after": float(duration_after), "update_interval": float(update_interval),
+            "window": float("nan") if window is None else float(window),
+            "features": features or "none",
+            "scenario_knobs": repr(sorted((scenario_knobs or {}).items())),
+        })  # fmt: skip
+    return records
