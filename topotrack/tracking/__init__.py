@@ -6,6 +6,7 @@ recursion) -> :mod:`topotrack.tracking.metrics`.
 """
 
 from .measurements import CLUTTER, Scan, simulate_scans
+from .metrics import TrackingMetrics, evaluate_tracking
 from .mht import Hypothesis, MultipleHypothesisTracker, ScanResult, TrackNode, TrackReport
 from .motion import ConstantVelocity
 from .murty import k_best_assignments
@@ -29,9 +30,11 @@ __all__ = [
     "SpeedDetectionModel",
     "TrackNode",
     "TrackReport",
+    "TrackingMetrics",
     "Truth",
     "TypeTerm",
     "crossing_truth",
+    "evaluate_tracking",
     "from_moments",
     "k_best_assignments",
     "predict",

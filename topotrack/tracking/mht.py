@@ -207,7 +207,8 @@ class MultipleHypothesisTracker:
         N-scan pruning: keep only hypotheses that agree with the best on all
         decisions older than ``n_scan`` scans.
     max_iterations : int, default=5
-        Gauss-Newton iterations of the angle update.
+        Most Gauss-Newton iterations of the angle update; they stop earlier once
+        a step is below ``1e-6 * (1 + |x|)`` (a tenth of a millimetre here).
     merge_threshold : float, default=0.0
         Two children with the same tracks (by id and status) merge, their
         probabilities summed, when every pair of their track states is within
@@ -397,6 +398,7 @@ class MultipleHypothesisTracker:
                 Z[j], L,
                 residual=sensor.residual,
                 max_iterations=self.max_iterations,
+                tolerance=1e-6,
             )
         for a, nd in enumerate(nodes):
             prior = _information(Rb[a], zb[a], xbar[a], P[a])
