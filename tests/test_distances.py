@@ -1,0 +1,353 @@
+"""Tests of topotrack.distances: hand-computed cases, gudhi and brute force as oracles, metric
+axioms, matchings."""
+
+import itertools
+import warnings
+
+import gudhi
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from topotrack.distances import bottleneck, wasserstein
+
+INF = np.inf
+
+
+# --------------------------------------------------------------------------------------------
+# Helpers
+# --------------------------------------------------------------------------------------------
+
+
+def _brute_force(a, b, p, q):
+    """W_p (p = inf: bottleneck) of two small finite diagrams, over all bijections.
+
+    The diagrams are completed by one diagonal copy per point of the other diagram (the
+    standard reduction: more copies never help), and every bijection of the completed
+    sets is tried.
+    """
+    a, b = np.asarray(a, float).reshape(-1, 2), np.asarray(b, float).reshape(-1, 2)
+    n, m = len(a), len(b)
+
+    def ground(u, v):
+        return np.linalg.norm(u - v, ord=q)
+
+    def to_diag(u):
+        mid = (u[0] + u[1]) / 2
+        return ground(u, np.array([mid, mid]))
+
+    best = INF
+    for perm in itertools.permutations(range(n + m)):
+        costs = []
+        for r, c in enumerate(perm):
+            if r < n and c < m:
+                costs.append(ground(a[r], b[c]))
+            elif r < n:
+                costs.append(to_diag(a[r]))
+            elif c < m:
+                costs.append(to_diag(b[c]))
+        costs = np.array(costs)
+        value = costs.max(initial=0.0) if p == INF else (costs**p).sum() ** (1 / p)
+        best = min(best, value)
+    return best
+
+
+def _random_diagram(rng, k, *, integer=False, essential=0):
+    if integer:
+        births = rng.integers(0, 5, k).astype(float)
+        deaths = births + rng.integers(0, 4, k)
+    else:
+        births = rng.uniform(-5, 5, k)
+        deaths = births + rng.exponential(1.5, k)
+    d = np.c_[births, deaths]
+    if essential:
+        d = np.r_[d, np.c_[rng.uniform(-5, 5, essential), np.full(essential, INF)]]
+    return d[rng.permutation(len(d))]
+
+
+def _check_matching(a, b, m, q):
+    """Every point appears once; each d is the stated ground distance. Returns d column."""
+    a, b = np.asarray(a, float).reshape(-1, 2), np.asarray(b, float).reshape(-1, 2)
+    i, j = m[:, 0].astype(int), m[:, 1].astype(int)
+    assert sorted(i[i >= 0].tolist()) == list(range(len(a)))
+    assert sorted(j[j >= 0].tolist()) == list(range(len(b)))
+    assert not ((i < 0) & (j < 0)).any()
+    for ii, jj, d in m:
+        ii, jj = int(ii), int(jj)
+        if ii >= 0 and jj >= 0:
+            u, v = a[ii], b[jj]
+            if np.isinf(u).any():
+                fin = np.isfinite(u)
+                expected = np.abs(u[fin] - v[fin]).max()
+            else:
+                expected = np.linalg.norm(u - v, ord=q)
+        else:
+            u = a[ii] if ii >= 0 else b[jj]
+            expected = (u[1] - u[0]) * 2.0 ** (1 / q - 1)
+        assert d == pytest.approx(expected, rel=1e-12, abs=1e-12)
+    return m[:, 2]
+
+
+# --------------------------------------------------------------------------------------------
+# Hand-computed cases
+# --------------------------------------------------------------------------------------------
+
+A2 = [[0.0, 4.0], [1.0, 2.0]]
+B1 = [[0.0, 3.0]]
+
+
+def test_hand_computed_bottleneck():
+    # (0,4) -> (0,3) costs 1 (L-inf); (1,2) -> diagonal costs 1/2.  Sending (0,4) to the
+    # diagonal would cost 2.
+    assert bottleneck(A2, B1) == 1.0
+    d, m = bottleneck(A2, B1, matching=True)
+    np.testing.assert_array_equal(m, [[0, 0, 1.0], [1, -1, 0.5]])
+    assert bottleneck(B1, A2) == 1.0
+
+
+def test_hand_computed_wasserstein():
+    assert wasserstein(A2, B1, p=1) == 1.5
+    assert wasserstein(A2, B1, p=2) == pytest.approx(np.sqrt(1 + 0.25), rel=1e-15)
+    # L1 ground metric: the distance to the diagonal is d - b, so (1,2) costs 1.
+    assert wasserstein(A2, B1, p=1, internal_p=1) == 2.0
+    # L2: (d - b) / sqrt(2) to the diagonal.
+    assert wasserstein([[0.0, 2.0]], [], p=1, internal_p=2) == pytest.approx(np.sqrt(2))
+
+
+def test_empty_and_diagonal_points():
+    empty = np.empty((0, 2))
+    assert bottleneck(empty, empty) == 0.0
+    assert wasserstein([], [], p=1) == 0.0
+    d, m = wasserstein(empty, empty, matching=True)
+    assert d == 0.0 and m.shape == (0, 3)
+    assert bottleneck(empty, [[1.0, 3.0]]) == 1.0
+    # Points on the diagonal cost nothing.
+    assert bottleneck([[2.0, 2.0], [5.0, 5.0]], empty) == 0.0
+    assert wasserstein(A2 + [[7.0, 7.0]], B1, p=2) == wasserstein(A2, B1, p=2)
+
+
+def test_essential_points():
+    # Births of the infinite points are matched in sorted order: |0 - 1| and |2 - 5|.
+    a = [[0.0, 1.0], [0.0, INF], [2.0, INF]]
+    b = [[0.0, 2.0], [1.0, INF], [5.0, INF]]
+    assert bottleneck(a, b) == 3.0
+    assert wasserstein(a, b, p=2) == pytest.approx(np.sqrt(1 + 1 + 9), rel=1e-15)
+    d, m = wasserstein(a, b, p=2, matching=True)
+    np.testing.assert_array_equal(m, [[0, 0, 1.0], [1, 1, 1.0], [2, 2, 3.0]])
+    # Birth -inf: matched by death; (-inf, inf): free among themselves.
+    assert bottleneck([[-INF, 3.0], [-INF, INF]], [[-INF, 1.0], [-INF, INF]]) == 2.0
+    # Different numbers of essential points: infinitely far apart (persim returns a finite
+    # number there).
+    assert bottleneck([[0.0, INF]], [[0.0, INF], [1.0, INF]]) == INF
+    assert wasserstein([[0.0, INF]], [], p=1) == INF
+    d, m = bottleneck([[0.0, INF], [0.0, 1.0]], [[0.5, 1.0]], matching=True)
+    assert d == INF
+    np.testing.assert_array_equal(m, [[0, -1, INF], [1, 0, 0.5]])
+
+
+def test_p_inf_is_bottleneck():
+    rng = np.random.default_rng(5)
+    for _ in range(20):
+        a, b = _random_diagram(rng, 6, essential=1), _random_diagram(rng, 4, essential=1)
+        assert wasserstein(a, b, p=INF) == bottleneck(a, b)
+
+
+# --------------------------------------------------------------------------------------------
+# Oracles
+# --------------------------------------------------------------------------------------------
+
+
+def _oracle_diagrams(seed, count, max_points, essential=True):
+    rng = np.random.default_rng(seed)
+    for t in range(count):
+        ess = int(rng.integers(0, 3)) if essential and t % 3 == 0 else 0
+        yield (
+            _random_diagram(
+                rng, int(rng.integers(0, max_points)), integer=t % 2 == 1, essential=ess
+            ),
+            _random_diagram(
+                rng, int(rng.integers(0, max_points)), integer=t % 2 == 0, essential=ess
+            ),
+        )
+
+
+def test_bottleneck_agrees_with_exact_oracles():
+    # Two exact oracles: hera's bottleneck with delta=0, and gudhi's own exact mode (e=0).
+    # gudhi 3.13's exact mode is known to miss the optimum on some inputs (its matching
+    # search, fixed upstream in gudhi-devel PR 1367); where it disagrees, our returned
+    # matching certifies a smaller maximum cost, so gudhi's value is not the minimum.
+    from gudhi.hera import bottleneck_distance as hera_bottleneck
+
+    disagreements = 0
+    for a, b in _oracle_diagrams(11, 400, 25):
+        d, m = bottleneck(a, b, matching=True)
+        assert _check_matching(a, b, m, INF).max(initial=0.0) == d
+        assert d == pytest.approx(hera_bottleneck(a, b, delta=0), rel=1e-9, abs=1e-12)
+        expected = gudhi.bottleneck_distance(a, b, e=0)
+        if d != pytest.approx(expected, rel=1e-9, abs=1e-12):
+            disagreements += 1
+            assert d < expected
+    assert disagreements <= 8  # 3 of 400 with this seed
+
+
+def test_gudhi_exact_bottleneck_counterexample():
+    # An input on which gudhi 3.13's exact mode returns 1.5164... (b[2] sent to the
+    # diagonal); brute force over all bijections finds 1.3567... (b[2] matched to a[1]).
+    a = np.array([[1.0, 2.0], [0.0, 1.0], [2.0, 3.0]])
+    b = np.array(
+        [
+            [-0.31603941532440505, 1.5286346008476386],
+            [-1.2941238166268434, 0.876800745992198],
+            [-0.6762159806964263, 2.35667172120721],
+        ]
+    )
+    expected = _brute_force(a, b, INF, INF)
+    assert expected == pytest.approx(1.35667172120721, rel=1e-12)
+    d, m = bottleneck(a, b, matching=True)
+    assert d == pytest.approx(expected, rel=1e-12)
+    assert [1, 2] in m[:, :2].tolist()
+
+
+def test_wasserstein_agrees_with_gudhi_pot():
+    pytest.importorskip("ot", reason="gudhi's exact Wasserstein distance needs POT")
+    from gudhi.wasserstein import wasserstein_distance
+
+    for a, b in _oracle_diagrams(12, 100, 25):
+        for p, q in ((1, INF), (2, INF), (1, 1), (2, 2), (3.5, 1), (1.5, 2)):
+            with warnings.catch_warnings():
+                # gudhi warns of an infinite distance; POT of an empty problem.
+                warnings.simplefilter("ignore")
+                expected = wasserstein_distance(a, b, order=p, internal_p=q)
+                d, m = wasserstein(a, b, p=p, internal_p=q, matching=True)
+                assert d == pytest.approx(expected, rel=1e-9, abs=1e-12)
+                costs = _check_matching(a, b, m, q)
+                assert (costs**p).sum() ** (1 / p) == pytest.approx(d, rel=1e-12, abs=1e-12)
+
+
+def test_wasserstein_close_to_gudhi_hera():
+    # Hera's auction algorithm is approximate (relative error delta): a check that needs no
+    # POT.  Hera 3.13 may not terminate on points on the diagonal or on a diagram without
+    # finite points, so it gets finite off-diagonal points only (diagonal points cost
+    # nothing; essential points are tested against POT and by hand).
+    from gudhi.hera import wasserstein_distance
+
+    for a, b in _oracle_diagrams(13, 100, 25, essential=False):
+        a, b = a[a[:, 1] > a[:, 0]], b[b[:, 1] > b[:, 0]]
+        if len(a) == 0 or len(b) == 0:
+            continue
+        for p in (1, 2):
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore")
+                expected = wasserstein_distance(a, b, order=p, internal_p=INF, delta=1e-5)
+            assert wasserstein(a, b, p=p) == pytest.approx(expected, rel=2e-5, abs=1e-12)
+
+
+def test_agrees_with_brute_force_on_small_diagrams():
+    for a, b in _oracle_diagrams(14, 40, 4, essential=False):
+        for p, q in ((1, INF), (2, INF), (2, 2), (3, 1), (INF, INF), (INF, 2)):
+            expected = _brute_force(a, b, p, q)
+            assert wasserstein(a, b, p=p, internal_p=q) == pytest.approx(expected, rel=1e-12)
+        assert bottleneck(a, b) == pytest.approx(_brute_force(a, b, INF, INF), rel=1e-12)
+
+
+# --------------------------------------------------------------------------------------------
+# Properties
+# --------------------------------------------------------------------------------------------
+
+coord = st.floats(-100, 100, allow_nan=False).map(lambda v: round(v, 3))
+
+
+@st.composite
+def diagrams(draw, max_size=7, essential=0):
+    rows = draw(
+        st.lists(st.tuples(coord, st.floats(0, 50, allow_nan=False)), min_size=0, max_size=max_size)
+    )
+    d = np.array([[b, b + length] for b, length in rows], dtype=float).reshape(-1, 2)
+    if essential:
+        births = draw(st.lists(coord, min_size=essential, max_size=essential))
+        d = np.r_[d, np.c_[births, np.full(essential, INF)]]
+    return d
+
+
+orders = st.sampled_from([(1, INF), (2, INF), (2, 2), (1.5, 1), (INF, INF)])
+
+
+@settings(max_examples=60, deadline=None)
+@given(diagrams(essential=1), diagrams(essential=1), orders)
+def test_symmetry_and_matching_consistency(a, b, order):
+    p, q = order
+    dab, mab = wasserstein(a, b, p=p, internal_p=q, matching=True)
+    dba = wasserstein(b, a, p=p, internal_p=q)
+    assert dab == pytest.approx(dba, rel=1e-12, abs=1e-12)
+    costs = _check_matching(a, b, mab, q)
+    total = costs.max(initial=0.0) if p == INF else (costs**p).sum() ** (1 / p)
+    assert total == pytest.approx(dab, rel=1e-12, abs=1e-12)
+
+
+@settings(max_examples=60, deadline=None)
+@given(diagrams(essential=1), orders, st.randoms(use_true_random=False))
+def test_zero_on_equal_diagrams(a, order, rnd):
+    p, q = order
+    shuffled = a[rnd.sample(range(len(a)), len(a))]
+    assert wasserstein(a, shuffled, p=p, internal_p=q) == 0.0
+    assert bottleneck(a, a) == 0.0
+
+
+@settings(max_examples=60, deadline=None)
+@given(diagrams(), diagrams(), diagrams(), orders)
+def test_triangle_inequality(a, b, c, order):
+    p, q = order
+    ab = wasserstein(a, b, p=p, internal_p=q)
+    bc = wasserstein(b, c, p=p, internal_p=q)
+    ac = wasserstein(a, c, p=p, internal_p=q)
+    assert ac <= (ab + bc) * (1 + 1e-12) + 1e-12
+
+
+@settings(max_examples=40, deadline=None)
+@given(diagrams(), diagrams())
+def test_bottleneck_below_wasserstein(a, b):
+    # ||x||_inf <= ||x||_p for the vector of matched costs: W_inf <= W_p for every p.
+    w_inf = bottleneck(a, b)
+    for p in (1, 2, 5):
+        assert w_inf <= wasserstein(a, b, p=p) * (1 + 1e-12) + 1e-12
+
+
+# --------------------------------------------------------------------------------------------
+# Bad input
+# --------------------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    ("diagram", "match"),
+    [
+        ([1.0, 2.0, 3.0], r"a must have shape \(k, 2\).*\(3,\)"),
+        ([[1.0, 2.0, 3.0]], r"a must have shape \(k, 2\).*\(1, 3\)"),
+        ([[1.0, np.nan]], r"a must not hold NaN; got row 0"),
+        ([[0.0, 1.0], [2.0, 1.0]], r"a must have death >= birth; got row 1: \[2.0, 1.0\]"),
+        ([[INF, INF]], r"a must not have birth \+inf"),
+        ([[-INF, -INF]], r"a must not have death -inf"),
+    ],
+)
+def test_bad_diagrams(diagram, match):
+    with pytest.raises(ValueError, match=match):
+        bottleneck(diagram, B1)
+    with pytest.raises(ValueError, match=match):
+        wasserstein(diagram, B1)
+    with pytest.raises(ValueError, match=match.replace("a must", "b must")):
+        wasserstein(B1, diagram)
+
+
+def test_bad_orders_and_flags():
+    with pytest.raises(ValueError, match=r"p must be >= 1 \(or inf\); got 0.5"):
+        wasserstein(A2, B1, p=0.5)
+    with pytest.raises(ValueError, match=r"p must be >= 1 .*got nan"):
+        wasserstein(A2, B1, p=np.nan)
+    with pytest.raises(ValueError, match=r"internal_p must be >= 1 .*got 0.0"):
+        wasserstein(A2, B1, internal_p=0.0)
+    with pytest.raises(TypeError, match=r"p must be a real number"):
+        wasserstein(A2, B1, p="2")
+    with pytest.raises(TypeError, match=r"matching must be a bool; got 1"):
+        bottleneck(A2, B1, matching=1)
+    with pytest.raises(TypeError, match=r"a must hold real numbers"):
+        bottleneck([["x", "y"]], B1)
