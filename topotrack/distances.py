@@ -195,40 +195,60 @@ def _finite_wasserstein(fa, fb, p, q):
     return float(np.sum(cost[rows, cols] ** p)), pairs
 
 
+def _covers(within):
+    """Whether the bipartite graph ``within`` (heavy points x all points, bool) matches
+    every row: a maximum matching (Hopcroft-Karp) has as many edges as there are rows."""
+    if within.shape[0] == 0:
+        return True
+    if not within.any(axis=1).all():
+        return False
+    match = maximum_bipartite_matching(csr_matrix(within), perm_type="column")
+    return bool((match >= 0).all())
+
+
 def _finite_bottleneck(fa, fb, q):
     """Return ``(bottleneck distance, pairs)`` for the finite points.
 
     The distance is the smallest candidate :math:`t` (a ground distance between two
-    points, or of a point to the diagonal) for which the augmented bipartite graph
-    with the edges of cost :math:`\\le t` has a perfect matching (Hopcroft-Karp), found
-    by binary search over the sorted candidates.
+    points, or of a point to the diagonal) for which a matching with all costs
+    :math:`\\le t` exists, found by binary search over the sorted candidates.  The test
+    at :math:`t`: every point farther than :math:`t` from the diagonal (*heavy*) must be
+    matched to a point of the other diagram within :math:`t`, the others may go to the
+    diagonal.  By the Mendelsohn-Dulmage theorem, a matching covering the heavy points
+    of both diagrams exists if and only if one covers those of ``fa`` and one covers
+    those of ``fb``: two maximum bipartite matchings (Hopcroft-Karp) on the pairs within
+    :math:`t`.  The final matching is a perfect matching of the standard augmented
+    graph (each point with its own diagonal copy, diagonal copies among themselves) at
+    the optimal :math:`t`.
     """
     n, m = fa.shape[0], fb.shape[0]
     if n + m == 0:
         return 0.0, []
     cost = _augmented_costs(fa, fb, q)
-    # Every point must go somewhere: t is at least its cheapest option, and at most
-    # the cost of sending every point to the diagonal.
+    ground = cost[:n, :m]
+    da, db = _to_diagonal(fa, q), _to_diagonal(fb, q)
+    # Every point must go somewhere: t is at least its cheapest option, and at most the
+    # cost of sending every point to the diagonal.
     lower = max(cost[:n].min(axis=1).max(initial=0.0), cost[:, :m].min(axis=0).max(initial=0.0))
+    upper = max(da.max(initial=0.0), db.max(initial=0.0))
     candidates = np.unique(cost[np.isfinite(cost)])
-    candidates = candidates[candidates >= lower]
+    candidates = candidates[(candidates >= lower) & (candidates <= upper)]
 
-    def perfect(t):
-        match = maximum_bipartite_matching(csr_matrix(cost <= t), perm_type="column")
-        return match if (match >= 0).all() else None
+    def feasible(t):
+        within = ground <= t
+        return _covers(within[da > t]) and _covers(within[:, db > t].T)
 
-    lo, hi = 0, candidates.size - 1  # perfect(candidates[hi]) holds: all to the diagonal
-    best = perfect(candidates[hi])
+    lo, hi = 0, candidates.size - 1  # feasible(candidates[hi]): all to the diagonal
     while lo < hi:
         mid = (lo + hi) // 2
-        match = perfect(candidates[mid])
-        if match is None:
-            lo = mid + 1
+        if feasible(candidates[mid]):
+            hi = mid
         else:
-            hi, best = mid, match
-    rows = np.arange(n + m)
-    pairs = _pairs_from_assignment(rows, best, cost, np.arange(n), np.arange(m))
-    return float(candidates[hi]), pairs
+            lo = mid + 1
+    t = candidates[hi]
+    match = maximum_bipartite_matching(csr_matrix(cost <= t), perm_type="column")
+    pairs = _pairs_from_assignment(np.arange(n + m), match, cost, np.arange(n), np.arange(m))
+    return float(t), pairs
 
 
 def _split(a, b):
@@ -306,12 +326,16 @@ def bottleneck(a, b, *, matching=False):
     -----
     The finite points are matched exactly: the distance is one of the candidate
     values (a ground distance between two points, or of one point to the diagonal),
-    the smallest for which the bipartite graph of the pairs that cost no more has a
-    perfect matching (Hopcroft-Karp, ``scipy.sparse.csgraph.maximum_bipartite_matching``),
-    found by binary search over the sorted candidates.  Essential points are matched
-    within their category in sorted order of their finite coordinate, at the cost of
-    its difference, as gudhi does.  The paper notes that the distances can be
-    computed by max-flow / min-cut; bipartite matching is that computation.
+    the smallest :math:`t` at which a matching with all costs :math:`\le t` exists,
+    found by binary search over the sorted candidates.  At :math:`t`, the points
+    farther than :math:`t` from the diagonal must be matched within :math:`t` to
+    points of the other diagram; by the Mendelsohn-Dulmage theorem this holds if and
+    only if those of each diagram can be, which two maximum bipartite matchings
+    (Hopcroft-Karp, ``scipy.sparse.csgraph.maximum_bipartite_matching``) decide.
+    Essential points are matched within their category in sorted order of their
+    finite coordinate, at the cost of its difference, as gudhi does.  The paper notes
+    that the distances can be computed by max-flow / min-cut; bipartite matching is
+    that computation.
 
     Examples
     --------
