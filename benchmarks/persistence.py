@@ -13,7 +13,8 @@ each the best of ``--repeats`` interleaved repeats:
 * ``gudhi CubicalComplex loop``: ``CubicalComplex(vertices=x)`` and ``persistence()`` per
   signal, for reference.
 
-The outputs are checked to agree (as sorted arrays) before timing.
+The outputs are checked to agree (as sorted arrays) before timing.  Neither topotrack nor
+gudhi sorts its rows (topotrack's are in the time order of the birth samples).
 """
 
 import argparse
