@@ -309,3 +309,52 @@ def test_threshold_crossing_by_hand_and_censoring():
         mc.threshold_crossing(table, threshold=0)
     with pytest.raises(ValueError, match="every tracker needs a record"):
         mc.threshold_crossing(table[:-1])
+
+
+# ----------------------------------------------------------------------------- the real trial
+
+
+def _real_trackers():
+    # the behavior tracker once its module and its shipped model exist (issue 7)
+    try:
+        from topotrack.tracking.behavior import load_behavior_models
+
+        load_behavior_models()
+    except (ImportError, FileNotFoundError):
+        return ("kinematic",)
+    return ("kinematic", "behavior")
+
+
+@pytest.mark.slow
+def test_real_trial_gives_the_same_table_on_every_backend():
+    # short trials (8 s before green, 12 s after) keep the test fast; same code path
+    short = {"trackers": _real_trackers(), "lead_time": 8.0, "duration_after": 12.0}
+    kw = dict(grid={"sigma_angle": [100e-6, 600e-6]}, n_trials=3, use_cache=False,
+              progress=False, trial_kwargs=short)
+    serial = mc.monte_carlo(mc.DEFAULT_TRIAL, backend="serial", **kw)
+    joblib = mc.monte_carlo(mc.DEFAULT_TRIAL, backend="joblib", n_jobs=2, **kw)
+    dask = mc.monte_carlo(mc.DEFAULT_TRIAL, backend="dask", n_jobs=2, processes=False, **kw)
+    assert len(serial) == 2 * 3 * len(_real_trackers())
+    assert mc.table_digest(serial) == mc.table_digest(joblib) == mc.table_digest(dask)
+    assert {r["sigma_angle"] for r in serial} == {100e-6, 600e-6}
+
+
+@pytest.mark.slow
+def test_detection_trial_is_the_intersection_trial_with_that_curve():
+    from topotrack.experiments.intersection import run_intersection_trial
+    from topotrack.tracking import SpeedDetectionModel
+
+    short = {"trackers": ("kinematic",), "lead_time": 8.0, "duration_after": 12.0}
+    (got,) = mc.detection_trial(4, v_ref=3.0, **short)
+    (want,) = run_intersection_trial(4, detection=SpeedDetectionModel(v_ref=3.0), **short)
+    assert (got["v_ref"], got["p_min"], got["p_max"]) == (3.0, 0.02, 0.95)
+    assert mc.table_digest([{k: got[k] for k in want}]) == mc.table_digest([want])
+
+
+def test_detection_models_enter_the_cache_key(tmp_path):
+    from topotrack.tracking import SpeedDetectionModel
+
+    one = mc._canonical(SpeedDetectionModel(v_ref=1.0), "detection")
+    two = mc._canonical(SpeedDetectionModel(v_ref=2.0), "detection")
+    assert one != two and one["v_ref"] == 1.0
+    assert one == mc._canonical(SpeedDetectionModel(v_ref=1.0), "detection")

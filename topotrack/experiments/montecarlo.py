@@ -31,6 +31,7 @@ import csv
 import dataclasses
 import hashlib
 import importlib
+import inspect
 import json
 import math
 import os
@@ -52,6 +53,7 @@ __all__ = [
     "DEFAULT_TRIAL",
     "NONDETERMINISTIC",
     "deterministic_view",
+    "detection_trial",
     "example_trial",
     "mcnemar_exact",
     "monte_carlo",
@@ -162,6 +164,31 @@ def example_trial(
             }
         )
     return records
+
+
+def detection_trial(seed, *, v_ref, p_min=0.02, p_max=0.95, **kwargs):
+    """The intersection trial with the detection curve set by plain numbers (for sweeps).
+
+    Runs ``run_intersection_trial(seed, detection=SpeedDetectionModel(p_max=p_max,
+    p_min=p_min, v_ref=v_ref), **kwargs)``: detection probability
+
+    .. math::
+
+        P_D(v) = P_{\\min} + (P_{\\max} - P_{\\min})\\left(1 - e^{-v^2/v_0^2}\\right)
+
+    with :math:`v_0` = ``v_ref`` (m/s), :math:`P_{\\min}` = ``p_min``,
+    :math:`P_{\\max}` = ``p_max``. The larger :math:`v_0`, the faster detection
+    fails as the vehicles slow for the light (the paper: "sensor detection
+    degrades as vehicles slow and stop"; it gives no curve). Each record gains
+    ``v_ref``, ``p_min`` and ``p_max``, so the sweep's table has scalar columns.
+    """
+    from topotrack.experiments.intersection import run_intersection_trial
+    from topotrack.tracking import SpeedDetectionModel
+
+    detection = SpeedDetectionModel(p_max=p_max, p_min=p_min, v_ref=v_ref)
+    records = run_intersection_trial(seed, detection=detection, **kwargs)
+    return [{**r, "v_ref": float(v_ref), "p_min": float(p_min), "p_max": float(p_max)}
+            for r in records]
 
 
 # --------------------------------------------------------------------------- the sweep
@@ -550,10 +577,30 @@ def _canonical(value, where):
         return {"__class__": cls, **_canonical(fields, where)}
     if hasattr(value, "get_params"):
         return {"__class__": cls, **_canonical(value.get_params(), where)}
+    params = _init_params(value)
+    if params is not None:
+        return {"__class__": cls, **_canonical(params, where)}
     raise TypeError(
         f"{where} must be built from numbers, strings, sequences, mappings, dataclasses or "
-        f"objects with get_params() so that it can enter the cache key; got {cls}"
+        f"objects that keep their keyword arguments as attributes (scikit-learn style) so "
+        f"that it can enter the cache key; got {cls}"
     )
+
+
+def _init_params(value):
+    """``{name: value}`` of the ``__init__`` parameters an object keeps as attributes, or None."""
+    try:
+        signature = inspect.signature(type(value).__init__)
+    except (TypeError, ValueError):
+        return None
+    names = [
+        p.name
+        for p in signature.parameters.values()
+        if p.name != "self" and p.kind not in (p.VAR_POSITIONAL, p.VAR_KEYWORD)
+    ]
+    if not names or not all(hasattr(value, n) for n in names):
+        return None
+    return {n: getattr(value, n) for n in names}
 
 
 # --------------------------------------------------------------------------- argument checks

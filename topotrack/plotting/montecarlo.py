@@ -1,0 +1,194 @@
+"""Figures of the Monte Carlo study: fig26, the paired difference, the parameter sweeps.
+
+Every helper reads the plain rows of :mod:`topotrack.experiments.montecarlo`
+(:func:`~topotrack.experiments.montecarlo.summarize_trials`,
+:func:`~topotrack.experiments.montecarlo.paired_comparison`,
+:func:`~topotrack.experiments.montecarlo.threshold_crossing`), takes
+``ax=None`` (a new figure if ``None``) and returns the axes; none changes
+global style.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from topotrack.plotting import axis_label, new_axes
+
+__all__ = [
+    "TRACKER_COLORS",
+    "TRACKER_LABELS",
+    "plot_fig26",
+    "plot_paired_difference",
+    "plot_success_rates",
+]
+
+TRACKER_COLORS = {"kinematic": "0.35", "behavior": "#d62728", "behavior-summary": "#1f77b4"}
+"""Colour of each tracker variant (others cycle through matplotlib's defaults)."""
+
+TRACKER_LABELS = {
+    "kinematic": "without topology (kinematic MHT)",
+    "behavior": "with topology (behavior LLR)",
+    "behavior-summary": "mean/max speed features",
+}
+"""Legend label of each tracker variant (others are shown by name)."""
+
+_MICRORADIAN = 1e6
+
+
+def _x_label(x, x_scale):
+    if x == "sigma_angle" and x_scale == _MICRORADIAN:
+        return axis_label("angular measurement noise $\\sigma_\\theta$", "µrad")
+    return x if x_scale == 1 else f"{x} (x {x_scale:g})"
+
+
+def plot_success_rates(
+    summary, *, x="sigma_angle", x_scale=None, xlabel=None, trackers=None, crossings=None,
+    ax=None, title=None,
+):
+    """Success rate against a swept parameter, one line per tracker, Wilson error bars.
+
+    Parameters
+    ----------
+    summary : list of dict
+        From :func:`~topotrack.experiments.montecarlo.summarize_trials` with
+        ``by=x``.
+    x : str, default="sigma_angle"
+        The swept key.
+    x_scale : float, default=None
+        Multiplies ``x`` for the axis; ``None``: :math:`10^6` for
+        ``sigma_angle`` (radians to microradians), else 1.
+    xlabel : str, default=None
+        Axis label; a default is made from ``x``.
+    trackers : sequence of str, default=None
+        Which trackers, in legend order (default: all, first seen first).
+    crossings : list of dict, default=None
+        From :func:`~topotrack.experiments.montecarlo.threshold_crossing`:
+        a dashed line at each finite crossing, its interval shaded, the
+        threshold drawn dotted.
+    ax : matplotlib Axes, default=None
+    title : str, default=None
+
+    Returns
+    -------
+    Axes
+
+    Examples
+    --------
+    >>> rows = [{"sigma_angle": s, "tracker": t, "success_rate": r, "success_low": r - 0.1,
+    ...          "success_high": min(r + 0.1, 1.0)}
+    ...         for t, rates in (("kinematic", (0.9, 0.5)), ("behavior", (1.0, 0.9)))
+    ...         for s, r in zip((1e-4, 5e-4), rates)]
+    >>> ax = plot_success_rates(rows)
+    >>> [t.get_text() for t in ax.get_legend().get_texts()]
+    ['without topology (kinematic MHT)', 'with topology (behavior LLR)']
+    >>> [float(v) for v in ax.lines[0].get_xdata()]
+    [100.0, 500.0]
+    """
+    ax = new_axes(ax)
+    if x_scale is None:
+        x_scale = _MICRORADIAN if x == "sigma_angle" else 1.0
+    if trackers is None:
+        trackers = list(dict.fromkeys(r["tracker"] for r in summary))
+    for tracker in trackers:
+        rows = sorted((r for r in summary if r["tracker"] == tracker), key=lambda r: r[x])
+        if not rows:
+            raise ValueError(f"trackers names {tracker!r}, which summary does not hold")
+        xs = np.array([r[x] for r in rows], dtype=float) * x_scale
+        rate = np.array([r["success_rate"] for r in rows])
+        err = np.array([[r["success_rate"] - r["success_low"] for r in rows],
+                        [r["success_high"] - r["success_rate"] for r in rows]])
+        ax.errorbar(
+            xs, rate, yerr=err, marker="o", capsize=3, color=TRACKER_COLORS.get(tracker),
+            label=TRACKER_LABELS.get(tracker, tracker),
+        )
+    if crossings:
+        threshold = crossings[0]["threshold"]
+        ax.axhline(threshold, color="0.5", linestyle=":", linewidth=1)
+        for c in crossings:
+            if c["tracker"] not in trackers or not math.isfinite(c["crossing"]):
+                continue
+            color = TRACKER_COLORS.get(c["tracker"])
+            ax.axvline(c["crossing"] * x_scale, color=color, linestyle="--", linewidth=1)
+            low, high = c["crossing_low"], c["crossing_high"]
+            if math.isfinite(low) and math.isfinite(high):
+                ax.axvspan(low * x_scale, high * x_scale, color=color or "0.5", alpha=0.12)
+    ax.set_ylim(-0.03, 1.03)
+    ax.set_xlabel(xlabel or _x_label(x, x_scale))
+    ax.set_ylabel("correct association through the intersection")
+    ax.legend(loc="lower left")
+    if title:
+        ax.set_title(title)
+    return ax
+
+
+def plot_fig26(summary, *, crossings=None, n_trials=None, ax=None):
+    """The paper's fig26: association success against angular noise, with and without topology.
+
+    :func:`plot_success_rates` over ``sigma_angle`` in microradians, with the
+    paper's title; ``n_trials`` goes into the title when given.
+
+    Examples
+    --------
+    >>> rows = [{"sigma_angle": 1e-4, "tracker": "kinematic", "success_rate": 1.0,
+    ...          "success_low": 0.8, "success_high": 1.0}]
+    >>> plot_fig26(rows, n_trials=20).get_title()
+    'Monte Carlo association performance (20 trials per level, 95% Wilson intervals)'
+    """
+    ax = plot_success_rates(summary, x="sigma_angle", crossings=crossings, ax=ax)
+    what = f"{n_trials} trials per level, " if n_trials else ""
+    ax.set_title(f"Monte Carlo association performance ({what}95% Wilson intervals)")
+    return ax
+
+
+def plot_paired_difference(
+    paired, *, x="sigma_angle", x_scale=None, xlabel=None, ax=None, annotate=True, title=None,
+):
+    """Paired difference of success rates (treatment minus baseline) with Newcombe intervals.
+
+    Each point is :math:`(c - b)/n` at one level, where :math:`c` (:math:`b`)
+    counts the trials only the treatment (only the baseline) got right; the
+    bars are Newcombe's paired 95% interval and, with ``annotate``, the
+    McNemar exact p-value is written above each point.
+
+    Parameters
+    ----------
+    paired : list of dict
+        From :func:`~topotrack.experiments.montecarlo.paired_comparison`.
+    x, x_scale, xlabel, ax, title
+        As in :func:`plot_success_rates`.
+    annotate : bool, default=True
+        Write the p-values.
+
+    Returns
+    -------
+    Axes
+
+    Examples
+    --------
+    >>> rows = [{"sigma_angle": 3e-4, "difference": 0.2, "difference_low": 0.05,
+    ...          "difference_high": 0.35, "mcnemar_p": 0.004}]
+    >>> [t.get_text() for t in plot_paired_difference(rows).texts]
+    ['p=0.004']
+    """
+    ax = new_axes(ax)
+    if x_scale is None:
+        x_scale = _MICRORADIAN if x == "sigma_angle" else 1.0
+    rows = sorted(paired, key=lambda r: r[x])
+    xs = np.array([r[x] for r in rows], dtype=float) * x_scale
+    diff = np.array([r["difference"] for r in rows])
+    err = np.array([[r["difference"] - r["difference_low"] for r in rows],
+                    [r["difference_high"] - r["difference"] for r in rows]])
+    ax.axhline(0.0, color="0.5", linewidth=1)
+    ax.errorbar(xs, diff, yerr=err, marker="s", capsize=3, color=TRACKER_COLORS["behavior"],
+                linestyle="-")
+    if annotate:
+        for xi, r in zip(xs, rows, strict=True):
+            ax.annotate(f"p={r['mcnemar_p']:.2g}", (xi, r["difference_high"]),
+                        textcoords="offset points", xytext=(0, 4), ha="center", fontsize=8)
+    ax.set_xlabel(xlabel or _x_label(x, x_scale))
+    ax.set_ylabel("success with topology minus without")
+    if title:
+        ax.set_title(title)
+    return ax
