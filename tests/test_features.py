@@ -9,22 +9,26 @@ from sklearn.pipeline import Pipeline
 from topotrack.features import BinnedDiagram, SublevelDiagrams, check_diagram, skew, unskew
 
 
-def _cell_by_definition(b, life, r_v, r_h, alpha0, alpha1, beta):
-    """The paper's partition, written out interval by interval (the oracle)."""
-    s_v = beta / (r_v - 1)
+def _cell_by_definition(b, life, r_v, r_h, alpha0, alpha1, beta, zero_row=False):
+    """The paper's partition, written out interval by interval (the oracle).
+
+    ``zero_row=False``: rows [0, s], (s, 2s], ..., (beta, inf] with s = beta / (r_v - 1).
+    ``zero_row=True``: rows {0}, (0, s], (s, 2s], ..., (beta, inf] with s = beta / (r_v - 2).
+    """
+    n_even = r_v - 2 if zero_row else r_v - 1
+    first = 1 if zero_row else 0
+    s_v = beta / n_even
     s_h = (alpha1 - alpha0) / (r_h - 2)
-    rows = [
-        (i, lo, hi) for i, (lo, hi) in enumerate((k * s_v, (k + 1) * s_v) for k in range(r_v - 1))
-    ]
     row = None
     if life > beta:
         row = r_v - 1
     elif life == 0:
         row = 0
     else:
-        for i, lo, hi in rows:
+        for k in range(n_even):
+            lo, hi = k * s_v, (k + 1) * s_v
             if lo < life <= hi + 1e-12 * max(1.0, hi):
-                row = i
+                row = first + k
                 break
     if b <= alpha0:
         col = 0
@@ -55,8 +59,10 @@ def test_skew_roundtrip_and_values():
 
 
 def test_hand_computed_bins():
+    # The former partition (zero_row=False, no longer the default):
     # r_v=3 rows: [0, .5], (.5, 1], (1, inf]; r_h=4 columns: (-inf, 0], (0, 1], (1, 2], (2, inf)
-    binner = BinnedDiagram(r_v=3, r_h=4, alpha0=0.0, alpha1=2.0, beta=1.0).fit([[[0, 1]]])
+    binner = BinnedDiagram(r_v=3, r_h=4, alpha0=0.0, alpha1=2.0, beta=1.0, zero_row=False)
+    binner.fit([[[0, 1]]])
     diagram = [
         [0.0, 0.0],
         [0.0, 0.5],
@@ -73,16 +79,64 @@ def test_hand_computed_bins():
     np.testing.assert_array_equal(binner.birth_edges_, [-np.inf, 0.0, 1.0, 2.0, np.inf])
 
 
+def test_hand_computed_bins_zero_row():
+    # zero_row=True, r_v=4, beta=1: rows {0}, (0, .5], (.5, 1], (1, inf];
+    # r_h=4 columns: (-inf, 0], (0, 1], (1, 2], (2, inf)
+    binner = BinnedDiagram(r_v=4, r_h=4, alpha0=0.0, alpha1=2.0, beta=1.0).fit([[[0, 1]]])
+    diagram = [
+        [0.0, 0.0],  # lifetime 0: row 0, birth at alpha0: column 0
+        [0.0, 0.5],  # (0, .5]: row 1
+        [0.25, 0.25 + 1e-9],  # the smallest positive lifetime is not in the zero row
+        [0.25, 1.25],  # lifetime 1 = beta: row 2 (right-closed), birth .25: column 1
+        [1.0, 5.0],  # overflow row 3, column 1 (birth 1 is in (0, 1])
+        [2.0, 2.0],  # row 0, column 2
+        [2.5, 2.6],  # row 1, column 3 (birth above alpha1)
+        [0.0, np.inf],  # essential: overflow row
+    ]
+    rows, cols = binner.bin_indices(diagram)
+    np.testing.assert_array_equal(rows, [0, 1, 1, 2, 3, 0, 1, 3])
+    np.testing.assert_array_equal(cols, [0, 0, 1, 1, 1, 2, 3, 0])
+    np.testing.assert_array_equal(binner.lifetime_edges_, [0.0, 0.0, 0.5, 1.0, np.inf])
+    counts = binner.transform([diagram]).reshape(4, 4)
+    np.testing.assert_array_equal(counts, [[1, 0, 1, 0], [1, 1, 0, 1], [0, 1, 0, 0], [1, 1, 0, 0]])
+
+
+def test_defaults():
+    # The defaults chosen by the cross-validation study of topotrack.experiments.binning.
+    params = BinnedDiagram().get_params()
+    assert params["zero_row"] is True
+    assert params["lifetime_quantile"] == 0.75
+    assert (params["r_v"], params["r_h"]) == (15, 8)
+    assert params["birth_quantiles"] == (0.05, 0.95)
+
+
+def test_zero_row_holds_exactly_the_diagonal_points_of_augmented_diagrams():
+    rng = np.random.default_rng(7)
+    signals = np.cumsum(rng.normal(size=(8, 40)), axis=1)
+    diagrams = SublevelDiagrams().fit_transform(signals)
+    binner = BinnedDiagram(r_v=5, r_h=4).fit(diagrams)
+    images = binner.to_images(binner.transform(diagrams))
+    n_diagonal = [int(np.sum(d[:, 1] == d[:, 0])) for d in diagrams]
+    np.testing.assert_array_equal(images[:, 0, :].sum(axis=1), n_diagonal)
+    np.testing.assert_array_equal(images.sum(axis=(1, 2)), 40)
+    # The former partition mixes them with the short lifetimes: row 0 holds more.
+    old = BinnedDiagram(r_v=5, r_h=4, zero_row=False).fit(diagrams)
+    old_images = old.to_images(old.transform(diagrams))
+    assert np.all(old_images[:, 0, :].sum(axis=1) >= n_diagonal)
+    assert np.any(old_images[:, 0, :].sum(axis=1) > n_diagonal)
+
+
 @settings(max_examples=40, deadline=None)
 @given(
-    st.integers(2, 8),
+    st.booleans(),
+    st.integers(3, 8),
     st.integers(3, 9),
     st.integers(0, 2**32 - 1),
 )
-def test_every_point_in_exactly_the_defined_cell(r_v, r_h, seed):
+def test_every_point_in_exactly_the_defined_cell(zero_row, r_v, r_h, seed):
     rng = np.random.default_rng(seed)
     diagrams = _random_diagrams(rng, 5, 20)
-    binner = BinnedDiagram(r_v=r_v, r_h=r_h).fit(diagrams)
+    binner = BinnedDiagram(r_v=r_v, r_h=r_h, zero_row=zero_row).fit(diagrams)
     counts = binner.transform(diagrams)
     np.testing.assert_array_equal(counts.sum(axis=1), [len(d) for d in diagrams])
     for d, row_counts in zip(diagrams, counts, strict=True):
@@ -90,7 +144,7 @@ def test_every_point_in_exactly_the_defined_cell(r_v, r_h, seed):
         for b, death in d:
             expected[
                 _cell_by_definition(
-                    b, death - b, r_v, r_h, binner.alpha0_, binner.alpha1_, binner.beta_
+                    b, death - b, r_v, r_h, binner.alpha0_, binner.alpha1_, binner.beta_, zero_row
                 )
             ] += 1
         np.testing.assert_array_equal(row_counts.reshape(r_v, r_h), expected)
@@ -105,6 +159,8 @@ def test_parameters_learned_from_training_data_only():
     births = np.concatenate([d[:, 0] for d in train])
     assert learned[0] == pytest.approx(np.quantile(births, 0.05))
     assert learned[1] == pytest.approx(np.quantile(births, 0.95))
+    lifetimes = np.concatenate([d[:, 1] - d[:, 0] for d in train])
+    assert learned[2] == pytest.approx(np.quantile(lifetimes[lifetimes > 0], 0.75))
     binner.transform(test)
     assert (binner.alpha0_, binner.alpha1_, binner.beta_) == learned
     refit = clone(binner).fit(test)
@@ -140,7 +196,9 @@ def test_augmented_diagrams_count_every_sample_in_a_pipeline():
 @pytest.mark.parametrize(
     ("params", "match"),
     [
-        ({"r_v": 1}, "r_v must be an integer >= 2"),
+        ({"r_v": 1, "zero_row": False}, "r_v must be an integer >= 2, got 1"),
+        ({"r_v": 2}, r"r_v must be an integer >= 3 with zero_row=True .*, got 2"),
+        ({"zero_row": "yes"}, "zero_row must be True or False, got 'yes'"),
         ({"r_h": 2}, "r_h must be an integer >= 3"),
         ({"r_v": 2.5}, "r_v must be an integer"),
         ({"beta": 0.0}, "beta must be > 0"),

@@ -170,7 +170,21 @@ class BinnedDiagram(TransformerMixin, BaseEstimator):
     A diagram point :math:`(b, d)` is skewed to birth :math:`b` and lifetime
     :math:`\\ell = d - b \\ge 0` and counted in cell :math:`(i, j)` of an
     :math:`r_v \\times r_h` grid, with rows :math:`I_i` (lifetime) and
-    columns :math:`J_j` (birth):
+    columns :math:`J_j` (birth).  With ``zero_row=True`` (the default) the
+    zero-lifetime points (the diagonal points that the augmented diagram adds)
+    have a row of their own and :math:`(0, \\beta]` is split over the
+    :math:`r_v - 2` rows above it:
+
+    .. math::
+
+        I_i = \\begin{cases}
+            \\{0\\} & i = 0 \\\\
+            ((i - 1)\\, s_v, i\\, s_v] & 0 < i < r_v - 1 \\\\
+            (\\beta, \\infty] & i = r_v - 1
+        \\end{cases}
+        \\qquad s_v = \\frac{\\beta}{r_v - 2};
+
+    with ``zero_row=False`` row 0 also holds the shortest positive lifetimes:
 
     .. math::
 
@@ -179,20 +193,44 @@ class BinnedDiagram(TransformerMixin, BaseEstimator):
             (i\\, s_v, (i + 1)\\, s_v] & 0 < i < r_v - 1 \\\\
             (\\beta, \\infty] & i = r_v - 1
         \\end{cases}
-        \\qquad
+        \\qquad s_v = \\frac{\\beta}{r_v - 1}.
+
+    The columns are the same in both cases,
+
+    .. math::
+
         J_j = \\begin{cases}
             (-\\infty, \\alpha_0] & j = 0 \\\\
             (\\alpha_0 + (j-1) s_h, \\alpha_0 + j s_h] & 0 < j < r_h - 1 \\\\
             (\\alpha_1, \\infty) & j = r_h - 1
         \\end{cases}
+        \\qquad s_h = \\frac{\\alpha_1 - \\alpha_0}{r_h - 2}.
 
-    with bin sizes :math:`s_v = \\beta / (r_v - 1)` and
-    :math:`s_h = (\\alpha_1 - \\alpha_0) / (r_h - 2)`.  Every point of a
-    diagram lands in exactly one cell (essential points with infinite death in
-    the top row), so each row of the output sums to the number of points.
-    The output column of cell :math:`(i, j)` is ``i * r_h + j``; reshape a row
-    to :attr:`feature_shape_` to see it as an image (row 0 = shortest
-    lifetimes, column 0 = earliest births).
+    Every point of a diagram lands in exactly one cell (essential points with
+    infinite death in the top row), so each row of the output sums to the
+    number of points.  The output column of cell :math:`(i, j)` is
+    ``i * r_h + j``; reshape a row to :attr:`feature_shape_` to see it as an
+    image (row 0 = shortest lifetimes, column 0 = earliest births).
+
+    **Why a zero row, and the defaults.**  An augmented diagram of a signal of
+    :math:`n` samples has :math:`n` points, of which only the local minima
+    (about 55 of 359 for a SUMO speed function) are off the diagonal.  On our
+    SUMO data the two classes differ most in the *short* positive lifetimes
+    (speed dithering: the median positive speed lifetime is 0.12 m/s for
+    normal and 0.53 m/s for aggressive drivers), while :math:`\\beta` at the
+    95 % quantile is set by the rare long lifetimes of stops (about 15 m/s).
+    With the former defaults (``zero_row=False``, ``lifetime_quantile=0.95``,
+    10 x 10 bins) row 0 was 1.6 m/s tall and all those short pairs shared it
+    with about 300 diagonal points per path.  The defaults now are a zero row,
+    :math:`\\beta` at the 75 % quantile (the long lifetimes go to the overflow
+    row) and 15 x 8 bins (fewer birth columns, so the hundreds of diagonal
+    counts do not swamp the naive Bayes models), chosen by 5-fold
+    cross-validation on training paths only
+    (:mod:`topotrack.experiments.binning`): mean cross-validated error over
+    the three functions and three models 8.1 % against 15.2 % for the former
+    defaults.  Of the three changes the lifetime quantile and the birth
+    resolution matter most; the zero row is worth up to 5 points where the
+    diagonal row would mix with the short pairs and ties elsewhere.
 
     **Erratum.**  The paper defines :math:`s_v = (r_v - 1)/\\beta` and
     :math:`s_h = (r_h - 2)/(\\alpha_1 - \\alpha_0)` and calls them bin heights
@@ -200,19 +238,22 @@ class BinnedDiagram(TransformerMixin, BaseEstimator):
     columns :math:`J_j = ((j-1)s_h, j s_h]` ignore :math:`\\alpha_0`, so they
     would not tile :math:`(\\alpha_0, \\alpha_1]`; and its rows partition
     :math:`(0, \\infty)`, leaving out the zero-lifetime points that the
-    augmented diagram adds.  We implement the partition the paper describes:
-    :math:`[0, \\beta]` split evenly into :math:`r_v - 1` rows (zero lifetimes
-    in the lowest), :math:`(\\alpha_0, \\alpha_1]` split evenly into
-    :math:`r_h - 2` columns, and the three overflow regions.  The paper counts
-    its rows from the top (:math:`I_1` is the overflow row); our row ``i`` is
-    its :math:`I_{r_v - i}`.
+    augmented diagram adds.  ``zero_row=True`` keeps the paper's partition of
+    :math:`(0, \\infty)` for the off-diagonal points (:math:`(0, \\beta]` split
+    evenly, plus the overflow row) and gives the zero lifetimes the extra row
+    the paper omits; ``zero_row=False`` is the reading in which
+    :math:`[0, \\beta]` is split evenly into :math:`r_v - 1` rows (zero
+    lifetimes in the lowest).  The paper counts its rows from the top
+    (:math:`I_1` is the overflow row); our row ``i`` is its :math:`I_{r_v - i}`.
 
     Parameters
     ----------
-    r_v : int, default=10
-        Vertical resolution (lifetime rows), at least 2.
-    r_h : int, default=10
-        Horizontal resolution (birth columns), at least 3.
+    r_v : int, default=15
+        Vertical resolution (lifetime rows), at least 2 (3 with ``zero_row``).
+        (It was 10 before the cross-validation study.)
+    r_h : int, default=8
+        Horizontal resolution (birth columns), at least 3.  (It was 10 before
+        the cross-validation study.)
     alpha0, alpha1 : float, default=None
         Births at or below ``alpha0`` and above ``alpha1`` go to the outer
         columns.  ``None``: learned in :meth:`fit` as the
@@ -220,11 +261,15 @@ class BinnedDiagram(TransformerMixin, BaseEstimator):
     beta : float, default=None
         Lifetimes above ``beta`` go to the top row.  ``None``: learned in
         :meth:`fit` as the ``lifetime_quantile`` of the training diagrams'
-        positive finite lifetimes.
+        positive finite lifetimes (the off-diagonal points only).
     birth_quantiles : (float, float), default=(0.05, 0.95)
         Quantiles of the training births for unset ``alpha0`` and ``alpha1``.
-    lifetime_quantile : float, default=0.95
-        Quantile of the positive finite training lifetimes for an unset ``beta``.
+    lifetime_quantile : float, default=0.75
+        Quantile of the positive finite training lifetimes for an unset
+        ``beta``.  (It was 0.95 before the cross-validation study.)
+    zero_row : bool, default=True
+        Give the zero lifetimes row 0 to themselves (see above); ``False``
+        restores the former partition.
     sparse_output : bool, default=False
         Return a ``scipy.sparse`` CSR matrix instead of a dense array.
 
@@ -235,7 +280,8 @@ class BinnedDiagram(TransformerMixin, BaseEstimator):
     birth_edges_ : (r_h + 1,) ndarray
         Column edges ``[-inf, alpha0, ..., alpha1, inf]``.
     lifetime_edges_ : (r_v + 1,) ndarray
-        Row edges ``[0, s_v, ..., beta, inf]``.
+        Row edges: ``[0, 0, s_v, ..., beta, inf]`` with ``zero_row`` (row 0
+        is the single value 0), ``[0, s_v, ..., beta, inf]`` without.
     feature_shape_ : (int, int)
         ``(r_v, r_h)``.
     n_features_out_ : int
@@ -248,24 +294,38 @@ class BinnedDiagram(TransformerMixin, BaseEstimator):
 
     Examples
     --------
-    >>> binner = BinnedDiagram(r_v=3, r_h=4, alpha0=0.0, alpha1=2.0, beta=1.0)
-    >>> X = binner.fit_transform([[[0.5, 0.5], [0.5, 1.2], [1.5, 9.0], [-1.0, 0.0]]])
-    >>> X.reshape(binner.feature_shape_)
-    array([[0, 1, 0, 0],
+    The paper's partition read with zero lifetimes in the lowest row:
+
+    >>> binner = BinnedDiagram(r_v=3, r_h=4, alpha0=0.0, alpha1=2.0, beta=1.0, zero_row=False)
+    >>> diagram = [[0.5, 0.5], [0.5, 1.2], [1.5, 9.0], [-1.0, 0.0], [0.2, 0.4]]
+    >>> binner.fit_transform([diagram]).reshape(binner.feature_shape_)
+    array([[0, 2, 0, 0],
            [1, 1, 0, 0],
            [0, 0, 1, 0]])
+
+    With the zero row, the diagonal point ``(0.5, 0.5)`` is alone in row 0
+    and ``(0, 1]`` is one row:
+
+    >>> binner = BinnedDiagram(r_v=3, r_h=4, alpha0=0.0, alpha1=2.0, beta=1.0)
+    >>> binner.fit_transform([diagram]).reshape(binner.feature_shape_)
+    array([[0, 1, 0, 0],
+           [1, 2, 0, 0],
+           [0, 0, 1, 0]])
+    >>> binner.lifetime_edges_
+    array([ 0.,  0.,  1., inf])
     """
 
     def __init__(
         self,
         *,
-        r_v=10,
-        r_h=10,
+        r_v=15,
+        r_h=8,
         alpha0=None,
         alpha1=None,
         beta=None,
         birth_quantiles=(0.05, 0.95),
-        lifetime_quantile=0.95,
+        lifetime_quantile=0.75,
+        zero_row=True,
         sparse_output=False,
     ):
         self.r_v = r_v
@@ -275,12 +335,19 @@ class BinnedDiagram(TransformerMixin, BaseEstimator):
         self.beta = beta
         self.birth_quantiles = birth_quantiles
         self.lifetime_quantile = lifetime_quantile
+        self.zero_row = zero_row
         self.sparse_output = sparse_output
 
     def _check_params(self):
-        for name, value, low in (("r_v", self.r_v, 2), ("r_h", self.r_h, 3)):
+        if not isinstance(self.zero_row, bool | np.bool_):
+            raise ValueError(f"zero_row must be True or False, got {self.zero_row!r}")
+        r_v_low = 3 if self.zero_row else 2
+        for name, value, low in (("r_v", self.r_v, r_v_low), ("r_h", self.r_h, 3)):
             if isinstance(value, bool) or not isinstance(value, numbers.Integral) or value < low:
-                raise ValueError(f"{name} must be an integer >= {low}, got {value!r}")
+                rule = f"an integer >= {low}"
+                if name == "r_v" and self.zero_row:
+                    rule += " with zero_row=True (the zero row, one row for (0, beta], overflow)"
+                raise ValueError(f"{name} must be {rule}, got {value!r}")
         for name in ("alpha0", "alpha1", "beta"):
             value = getattr(self, name)
             if value is not None and (
@@ -346,7 +413,12 @@ class BinnedDiagram(TransformerMixin, BaseEstimator):
         self.alpha0_, self.alpha1_, self.beta_ = alpha0, alpha1, beta
         inner = np.linspace(alpha0, alpha1, self.r_h - 1)
         self.birth_edges_ = np.concatenate([[-np.inf], inner, [np.inf]])
-        self.lifetime_edges_ = np.concatenate([np.linspace(0.0, beta, self.r_v), [np.inf]])
+        if self.zero_row:
+            # Edges 0, 0, s_v, ...: searchsorted(side="left") sends exactly 0 to row 0.
+            rows = np.concatenate([[0.0], np.linspace(0.0, beta, self.r_v - 1)])
+        else:
+            rows = np.linspace(0.0, beta, self.r_v)
+        self.lifetime_edges_ = np.concatenate([rows, [np.inf]])
         self.feature_shape_ = (self.r_v, self.r_h)
         self.n_features_out_ = self.r_v * self.r_h
         return self
