@@ -118,3 +118,20 @@ def test_bad_window_arguments():
         behavior.behavior_functions(np.zeros((3, 2)), np.arange(3.0), kinds=["jerk"])
     with pytest.raises(ValueError, match="at least 3 samples"):
         behavior.acceleration(np.zeros((2, 2)), [0.0, 1.0])
+
+
+def test_batch_with_per_track_times_and_bad_tracks():
+    rng = np.random.default_rng(8)
+    p = rng.normal(size=(3, 15, 2))
+    t = np.cumsum(rng.uniform(0.5, 1.5, size=(3, 15)), axis=1)
+    out = behavior.behavior_functions(p, t, kinds=["acceleration"])["acceleration"]
+    single = [behavior.acceleration(pi, ti) for pi, ti in zip(p, t, strict=True)]
+    np.testing.assert_allclose(out, np.stack(single))
+    p[2, 4, 1] = np.nan
+    with pytest.raises(ValueError, match="NaN or inf values in track 2"):
+        behavior.behavior_functions(p, t[0])
+    with pytest.raises(ValueError, match=r"times must have shape \(n,\) or \(n_tracks, n\)"):
+        behavior.behavior_functions(p, t[:2])
+    t[1, 3] = t[1, 2]
+    with pytest.raises(ValueError, match="strictly increasing"):
+        behavior.behavior_functions(np.zeros((3, 15, 2)), t)

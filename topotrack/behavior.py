@@ -71,6 +71,36 @@ def _require_samples(n, needed, what):
         raise ValueError(f"{what} needs at least {needed} samples, got {n}")
 
 
+# Kernels: positions (..., n, d), times (..., n), already validated.
+
+
+def _velocity(p, t):
+    return np.diff(p, axis=-2) / np.diff(t, axis=-1)[..., None]
+
+
+def _speed(p, t):
+    return np.linalg.norm(_velocity(p, t), axis=-1)
+
+
+def _acceleration(p, t):
+    dv = np.diff(_velocity(p, t), axis=-2) / np.diff(_midpoints(t), axis=-1)[..., None]
+    return np.linalg.norm(dv, axis=-1)
+
+
+def _turning(p, t):
+    v = _velocity(p, t)
+    if v.shape[-1] == 2:
+        v = np.concatenate([v, np.zeros(v.shape[:-1] + (1,))], axis=-1)
+    s = np.linalg.norm(v, axis=-1)
+    cross = np.linalg.norm(np.cross(v[..., :-1, :], v[..., 1:, :]), axis=-1)
+    denom = s[..., :-1] * s[..., 1:]
+    sin_theta = np.divide(cross, denom, out=np.zeros_like(cross), where=denom > 0)
+    return 0.5 * (s[..., :-1] + s[..., 1:]) * sin_theta
+
+
+_KERNELS = {"speed": (_speed, 2), "acceleration": (_acceleration, 3), "turning": (_turning, 3)}
+
+
 def velocity(positions, times):
     """Backward-difference velocity :math:`v_i = (p_i - p_{i-1}) / (t_i - t_{i-1})`.
 
@@ -94,7 +124,7 @@ def velocity(positions, times):
     """
     positions, times = _validate_track(positions, times)
     _require_samples(times.size, 2, "velocity")
-    return np.diff(positions, axis=0) / np.diff(times)[:, None]
+    return _velocity(positions, times)
 
 
 def speed(positions, times):
@@ -105,11 +135,13 @@ def speed(positions, times):
     >>> speed([[0, 0], [3, 4], [3, 4]], [0.0, 1.0, 3.0])
     array([5., 0.])
     """
-    return np.linalg.norm(velocity(positions, times), axis=1)
+    positions, times = _validate_track(positions, times)
+    _require_samples(times.size, 2, "speed")
+    return _speed(positions, times)
 
 
 def _midpoints(times):
-    return 0.5 * (times[1:] + times[:-1])
+    return 0.5 * (times[..., 1:] + times[..., :-1])
 
 
 def acceleration(positions, times):
@@ -128,9 +160,7 @@ def acceleration(positions, times):
     """
     positions, times = _validate_track(positions, times)
     _require_samples(times.size, 3, "acceleration")
-    v = np.diff(positions, axis=0) / np.diff(times)[:, None]
-    dv = np.diff(v, axis=0) / np.diff(_midpoints(times))[:, None]
-    return np.linalg.norm(dv, axis=1)
+    return _acceleration(positions, times)
 
 
 def turning(positions, times):
@@ -151,14 +181,7 @@ def turning(positions, times):
     """
     positions, times = _validate_track(positions, times)
     _require_samples(times.size, 3, "turning")
-    v = np.diff(positions, axis=0) / np.diff(times)[:, None]
-    if v.shape[1] == 2:
-        v = np.column_stack([v, np.zeros(len(v))])
-    s = np.linalg.norm(v, axis=1)
-    cross = np.linalg.norm(np.cross(v[:-1], v[1:]), axis=1)
-    denom = s[:-1] * s[1:]
-    sin_theta = np.divide(cross, denom, out=np.zeros_like(cross), where=denom > 0)
-    return 0.5 * (s[:-1] + s[1:]) * sin_theta
+    return _turning(positions, times)
 
 
 def sample_times(times, kind):
@@ -228,16 +251,31 @@ def behavior_functions(positions, times, *, kinds=("speed", "acceleration", "tur
             f"positions must have shape (n, d) or (n_tracks, n, d), got shape {positions.shape}"
         )
     if times.ndim == 1:
-        times = np.broadcast_to(times, positions.shape[:2])
-    if times.shape != positions.shape[:2]:
+        _validate_track(positions[0], times)  # the shared grid, with the first track's shape
+        grid = times
+    elif times.shape == positions.shape[:2]:
+        grid = None
+    else:
         raise ValueError(
             f"times must have shape (n,) or (n_tracks, n) = {positions.shape[:2]}, "
             f"got shape {times.shape}"
         )
-    return {
-        k: np.stack([BEHAVIOR_FUNCTIONS[k](p, t) for p, t in zip(positions, times, strict=True)])
-        for k in kinds
-    }
+    for i in range(positions.shape[0]) if grid is None else ():
+        _validate_track(positions[i], times[i])
+    if not np.all(np.isfinite(positions)):
+        bad = int(np.flatnonzero(~np.isfinite(positions).all(axis=(1, 2)))[0])
+        raise ValueError(f"positions must be finite, got NaN or inf values in track {bad}")
+    if positions.shape[2] not in (2, 3):
+        raise ValueError(
+            f"positions must have shape (n_tracks, n, 2) or (n_tracks, n, 3), "
+            f"got shape {positions.shape}"
+        )
+    out = {}
+    for k in kinds:
+        kernel, needed = _KERNELS[k]
+        _require_samples(positions.shape[1], needed, k)
+        out[k] = kernel(positions, times)
+    return out
 
 
 def sliding_windows(values, length, *, step=1):
