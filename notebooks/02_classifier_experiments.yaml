@@ -5,8 +5,8 @@ parameters:
   test_size: 300
   train_sizes: [10, 25, 50, 100, 200, 400, 700]
   n_repeats: 10
-  r_v: 10
-  r_h: 10
+  r_v: 15
+  r_h: 8
   n_show: 10
   param_features: speed
   n_jobs: 1
@@ -23,6 +23,7 @@ figures:
   - acc_err
   - trn_err
   - cmb_err
+  - binning_study
   - lrcoeff
   - prates
   - mprobs
