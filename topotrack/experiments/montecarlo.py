@@ -276,8 +276,9 @@ def monte_carlo(
         ``ConnectionError``.
     cache_dir : str or Path, default=None
         One JSON file per trial, named by the SHA-256 of its key: the trial's
-        name, ``version``, a fingerprint of the source of the trial's package,
-        the seed and every keyword argument. ``None``:
+        name, ``version``, a fingerprint of the source of the trial's package
+        (every ``.py`` file but ``plotting/``: any edit recomputes), the seed and
+        every keyword argument. ``None``:
         :data:`DEFAULT_CACHE_DIR`.
     use_cache : bool, default=True
         Read and write the cache (an interrupted sweep then resumes).
@@ -538,7 +539,12 @@ def _code_fingerprint(name):
     module = importlib.import_module(name.split(":")[0])
     root = importlib.import_module(module.__name__.split(".")[0])
     if getattr(root, "__path__", None):
-        files = sorted(p for folder in root.__path__ for p in Path(folder).rglob("*.py"))
+        files = sorted(
+            p
+            for folder in root.__path__
+            for p in Path(folder).rglob("*.py")
+            if "plotting" not in p.relative_to(folder).parts  # figures never change a trial
+        )
     else:
         files = [Path(root.__file__)]
     digest = hashlib.sha256()
