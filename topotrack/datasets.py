@@ -32,6 +32,10 @@ __all__ = [
     "load_behavior_dataset",
     "write_behavior_dataset",
     "max_speed_threshold_accuracy",
+    "read_manifest_section",
+    "update_manifest_section",
+    "verify_manifest_file",
+    "write_npz",
     "add_cli_arguments",
     "run_cli",
 ]
@@ -46,6 +50,8 @@ _ARRAYS = (
     "collisions", "teleports", "emergency_brakes", "complete", "sumo_seeds",
 )  # fmt: skip
 _ZIP_DATE = (1980, 1, 1, 0, 0, 0)
+_DATASET_KEYS = ("command", "default_seed", "description", "events", "files", "generator",
+                 "sumo_version")  # fmt: skip
 
 
 class ChecksumError(ValueError):
@@ -74,6 +80,102 @@ def _write_npz(path, arrays):
             info.compress_type = zipfile.ZIP_DEFLATED
             info.external_attr = 0o644 << 16
             zf.writestr(info, buf.getvalue(), compresslevel=9)
+
+
+def write_npz(path, arrays):
+    """Write ``arrays`` (name -> array, no objects) to ``path``: same arrays, same bytes.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> with tempfile.TemporaryDirectory() as d:
+    ...     write_npz(Path(d) / "a.npz", {"x": np.arange(3)})
+    ...     a = _sha256(Path(d) / "a.npz")
+    ...     write_npz(Path(d) / "b.npz", {"x": np.arange(3)})
+    ...     a == _sha256(Path(d) / "b.npz")
+    True
+    """
+    _write_npz(path, arrays)
+
+
+def _read_manifest(folder):
+    path = folder / MANIFEST_FILE
+    if not path.exists():
+        return {}
+    return json.loads(path.read_text(encoding="utf-8"))
+
+
+def _write_manifest(folder, manifest):
+    (folder / MANIFEST_FILE).write_text(
+        json.dumps(manifest, indent=2, sort_keys=True) + "\n", encoding="utf-8"
+    )
+
+
+def update_manifest_section(key, section, data_dir=None):
+    """Set the top-level ``key`` of ``<data_dir>/manifest.json`` to ``section`` (a JSON dict).
+
+    For files other than the behavior data set (e.g. the fitted behavior
+    models of :mod:`topotrack.tracking.behavior`), which keep their own
+    section; :func:`write_behavior_dataset` keeps such sections.
+    Returns the whole manifest.
+    """
+    if key in _DATASET_KEYS:
+        raise ValueError(f"key must not be one of the data set's own keys {_DATASET_KEYS}, "
+                         f"got {key!r}")  # fmt: skip
+    folder = _data_dir(data_dir)
+    folder.mkdir(parents=True, exist_ok=True)
+    manifest = _read_manifest(folder)
+    manifest[key] = section
+    _write_manifest(folder, manifest)
+    return manifest
+
+
+def read_manifest_section(key, data_dir=None):
+    """The top-level ``key`` of the manifest; ``FileNotFoundError`` if it is absent."""
+    folder = _data_dir(data_dir)
+    manifest = _read_manifest(folder)
+    if key not in manifest:
+        raise FileNotFoundError(
+            f"{folder / MANIFEST_FILE} has no {key!r} section (keys: {sorted(manifest)})"
+        )
+    return manifest[key]
+
+
+def verify_manifest_file(key, data_dir=None):
+    """Check the file of manifest section ``key`` (its ``file``, ``sha256``) against its SHA-256.
+
+    Returns the file's path and bytes. Raises ``FileNotFoundError`` if the
+    section or file is missing and :class:`ChecksumError` if it does not
+    match, both naming the section's ``command`` that regenerates it.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> with tempfile.TemporaryDirectory() as d:
+    ...     _ = (Path(d) / "m.bin").write_bytes(b"abc")
+    ...     _ = update_manifest_section("model", {"file": "m.bin", "sha256": _sha256(
+    ...         Path(d) / "m.bin"), "command": "make it"}, d)
+    ...     path, raw = verify_manifest_file("model", d)
+    ...     _ = (Path(d) / "m.bin").write_bytes(b"abd")
+    ...     verify_manifest_file("model", d)
+    Traceback (most recent call last):
+    ...
+    topotrack.datasets.ChecksumError: ...m.bin has SHA-256 ..., but the manifest section ...
+    """
+    folder = _data_dir(data_dir)
+    section = read_manifest_section(key, folder)
+    command = section.get("command", "its regeneration command")
+    path = folder / section["file"]
+    if not path.exists():
+        raise FileNotFoundError(f"{path} not found; regenerate it with `{command}`")
+    raw = path.read_bytes()
+    got = hashlib.sha256(raw).hexdigest()
+    if got != section.get("sha256"):
+        raise ChecksumError(
+            f"{path} has SHA-256 {got}, but the manifest section {key!r} records "
+            f"{section.get('sha256')}; regenerate it with `{command}`"
+        )
+    return path, raw
 
 
 def _regen_hint(data_dir):
@@ -128,9 +230,10 @@ def write_behavior_dataset(data, directory=None):
         },
         "files": files,
     }
-    (out / MANIFEST_FILE).write_text(
-        json.dumps(manifest, indent=2, sort_keys=True) + "\n", encoding="utf-8"
-    )
+    # sections of other files (update_manifest_section) survive a regeneration
+    old = _read_manifest(out)
+    manifest.update({k: v for k, v in old.items() if k not in _DATASET_KEYS})
+    _write_manifest(out, manifest)
     return manifest
 
 

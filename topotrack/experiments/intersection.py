@@ -26,9 +26,12 @@ Trackers (names of :func:`run_intersection_trial`'s ``trackers``):
 ``"behavior-w5"``, ``"behavior-summary-w20"``, ...
     Another window length (seconds) among the fitted ones.
 
-The trial's correctness is :func:`~topotrack.tracking.metrics.association_correct`:
-each vehicle is held at the end of the trial by the track that held it just
-before the light turned green.
+The trial's correctness is :func:`~topotrack.tracking.metrics.association_correct`
+with split time :func:`stop_time`: each vehicle is held at the end of the
+trial by the track that last held it before both vehicles stopped at the red
+light. (Splitting at green instead would take as reference whatever track
+drifted within ``max_distance`` of a parked car during the wait, when the
+cars are 3.2 m apart and barely detected; the confusion starts at the stop.)
 """
 
 from __future__ import annotations
@@ -51,6 +54,37 @@ __all__ = [
 
 DEFAULT_WINDOW = 10.0
 """Behavior window (seconds) of the ``"behavior"`` tracker."""
+
+DELETION_DROP = 30.0
+"""Score drop (nats below its maximum) that deletes a confirmed track in the trials.
+
+The tracker's default (15) deletes a track waiting at a red light within a
+few seconds when its estimate has not quite slowed to 0; 30 lets it wait out
+the light (see :mod:`topotrack.tracking.damped`).
+"""
+
+
+def default_motion():
+    """The trials' motion model: :class:`~topotrack.tracking.damped.DampedVelocity` ()."""
+    from topotrack.tracking.damped import DampedVelocity
+
+    return DampedVelocity()
+
+
+def stop_time(trial, threshold=0.1):
+    """The first truth time at which both vehicles are slower than ``threshold`` m/s.
+
+    Examples
+    --------
+    >>> from types import SimpleNamespace as NS
+    >>> stop_time(NS(times=np.arange(4.0), speeds=np.array([[5, 0, 0, 3], [5, 2, 0, 3.0]])))
+    2.0
+    """
+    slow = np.flatnonzero(np.all(np.asarray(trial.speeds) < threshold, axis=0))
+    if slow.size == 0:
+        raise ValueError(f"the vehicles are never both slower than {threshold!r} m/s")
+    return float(np.asarray(trial.times)[slow[0]])
+
 
 _TRACKER = re.compile(r"^(kinematic|behavior)(-summary)?(?:-w(\d+(?:\.\d+)?))?$")
 
@@ -142,17 +176,19 @@ def simulate_trial(seed, *, sigma_angle=3e-4, clutter_rate=2.0, detection=None,
     return trial, keep, scans, sensor
 
 
-def correction_time(matches, frame_times, t_intersection):
+def correction_time(matches, frame_times, t_intersection, t_reference=None):
     """Seconds from ``t_intersection`` to the frame from which the association stays right.
 
-    Per truth, its track after the intersection is its last matched track so
+    Each truth's reference track is the one matched to it at its last matched
+    frame before ``t_reference`` (default ``t_intersection``). After
+    ``t_intersection`` a truth's current track is its last matched track so
     far (carried over frames where it is unmatched); the association is right
-    at a frame when every truth's is the track that held it at its last
-    matched frame before ``t_intersection``. The result is the time of the
-    first frame at or after ``t_intersection`` from which it is right up to
-    the end, minus ``t_intersection``: 0 if it never went wrong, NaN if it is
-    wrong at the end (the same verdict as
-    :func:`~topotrack.tracking.metrics.association_correct`).
+    at a frame when every truth's current track is its reference track. The
+    result is the time of the first frame at or after ``t_intersection`` from
+    which it is right up to the end, minus ``t_intersection``: 0 if it never
+    went wrong, NaN if it is wrong at the end (then
+    :func:`~topotrack.tracking.metrics.association_correct` with split time
+    ``t_reference`` says wrong too).
 
     Examples
     --------
@@ -164,12 +200,17 @@ def correction_time(matches, frame_times, t_intersection):
     t = np.asarray(frame_times, dtype=float)
     if t.shape != (matches.shape[0],):
         raise ValueError(f"frame_times must have shape ({matches.shape[0]},), got {t.shape}")
+    t_reference = t_intersection if t_reference is None else t_reference
+    if t_reference > t_intersection:
+        raise ValueError(
+            f"t_reference must be <= t_intersection ({t_intersection!r}), got {t_reference!r}"
+        )
     after = np.flatnonzero(t >= t_intersection)
     if after.size == 0:
         return float("nan")
     right = np.ones(after.size, dtype=bool)
     for v in range(matches.shape[1]):
-        before = np.flatnonzero((t < t_intersection) & (matches[:, v] >= 0))
+        before = np.flatnonzero((t < t_reference) & (matches[:, v] >= 0))
         if before.size == 0:
             return float("nan")
         held = matches[before[-1], v]
@@ -223,10 +264,15 @@ def _make_term(features, window, *, update_interval, model_path, models):
 
 
 def track_trial(trial, keep, scans, sensor, *, tracker="kinematic", max_hypotheses=10,
-                update_interval=5.0, max_distance=10.0, model_path=None, models=None,
-                noise_intensity=1.0):
-    """Run one tracker variant on a trial's scans; returns a :class:`TrialRun`."""
-    from topotrack.tracking import ConstantVelocity, MultipleHypothesisTracker
+                update_interval=5.0, max_distance=5.0, model_path=None, models=None,
+                motion=None, tracker_sensor=None, mht_options=None):
+    """Run one tracker variant on a trial's scans; returns a :class:`TrialRun`.
+
+    ``motion`` (default :func:`default_motion`), ``tracker_sensor`` (the
+    sensor model the tracker assumes; default ``sensor``) and ``mht_options``
+    (more keyword arguments of the tracker) are shared by every variant.
+    """
+    from topotrack.tracking import MultipleHypothesisTracker
     from topotrack.tracking.metrics import evaluate_tracking
 
     kind, features, window = parse_tracker(tracker)
@@ -234,8 +280,12 @@ def track_trial(trial, keep, scans, sensor, *, tracker="kinematic", max_hypothes
     if kind == "behavior":
         terms = (_make_term(features, window, update_interval=update_interval,
                             model_path=model_path, models=models),)
-    mht = MultipleHypothesisTracker(sensor=sensor, motion=ConstantVelocity(
-        noise_intensity=noise_intensity), terms=terms, max_hypotheses=max_hypotheses)
+    options = {"deletion_drop": DELETION_DROP, **dict(mht_options or {})}
+    mht = MultipleHypothesisTracker(
+        sensor=sensor if tracker_sensor is None else tracker_sensor,
+        motion=default_motion() if motion is None else motion, terms=terms,
+        max_hypotheses=max_hypotheses, **options,
+    )
     start = time.perf_counter()
     mht.reset()
     results, p_speeder, updates = [], [], []
@@ -250,11 +300,12 @@ def track_trial(trial, keep, scans, sensor, *, tracker="kinematic", max_hypothes
         else:
             p_speeder.append({nd.track_id: 0.5 for nd in best})
     runtime = time.perf_counter() - start
+    t_ref = stop_time(trial)
     m = evaluate_tracking(
         truth_times=trial.times[keep], truth_positions=trial.positions[:, keep, :2],
-        results=results, max_distance=max_distance, t_intersection=trial.t_intersection,
+        results=results, max_distance=max_distance, t_intersection=t_ref,
     )
-    ct = correction_time(m.matches, [r.time for r in results], trial.t_intersection)
+    ct = correction_time(m.matches, [r.time for r in results], trial.t_intersection, t_ref)
     return TrialRun(tracker=tracker, results=results, p_speeder=p_speeder, metrics=m,
                     correction_time=ct, runtime=runtime, behavior_updates=tuple(updates))
 
@@ -262,7 +313,7 @@ def track_trial(trial, keep, scans, sensor, *, tracker="kinematic", max_hypothes
 def run_intersection_trial(
     seed, *, sigma_angle=3e-4, trackers=("kinematic", "behavior"), clutter_rate=2.0,
     detection=None, max_hypotheses=10, scenario_knobs=None, frame_rate=2.0, lead_time=25.0,
-    duration_after=35.0, update_interval=5.0, max_distance=10.0, model_path=None, models=None,
+    duration_after=35.0, update_interval=5.0, max_distance=5.0, model_path=None, models=None,
 ):  # fmt: skip
     """One Monte Carlo trial: one truth, one set of scans, each tracker on them.
 
@@ -290,8 +341,9 @@ def run_intersection_trial(
         Seconds tracked before and after the light turns green.
     update_interval : float, default=5.0
         Seconds between behavior updates of a track.
-    max_distance : float, default=10.0
-        Metres: a track further than this from a vehicle does not hold it.
+    max_distance : float, default=5.0
+        Metres: a track further than this from a vehicle does not hold it
+        (the lanes are 3.2 m apart).
     model_path : path-like, optional
         Behavior models file (default the shipped ``data/`` one).
     models : BehaviorModels, optional
@@ -304,7 +356,8 @@ def run_intersection_trial(
         ``correct`` (bool, both vehicles), ``id_switches``, ``idf1``,
         ``correction_time`` (s after green, NaN if never), ``position_rmse``
         (m), ``runtime`` (s, the tracker only), ``n_scans``,
-        ``t_intersection``, ``turns``, ``speeder_lane``, ``clutter_rate``,
+        ``t_intersection``, ``t_stop`` (both stopped: the reference for
+        ``correct``), ``turns``, ``speeder_lane``, ``clutter_rate``,
         ``max_hypotheses``, ``frame_rate``, ``lead_time``,
         ``duration_after``, ``update_interval``, ``window`` (NaN for
         kinematic), ``features``, ``scenario_knobs`` (a repr string).
@@ -337,6 +390,7 @@ def run_intersection_trial(
             "correction_time": float(run.correction_time),
             "position_rmse": float(m.position_rmse), "runtime": float(run.runtime),
             "n_scans": len(scans), "t_intersection": float(trial.t_intersection),
+            "t_stop": stop_time(trial),
             "turns": "/".join(trial.turns),
             "speeder_lane": int(trial.lanes[int(np.argmax(trial.behavior))]),
             "clutter_rate": float(clutter_rate), "max_hypotheses": int(max_hypotheses),
