@@ -358,3 +358,21 @@ def test_detection_models_enter_the_cache_key(tmp_path):
     two = mc._canonical(SpeedDetectionModel(v_ref=2.0), "detection")
     assert one != two and one["v_ref"] == 1.0
     assert one == mc._canonical(SpeedDetectionModel(v_ref=1.0), "detection")
+
+
+def test_cli_prints_rates_paired_test_and_crossings(tmp_path, capsys):
+    import argparse
+
+    parser = argparse.ArgumentParser()
+    mc.add_cli_arguments(parser)
+    args = parser.parse_args(["--trial", TRIAL, "--levels", "100", "800", "--trials", "5",
+                              "--backend", "serial", "--no-progress", "--cache-dir",
+                              str(tmp_path), "--csv", str(tmp_path / "t.csv")])
+    assert mc.run_cli(args) == 0
+    out = capsys.readouterr().out
+    table = sweep(grid={"sigma_angle": [100e-6, 800e-6]}, n_trials=5)
+    (low,) = [r for r in mc.summarize_trials(table)
+              if r["sigma_angle"] == 100e-6 and r["tracker"] == "kinematic"]
+    assert f"kinematic: {low['n_correct']:4d}/5" in out
+    assert "McNemar p =" in out and "falls below 90% at" in out
+    assert (tmp_path / "t.csv").exists()

@@ -50,6 +50,7 @@ from topotrack.experiments.evaluation import wilson_interval
 
 __all__ = [
     "BACKENDS",
+    "add_cli_arguments",
     "DEFAULT_TRIAL",
     "NONDETERMINISTIC",
     "deterministic_view",
@@ -59,6 +60,7 @@ __all__ = [
     "monte_carlo",
     "newcombe_paired_interval",
     "paired_comparison",
+    "run_cli",
     "summarize_trials",
     "table_digest",
     "threshold_crossing",
@@ -1068,3 +1070,64 @@ def threshold_crossing(
             }
         )
     return out
+
+
+# --------------------------------------------------------------------------- command line
+
+
+def add_cli_arguments(parser):
+    """Options of ``python -m topotrack montecarlo`` (the fig26 sweep from the shell)."""
+    parser.add_argument("--levels", type=float, nargs="+",
+                        default=[50, 75, 110, 170, 250, 370, 550, 800],
+                        help="angular noise levels, microradians (default: the paper-scale 8)")
+    parser.add_argument("--trials", type=int, default=100, help="trials per level")
+    parser.add_argument("--trial", default=DEFAULT_TRIAL, help="the trial, 'module:function'")
+    parser.add_argument("--trackers", nargs="+", default=["kinematic", "behavior"])
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--backend", choices=BACKENDS, default="joblib")
+    parser.add_argument("--jobs", type=int, default=-1, help="workers (-1: all cores)")
+    parser.add_argument("--scheduler", default=None,
+                        help="Dask scheduler address (implies --backend dask)")
+    parser.add_argument("--local-cluster", action="store_true",
+                        help="run on a new Dask LocalCluster (implies --backend dask)")
+    parser.add_argument("--threshold", type=float, default=0.9)
+    parser.add_argument("--csv", default=None, help="write the table there as CSV")
+    parser.add_argument("--cache-dir", default=None)
+    parser.add_argument("--no-cache", action="store_true")
+    parser.add_argument("--no-progress", action="store_true")
+
+
+def run_cli(args):
+    """Run the sweep of :func:`add_cli_arguments`' options; print rates, McNemar, crossings."""
+    backend = "dask" if (args.scheduler or args.local_cluster) else args.backend
+    levels = [x * 1e-6 for x in args.levels]
+    start = time.perf_counter()
+    table = monte_carlo(
+        args.trial, grid={"sigma_angle": levels}, n_trials=args.trials, seed=args.seed,
+        trial_kwargs={"trackers": tuple(args.trackers)}, backend=backend, n_jobs=args.jobs,
+        scheduler=args.scheduler, use_cache=not args.no_cache, cache_dir=args.cache_dir,
+        progress=not args.no_progress, csv_path=args.csv,
+    )  # fmt: skip
+    seconds = time.perf_counter() - start
+    print(f"{len(levels)} levels x {args.trials} trials x {len(args.trackers)} trackers "
+          f"({backend}) in {seconds:.1f} s")
+    for r in summarize_trials(table):
+        print(f"sigma {1e6 * r['sigma_angle']:6.0f} urad  {r['tracker']:>18}: "
+              f"{r['n_correct']:4d}/{r['n_trials']:<4d} = {r['success_rate']:.3f} "
+              f"[{r['success_low']:.3f}, {r['success_high']:.3f}]")
+    if {"kinematic", "behavior"} <= set(args.trackers):
+        for r in paired_comparison(table):
+            print(f"sigma {1e6 * r['sigma_angle']:6.0f} urad  behavior - kinematic: "
+                  f"{r['difference']:+.3f} [{r['difference_low']:+.3f}, "
+                  f"{r['difference_high']:+.3f}], discordant {r['baseline_only']}/"
+                  f"{r['treatment_only']}, McNemar p = {r['mcnemar_p']:.3g}")
+    for r in threshold_crossing(table, threshold=args.threshold, seed=args.seed):
+        low, point, high = (_urad(r[k]) for k in ("crossing_low", "crossing", "crossing_high"))
+        print(f"{r['tracker']:>18} falls below {args.threshold:.0%} at {point} [{low}, {high}]")
+    return 0
+
+
+def _urad(x):
+    if math.isinf(x):
+        return "below the grid" if x < 0 else "beyond the grid"
+    return f"{1e6 * x:.0f} urad"

@@ -45,7 +45,7 @@ def _x_label(x, x_scale):
 
 def plot_success_rates(
     summary, *, x="sigma_angle", x_scale=None, xlabel=None, trackers=None, crossings=None,
-    ax=None, title=None,
+    log_x=False, dodge=0.0, ax=None, title=None,
 ):
     """Success rate against a swept parameter, one line per tracker, Wilson error bars.
 
@@ -67,6 +67,12 @@ def plot_success_rates(
         From :func:`~topotrack.experiments.montecarlo.threshold_crossing`:
         a dashed line at each finite crossing, its interval shaded, the
         threshold drawn dotted.
+    log_x : bool, default=False
+        Logarithmic x axis, ticks labelled at the levels.
+    dodge : float, default=0.0
+        Shift the trackers sideways by this fraction (of a decade on a log
+        axis, of the x range otherwise) so their error bars do not overlap;
+        the ticks stay at the true levels.
     ax : matplotlib Axes, default=None
     title : str, default=None
 
@@ -91,11 +97,15 @@ def plot_success_rates(
         x_scale = _MICRORADIAN if x == "sigma_angle" else 1.0
     if trackers is None:
         trackers = list(dict.fromkeys(r["tracker"] for r in summary))
-    for tracker in trackers:
+    levels = np.unique([float(r[x]) * x_scale for r in summary])
+    span = float(np.ptp(levels)) or 1.0
+    for i, tracker in enumerate(trackers):
         rows = sorted((r for r in summary if r["tracker"] == tracker), key=lambda r: r[x])
         if not rows:
             raise ValueError(f"trackers names {tracker!r}, which summary does not hold")
         xs = np.array([r[x] for r in rows], dtype=float) * x_scale
+        shift = dodge * (i - (len(trackers) - 1) / 2)
+        xs = xs * 10.0**shift if log_x else xs + shift * span
         rate = np.array([r["success_rate"] for r in rows])
         err = np.array([[r["success_rate"] - r["success_low"] for r in rows],
                         [r["success_high"] - r["success_rate"] for r in rows]])
@@ -114,10 +124,14 @@ def plot_success_rates(
             low, high = c["crossing_low"], c["crossing_high"]
             if math.isfinite(low) and math.isfinite(high):
                 ax.axvspan(low * x_scale, high * x_scale, color=color or "0.5", alpha=0.12)
+    if log_x:
+        ax.set_xscale("log")
+        ax.set_xticks(levels, [f"{v:g}" for v in levels])
+        ax.minorticks_off()
     ax.set_ylim(-0.03, 1.03)
     ax.set_xlabel(xlabel or _x_label(x, x_scale))
     ax.set_ylabel("correct association through the intersection")
-    ax.legend(loc="lower left")
+    ax.legend(loc="best")
     if title:
         ax.set_title(title)
     return ax
@@ -126,8 +140,9 @@ def plot_success_rates(
 def plot_fig26(summary, *, crossings=None, n_trials=None, ax=None):
     """The paper's fig26: association success against angular noise, with and without topology.
 
-    :func:`plot_success_rates` over ``sigma_angle`` in microradians, with the
-    paper's title; ``n_trials`` goes into the title when given.
+    :func:`plot_success_rates` over ``sigma_angle`` in microradians on a log
+    axis (the levels are spaced geometrically), the trackers dodged apart;
+    ``n_trials`` goes into the title when given.
 
     Examples
     --------
@@ -136,14 +151,16 @@ def plot_fig26(summary, *, crossings=None, n_trials=None, ax=None):
     >>> plot_fig26(rows, n_trials=20).get_title()
     'Monte Carlo association performance (20 trials per level, 95% Wilson intervals)'
     """
-    ax = plot_success_rates(summary, x="sigma_angle", crossings=crossings, ax=ax)
+    ax = plot_success_rates(summary, x="sigma_angle", crossings=crossings, log_x=True,
+                            dodge=0.01, ax=ax)
     what = f"{n_trials} trials per level, " if n_trials else ""
     ax.set_title(f"Monte Carlo association performance ({what}95% Wilson intervals)")
     return ax
 
 
 def plot_paired_difference(
-    paired, *, x="sigma_angle", x_scale=None, xlabel=None, ax=None, annotate=True, title=None,
+    paired, *, x="sigma_angle", x_scale=None, xlabel=None, log_x=False, ax=None, annotate=True,
+    title=None,
 ):
     """Paired difference of success rates (treatment minus baseline) with Newcombe intervals.
 
@@ -156,7 +173,7 @@ def plot_paired_difference(
     ----------
     paired : list of dict
         From :func:`~topotrack.experiments.montecarlo.paired_comparison`.
-    x, x_scale, xlabel, ax, title
+    x, x_scale, xlabel, log_x, ax, title
         As in :func:`plot_success_rates`.
     annotate : bool, default=True
         Write the p-values.
@@ -187,6 +204,10 @@ def plot_paired_difference(
         for xi, r in zip(xs, rows, strict=True):
             ax.annotate(f"p={r['mcnemar_p']:.2g}", (xi, r["difference_high"]),
                         textcoords="offset points", xytext=(0, 4), ha="center", fontsize=8)
+    if log_x:
+        ax.set_xscale("log")
+        ax.set_xticks(xs, [f"{v:g}" for v in xs])
+        ax.minorticks_off()
     ax.set_xlabel(xlabel or _x_label(x, x_scale))
     ax.set_ylabel("success with topology minus without")
     if title:
