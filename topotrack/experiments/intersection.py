@@ -222,8 +222,9 @@ def correction_time(matches, frame_times, t_intersection, t_reference=None):
     if not right[-1]:
         return float("nan")
     wrong = np.flatnonzero(~right)
-    first = 0 if wrong.size == 0 else wrong[-1] + 1
-    return float(t[after[first]] - t_intersection)
+    if wrong.size == 0:
+        return 0.0
+    return float(t[after[wrong[-1] + 1]] - t_intersection)
 
 
 @dataclass(frozen=True, eq=False)

@@ -29,16 +29,18 @@ training parameters in the ``behavior_model`` section of
 --regenerate`` rebuilds them (:func:`run_cli`).
 
 **Tempering.** A classifier's :math:`\log p(x \mid b)` is over-confident
-(logistic regression on 100 bin counts gives log-losses of tens of nats where
-it is wrong), and a tracker that takes it as a likelihood lets one odd window
-overrule the kinematics. We fit one temperature :math:`\tau > 0` per model on
-held-out training paths (temperature scaling, Guo et al. 2017: the
-:math:`\tau` minimizing the held-out log-loss of the posterior
-:math:`\propto e^{\tau \log p(x \mid b)}`), so the tempered posteriors are
-calibrated. Windows that overlap (``window > update_interval``) share samples,
-so their evidence is not independent; with ``overlap_discount`` (default) the
-term further multiplies by :math:`\min(1, \Delta_u / w)`, counting each second
-of speed about once. The paper does not discuss either; both are our choices.
+(the paper's logistic regression on raw bin counts gives log-losses of tens
+of nats where it is wrong), and a tracker that takes it as a likelihood lets
+one odd window overrule the kinematics. We standardize the features before
+the SGD fit (folded back into the coefficients) and fit one temperature
+:math:`\tau > 0` per model on held-out training paths (temperature scaling,
+Guo et al. 2017: the :math:`\tau` minimizing the held-out log-loss of the
+posterior :math:`\propto e^{\tau \log p(x \mid b)}`), so the tempered
+posteriors are calibrated; the shipped models get :math:`\tau` of 0.5 to 0.9
+(see the manifest). Windows that overlap (``window > update_interval``) share
+samples, so their evidence is not independent; with ``overlap_discount``
+(default) the term further multiplies by :math:`\min(1, \Delta_u / w)`,
+counting each second of speed about once. The paper does not discuss either; both are our choices.
 """
 
 from __future__ import annotations
@@ -269,11 +271,25 @@ class BehaviorModel:
         return self._binner().transform(diagrams).astype(float)
 
     def log_likelihood(self, speeds, *, tempered=True):
-        """:math:`\\tau \\log p(x \\mid b)` (n, 2) for speed windows (n, ``n_samples``)."""
+        """:math:`\\tau \\log p(x \\mid b)` (n, 2) for speed windows (n, ``n_samples``).
+
+        Computed by :func:`~topotrack.models.class_log_likelihood` on the
+        logistic model (uniform prior).
+        """
         from topotrack.models import class_log_likelihood
 
         ll = class_log_likelihood(self._pipeline(), self.transform(speeds))
         return self.temperature * ll if tempered else ll
+
+    def fast_log_likelihood(self, speeds):
+        """:meth:`log_likelihood` (tempered) without scikit-learn's input checks, for the tracker.
+
+        The same numbers (tested): :math:`\\log\\sigma(\\mp d) + \\log 2` with
+        :math:`d = \\langle\\theta, x\\rangle + c`, times :math:`\\tau`.
+        """
+        d = self.transform(speeds) @ self.coef + self.intercept
+        ll = np.column_stack([-np.logaddexp(0.0, d), -np.logaddexp(0.0, -d)]) + np.log(2.0)
+        return self.temperature * ll
 
     def predict_proba(self, speeds, *, tempered=True):
         """Posterior :math:`p(b \\mid x)` (n, 2) under the uniform prior."""
@@ -734,10 +750,11 @@ class BehaviorTerm(ScoreTerm):
     def step(self, posterior, times, states):
         """``(llr, new posterior)`` for one window of a track's history (times, states)."""
         s = window_speeds(times, states, window=self.window, n_samples=self.model.n_samples)
-        ll = self._kappa * self.model.log_likelihood(s[None, :])[0]
+        ll = self._kappa * self.model.fast_log_likelihood(s[None, :])[0]
         joint = ll + np.log(posterior)
-        norm = logsumexp(joint)
-        llr = float(norm - logsumexp(ll + self._log_prior))
+        norm = np.logaddexp(joint[0], joint[1])
+        ref = ll + self._log_prior
+        llr = float(norm - np.logaddexp(ref[0], ref[1]))
         return llr, np.exp(joint - norm)
 
     def _maybe(self, state, node):

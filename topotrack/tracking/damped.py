@@ -92,7 +92,12 @@ class DampedVelocity:
         q = self.noise_intensity
         one_a = -np.expm1(-b * dt)  # 1 - a, accurate for small steps
         one_a2 = -np.expm1(-2.0 * b * dt)
-        pp = q / b**2 * (dt - 2.0 * one_a / b + one_a2 / (2.0 * b))
+        x = b * dt
+        if x < 1e-3:  # x - 2(1 - e^-x) + (1 - e^-2x)/2 cancels: its series
+            f = x**3 / 3.0 - x**4 / 4.0 + 7.0 * x**5 / 60.0
+        else:
+            f = x - 2.0 * one_a + one_a2 / 2.0
+        pp = q * f / b**3
         pv = q * one_a**2 / (2.0 * b**2)
         vv = q * one_a2 / (2.0 * b)
         Q = np.zeros((4, 4))
