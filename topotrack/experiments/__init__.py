@@ -5,6 +5,7 @@
 - :mod:`~topotrack.experiments.learning_curves`: the paper's learning curves on binned diagrams;
 - :mod:`~topotrack.experiments.baselines`: summary statistics and persistence images;
 - :mod:`~topotrack.experiments.calibration`: reliability curves;
+- :mod:`~topotrack.experiments.binning`: choosing the bin partition by cross-validation;
 - :mod:`~topotrack.experiments.windows`: the window-length invariance grid;
 - :mod:`~topotrack.experiments.stability`: diagram distances against sup-norm noise.
 
@@ -17,6 +18,7 @@ from topotrack.experiments.baselines import (
     scaled_logistic,
     summary_statistics,
 )
+from topotrack.experiments.binning import best_partitions, binning_study, lifetime_contrast
 from topotrack.experiments.calibration import reliability_curves
 from topotrack.experiments.evaluation import evaluate, log_posterior, summarize, wilson_interval
 from topotrack.experiments.learning_curves import (
@@ -57,6 +59,9 @@ __all__ = [
     "window_length_curve",
     "window_length_grid",
     "behavior_diagrams",
+    "best_partitions",
+    "binning_study",
+    "lifetime_contrast",
     "best_errors",
     "evaluate",
     "held_out_splits",

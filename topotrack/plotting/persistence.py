@@ -336,8 +336,10 @@ def plot_bin_image(
         ax.set_title(title)
     if annotate:
         for i, j in zip(*np.nonzero(np.ma.filled(image, 0)), strict=True):
+            r, g, b, _ = mesh.cmap(mesh.norm(image[i, j]))
+            dark = 0.299 * r + 0.587 * g + 0.114 * b < 0.5  # text colour readable on the cell
             ax.text(j, i, fmt.format(image[i, j]), ha="center", va="center", fontsize=7,
-                    color="w" if mesh.norm(image[i, j]) > 0.6 else "k")  # fmt: skip
+                    color="w" if dark else "k")  # fmt: skip
     colorbar = ax.figure.colorbar(mesh, ax=ax)
     colorbar.set_label(colorbar_label)
     return ax
