@@ -101,3 +101,36 @@ def test_bad_input():
         run_intersection_trial(0, trackers=("kalman",))
     with pytest.raises(ValueError, match="lead_time must be a finite number > 0"):
         simulate_trial(0, lead_time=0.0)
+
+
+def test_block_diagram_is_drawn_from_the_tracker_components():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    from topotrack.experiments.intersection import make_sensor, make_tracker, tracker_components
+    from topotrack.plotting.tracking import plot_block_diagram
+
+    sensor = make_sensor(sigma_angle=2e-4)
+    kin = dict(tracker_components(make_tracker(sensor, tracker="kinematic")))
+    beh = dict(tracker_components(make_tracker(sensor, tracker="behavior-summary-w5")))
+    assert "behavior estimation" not in kin
+    assert beh["behavior estimation"] == "BehaviorTerm(window=5, update_interval=5)"
+    assert beh["behavior features"] == "speed -> (mean, max)"
+    assert "sigma_angle=0.0002" in kin["sensor"]
+    ax = plot_block_diagram(list(beh.items()))
+    text = " ".join(t.get_text().replace("\n", " ") for t in ax.texts)
+    for name in ("BehaviorTerm", "DampedVelocity", "MultipleHypothesisTracker"):
+        assert name in text
+
+
+def test_case_trial_rule():
+    from topotrack.experiments.intersection import select_case_trial
+
+    seed, trial, keep, scans, runs = select_case_trial(range(0, 3), sigma_angle=3e-4)
+    kin, beh = runs["kinematic"], runs["behavior"]
+    assert not kin.right[-1] and beh.right[-1]
+    t = np.array([r.time for r in kin.results])
+    after = t >= trial.t_intersection
+    assert not kin.right[after].all() and not beh.right[after].all()
+    with pytest.raises(ValueError, match="no seed in"):
+        select_case_trial([], sigma_angle=3e-4)

@@ -45,7 +45,13 @@ import numpy as np
 __all__ = [
     "DEFAULT_WINDOW",
     "TrialRun",
+    "association_right",
     "correction_time",
+    "make_sensor",
+    "make_tracker",
+    "select_case_trial",
+    "stop_time",
+    "tracker_components",
     "parse_tracker",
     "run_intersection_trial",
     "simulate_trial",
@@ -196,6 +202,29 @@ def correction_time(matches, frame_times, t_intersection, t_reference=None):
     >>> correction_time(m, [0.0, 1.0, 2.0, 3.0], 0.5)
     2.5
     """
+    t = np.asarray(frame_times, dtype=float)
+    right = association_right(matches, t, t_intersection, t_reference)
+    after = np.flatnonzero(t >= t_intersection)
+    if after.size == 0 or not right[after[-1]]:
+        return float("nan")
+    wrong = np.flatnonzero(~right[after])
+    if wrong.size == 0:
+        return 0.0
+    return float(t[after[wrong[-1] + 1]] - t_intersection)
+
+
+def association_right(matches, frame_times, t_intersection, t_reference=None):
+    """Per frame, whether the association is right (see :func:`correction_time`).
+
+    Frames before ``t_intersection`` are True. A truth never matched before
+    ``t_reference`` makes every later frame wrong.
+
+    Examples
+    --------
+    >>> m = np.array([[3, 4], [3, 4], [4, 3], [-1, -1]])
+    >>> association_right(m, [0.0, 1.0, 2.0, 3.0], 0.5).tolist()
+    [True, True, False, False]
+    """
     matches = np.asarray(matches)
     t = np.asarray(frame_times, dtype=float)
     if t.shape != (matches.shape[0],):
@@ -205,26 +234,20 @@ def correction_time(matches, frame_times, t_intersection, t_reference=None):
         raise ValueError(
             f"t_reference must be <= t_intersection ({t_intersection!r}), got {t_reference!r}"
         )
+    right = np.ones(t.size, dtype=bool)
     after = np.flatnonzero(t >= t_intersection)
-    if after.size == 0:
-        return float("nan")
-    right = np.ones(after.size, dtype=bool)
     for v in range(matches.shape[1]):
         before = np.flatnonzero((t < t_reference) & (matches[:, v] >= 0))
         if before.size == 0:
-            return float("nan")
+            right[after] = False
+            continue
         held = matches[before[-1], v]
         current = -1
-        for q, k in enumerate(after):
+        for k in after:
             if matches[k, v] >= 0:
                 current = matches[k, v]
-            right[q] &= current == held
-    if not right[-1]:
-        return float("nan")
-    wrong = np.flatnonzero(~right)
-    if wrong.size == 0:
-        return 0.0
-    return float(t[after[wrong[-1] + 1]] - t_intersection)
+            right[k] &= current == held
+    return right
 
 
 @dataclass(frozen=True, eq=False)
@@ -243,7 +266,15 @@ class TrialRun:
     runtime : float
         Seconds spent in the tracker.
     behavior_updates : tuple of float
-        Scan times at which the behavior term updated some track (empty without one).
+        Scan times at which the behavior term updated a track of the best
+        hypothesis (empty without one).
+    best_tracks : list of tuple of TrackNode
+        Per scan, the best hypothesis's track nodes (their ``parent`` chains
+        are the tracks' histories as that hypothesis sees them).
+    right : (K,) bool array
+        Per scan, :func:`association_right`.
+    components : list of (str, str)
+        :func:`tracker_components` of the tracker.
     """
 
     tracker: str
@@ -253,6 +284,9 @@ class TrialRun:
     correction_time: float
     runtime: float
     behavior_updates: tuple = ()
+    best_tracks: list = None
+    right: np.ndarray = None
+    components: list = None
 
 
 def _make_term(features, window, *, update_interval, model_path, models):
@@ -264,6 +298,66 @@ def _make_term(features, window, *, update_interval, model_path, models):
                         update_interval=update_interval, window=window)
 
 
+def make_tracker(sensor, *, tracker="kinematic", max_hypotheses=10, update_interval=5.0,
+                 model_path=None, models=None, motion=None, mht_options=None):
+    """The :class:`~topotrack.tracking.MultipleHypothesisTracker` of a tracker variant."""
+    from topotrack.tracking import MultipleHypothesisTracker
+
+    kind, features, window = parse_tracker(tracker)
+    terms = ()
+    if kind == "behavior":
+        terms = (_make_term(features, window, update_interval=update_interval,
+                            model_path=model_path, models=models),)
+    options = {"deletion_drop": DELETION_DROP, **dict(mht_options or {})}
+    return MultipleHypothesisTracker(
+        sensor=sensor, motion=default_motion() if motion is None else motion, terms=terms,
+        max_hypotheses=max_hypotheses, **options,
+    )
+
+
+def tracker_components(mht):
+    """``(role, name)`` of each part of a tracker, read from the objects themselves.
+
+    The block diagrams (Figs. 20 and 21) are drawn from this list, so they
+    cannot drift from the code.
+
+    Examples
+    --------
+    >>> mht = make_tracker(make_sensor(sigma_angle=3e-4))
+    >>> dict(tracker_components(mht))["motion model"]
+    'DampedVelocity(time_constant=3, noise_intensity=20)'
+    """
+    from topotrack.tracking import srif
+
+    s, m, det = mht.sensor, mht.motion, mht.sensor.detection
+    out = [
+        ("sensor", f"{type(s).__name__}(sigma_angle={s.sigma_angle:g}, "
+                   f"frame_rate={s.frame_rate:g})"),
+        ("detection", f"{type(det).__name__}(p_min={det.p_min:g}, v_ref={det.v_ref:g})"),
+        ("kinematic estimation", f"{srif.__name__}.{srif.update_nonlinear_batch.__name__} "
+                                 "(SRIF, Gauss-Newton)"),
+        ("motion model", f"{type(m).__name__}(" + ", ".join(
+            f"{k}={getattr(m, k):g}" for k in ("time_constant", "noise_intensity")
+            if hasattr(m, k)) + ")"),
+        ("data association", f"{type(mht).__name__}(max_hypotheses={mht.max_hypotheses})"),
+    ]  # fmt: skip
+    for term in mht.terms:
+        name = type(term).__name__
+        if hasattr(term, "model"):
+            out.append(("behavior estimation",
+                        f"{name}(window={term.window:g}, update_interval="
+                        f"{term.update_interval:g})"))  # fmt: skip
+            if term.model.features == "persistence":
+                out.append(("behavior features", "speed -> sublevel_diagrams -> BinnedDiagram"))
+            else:
+                out.append(("behavior features", "speed -> (mean, max)"))
+            out.append(("behavior likelihood", f"class_log_likelihood x temperature "
+                                               f"{term.model.temperature:.2f}"))  # fmt: skip
+        else:
+            out.append(("score term", name))
+    return out
+
+
 def track_trial(trial, keep, scans, sensor, *, tracker="kinematic", max_hypotheses=10,
                 update_interval=5.0, max_distance=5.0, model_path=None, models=None,
                 motion=None, tracker_sensor=None, mht_options=None):
@@ -273,26 +367,20 @@ def track_trial(trial, keep, scans, sensor, *, tracker="kinematic", max_hypothes
     sensor model the tracker assumes; default ``sensor``) and ``mht_options``
     (more keyword arguments of the tracker) are shared by every variant.
     """
-    from topotrack.tracking import MultipleHypothesisTracker
     from topotrack.tracking.metrics import evaluate_tracking
 
-    kind, features, window = parse_tracker(tracker)
-    terms = ()
-    if kind == "behavior":
-        terms = (_make_term(features, window, update_interval=update_interval,
-                            model_path=model_path, models=models),)
-    options = {"deletion_drop": DELETION_DROP, **dict(mht_options or {})}
-    mht = MultipleHypothesisTracker(
-        sensor=sensor if tracker_sensor is None else tracker_sensor,
-        motion=default_motion() if motion is None else motion, terms=terms,
-        max_hypotheses=max_hypotheses, **options,
-    )
+    mht = make_tracker(sensor if tracker_sensor is None else tracker_sensor, tracker=tracker,
+                       max_hypotheses=max_hypotheses, update_interval=update_interval,
+                       model_path=model_path, models=models, motion=motion,
+                       mht_options=mht_options)  # fmt: skip
+    terms = mht.terms
     start = time.perf_counter()
     mht.reset()
-    results, p_speeder, updates = [], [], []
+    results, p_speeder, updates, best_tracks = [], [], [], []
     for scan in scans:
         results.append(mht.step(scan))
         best = mht.hypotheses_[0].tracks
+        best_tracks.append(best)
         if terms:
             p_speeder.append({nd.track_id: float(nd.term_states[0][1][1]) for nd in best})
             if any(nd.term_states[0][0] == scan.time and nd.time == scan.time
@@ -306,9 +394,13 @@ def track_trial(trial, keep, scans, sensor, *, tracker="kinematic", max_hypothes
         truth_times=trial.times[keep], truth_positions=trial.positions[:, keep, :2],
         results=results, max_distance=max_distance, t_intersection=t_ref,
     )
-    ct = correction_time(m.matches, [r.time for r in results], trial.t_intersection, t_ref)
+    frame_times = [r.time for r in results]
+    ct = correction_time(m.matches, frame_times, trial.t_intersection, t_ref)
+    right = association_right(m.matches, frame_times, trial.t_intersection, t_ref)
     return TrialRun(tracker=tracker, results=results, p_speeder=p_speeder, metrics=m,
-                    correction_time=ct, runtime=runtime, behavior_updates=tuple(updates))
+                    correction_time=ct, runtime=runtime, behavior_updates=tuple(updates),
+                    best_tracks=best_tracks, right=right,
+                    components=tracker_components(mht))  # fmt: skip
 
 
 def run_intersection_trial(
@@ -402,3 +494,34 @@ def run_intersection_trial(
             "scenario_knobs": repr(sorted((scenario_knobs or {}).items())),
         })  # fmt: skip
     return records
+
+
+def select_case_trial(seeds, *, sigma_angle=3e-4, trackers=("kinematic", "behavior"),
+                      models=None, **trial_options):
+    """The case study's trial: the first seed where both trackers swap and only one recovers.
+
+    Rule (fixed before looking at any picture): walking ``seeds`` in order,
+    the first trial in which both trackers' best hypotheses are wrong at some
+    scan after the light turns green, the first tracker (no behavior term)
+    ends wrong and the second ends right. Returns ``(seed, trial, keep,
+    scans, runs)`` with ``runs`` a dict tracker -> :class:`TrialRun`; raises
+    ``ValueError`` if no seed qualifies.
+    """
+    if models is None:
+        from topotrack.tracking.behavior import load_behavior_models
+
+        models = load_behavior_models()
+    passes = {k: trial_options.pop(k) for k in ("clutter_rate", "detection", "frame_rate",
+                                                 "lead_time", "duration_after",
+                                                 "scenario_knobs") if k in trial_options}
+    for seed in seeds:
+        trial, keep, scans, sensor = simulate_trial(seed, sigma_angle=sigma_angle, **passes)
+        runs = {name: track_trial(trial, keep, scans, sensor, tracker=name, models=models,
+                                  **trial_options) for name in trackers}  # fmt: skip
+        t = np.array([r.time for r in runs[trackers[0]].results])
+        after = t >= trial.t_intersection
+        a, b = (runs[name] for name in trackers)
+        if (not a.right[after].all() and not b.right[after].all()
+                and not a.right[-1] and b.right[-1]):  # fmt: skip
+            return seed, trial, keep, scans, runs
+    raise ValueError(f"no seed in {list(seeds)!r} has a swap that only {trackers[1]!r} corrects")
