@@ -112,7 +112,7 @@ def test_bad_input(positions, times, match):
 def test_bad_window_arguments():
     with pytest.raises(ValueError, match="length must not exceed"):
         behavior.sliding_windows(np.arange(5), 6)
-    with pytest.raises(ValueError, match="step must be a positive integer"):
+    with pytest.raises(ValueError, match="step must be an integer >= 1, got 0"):
         behavior.sliding_windows(np.arange(5), 2, step=0)
     with pytest.raises(ValueError, match="kinds must be"):
         behavior.behavior_functions(np.zeros((3, 2)), np.arange(3.0), kinds=["jerk"])

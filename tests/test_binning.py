@@ -125,7 +125,7 @@ def test_default_grid_names_binned_diagram_parameters():
         ({"grid": {"r_v": []}}, r"grid\['r_v'\] must be a non-empty list"),
         ({"train": np.array([0, 99])}, r"train must hold distinct indices in \[0, 40\)"),
         ({"train": np.array([0.5])}, "train must be a non-empty 1-D array of indices"),
-        ({"n_splits": 1}, "n_splits must be an integer >= 2; got 1"),
+        ({"n_splits": 1}, "n_splits must be an integer >= 2, got 1"),
     ],
 )
 def test_study_bad_input(kwargs, match):

@@ -80,7 +80,7 @@ def test_splits_fixed_test_set_disjoint_stratified_and_seeded():
         ({"train_sizes": [1]}, r"train_sizes must lie in \[2, 7\]"),
         ({"train_sizes": [8]}, r"train_sizes must lie in \[2, 7\] .* got \[8\]"),
         ({"train_sizes": [6, 4]}, "train_sizes must be increasing and distinct; got"),
-        ({"train_sizes": [4], "n_repeats": 0}, "n_repeats must be a positive integer; got 0"),
+        ({"train_sizes": [4], "n_repeats": 0}, "n_repeats must be an integer >= 1, got 0"),
     ],
 )
 def test_splits_reject_bad_arguments(kwargs, match):
@@ -268,7 +268,7 @@ def test_persistence_images_match_gudhi_and_the_formula():
 @pytest.mark.parametrize(
     ("params", "match"),
     [
-        ({"resolution": 1}, "resolution must be an integer >= 2; got 1"),
+        ({"resolution": 1}, "resolution must be an integer >= 2, got 1"),
         ({"bandwidth": 0}, "bandwidth must be a positive number; got 0"),
         ({"weight": "linear"}, "weight must be 'persistence' or 'constant'; got 'linear'"),
     ],
@@ -322,5 +322,5 @@ def test_reliability_curves_reject_bad_input():
         reliability_curves(records, [0, 1, 1])
     with pytest.raises(ValueError, match="keep_proba=True"):
         reliability_curves([{"train_size": 8}], [0, 1])
-    with pytest.raises(ValueError, match="n_bins must be a positive integer; got 0"):
+    with pytest.raises(ValueError, match="n_bins must be an integer >= 1, got 0"):
         reliability_curves(records, [0, 1], n_bins=0)

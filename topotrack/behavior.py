@@ -29,6 +29,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from topotrack._validation import check_integer
+
 __all__ = [
     "velocity",
     "speed",
@@ -304,9 +306,8 @@ def sliding_windows(values, length, *, step=1):
     values = np.asarray(values, dtype=float)
     if values.ndim != 1:
         raise ValueError(f"values must be 1-D, got shape {values.shape}")
-    for name, v in (("length", length), ("step", step)):
-        if isinstance(v, bool) or not isinstance(v, int | np.integer) or v < 1:
-            raise ValueError(f"{name} must be a positive integer, got {v!r}")
+    check_integer(length, "length", minimum=1)
+    check_integer(step, "step", minimum=1)
     if length > values.size:
         raise ValueError(
             f"length must not exceed the number of values ({values.size}), got {length}"

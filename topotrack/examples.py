@@ -16,6 +16,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from topotrack._validation import check_integer
+
 __all__ = ["FREEWAY_CONTROL_POINTS", "freeway_speed_profiles", "critical_points"]
 
 FREEWAY_CONTROL_POINTS = {
@@ -70,8 +72,7 @@ def freeway_speed_profiles(*, n_samples=361, duration=360.0):
     >>> float(p["normal"].max()) <= 70.0
     True
     """
-    if isinstance(n_samples, bool) or not isinstance(n_samples, int | np.integer) or n_samples < 2:
-        raise ValueError(f"n_samples must be an integer >= 2, got {n_samples!r}")
+    check_integer(n_samples, "n_samples", minimum=2)
     if not np.isfinite(duration) or duration <= 0:
         raise ValueError(f"duration must be a positive finite number, got {duration!r}")
     times = np.linspace(0.0, duration, n_samples)

@@ -25,6 +25,7 @@ from sklearn.pipeline import Pipeline
 from sklearn.preprocessing import StandardScaler
 from sklearn.utils.validation import check_is_fitted
 
+from topotrack._validation import check_integer
 from topotrack.experiments.evaluation import evaluate
 from topotrack.models import logistic_regression
 
@@ -129,8 +130,7 @@ class PersistenceImages(TransformerMixin, BaseEstimator):
 
     def _check_params(self):
         r = self.resolution
-        if isinstance(r, bool) or not isinstance(r, numbers.Integral) or r < 2:
-            raise ValueError(f"resolution must be an integer >= 2; got {r!r}")
+        check_integer(r, "resolution", minimum=2)
         if not isinstance(self.bandwidth, numbers.Real) or not self.bandwidth > 0:
             raise ValueError(f"bandwidth must be a positive number; got {self.bandwidth!r}")
         if self.weight not in ("persistence", "constant"):

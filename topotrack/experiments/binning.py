@@ -46,12 +46,11 @@ training paths of notebook 02's paper-scale split; the 300 test paths unseen):
 
 from __future__ import annotations
 
-import numbers
-
 import numpy as np
 from sklearn.model_selection import GridSearchCV, StratifiedKFold
 from sklearn.pipeline import Pipeline
 
+from topotrack._validation import check_integer
 from topotrack.experiments.evaluation import _with_seed
 from topotrack.features import BinnedDiagram, _check_diagram_list
 from topotrack.models import make_models
@@ -247,8 +246,7 @@ def binning_study(
             f"train must hold distinct indices in [0, {y.size}); got min {train.min()}, "
             f"max {train.max()}, {train.size - np.unique(train).size} repeated"
         )
-    if isinstance(n_splits, bool) or not isinstance(n_splits, numbers.Integral) or n_splits < 2:
-        raise ValueError(f"n_splits must be an integer >= 2; got {n_splits!r}")
+    check_integer(n_splits, "n_splits", minimum=2)
     grid = DEFAULT_GRID if grid is None else grid
     _check_grid(grid)
     models = make_models(seed=seed) if models is None else models

@@ -15,6 +15,8 @@ from collections import defaultdict
 
 import numpy as np
 
+from topotrack._validation import check_integer
+
 __all__ = ["reliability_curves"]
 
 
@@ -58,8 +60,7 @@ def reliability_curves(records, y_test, *, train_size=None, n_bins=10):
     y_test = np.asarray(y_test)
     if not np.isin(y_test, (0, 1)).all():
         raise ValueError("y_test must hold 0/1 indicators of classes_[1]")
-    if isinstance(n_bins, bool) or not isinstance(n_bins, int | np.integer) or n_bins < 1:
-        raise ValueError(f"n_bins must be a positive integer; got {n_bins!r}")
+    check_integer(n_bins, "n_bins", minimum=1)
     with_proba = [r for r in records if "proba" in r]
     if not with_proba:
         raise ValueError("records must come from evaluate(..., keep_proba=True); none has 'proba'")

@@ -7,6 +7,8 @@ from numbers import Integral, Real
 
 import numpy as np
 
+from topotrack._validation import check_integer
+
 __all__ = ["HeldOutSplits", "held_out_splits"]
 
 
@@ -116,8 +118,7 @@ def held_out_splits(y, *, train_sizes, n_repeats=10, test_size=0.3, seed=0):
             f"test_size must leave at least {n_classes} samples on each side of the split; "
             f"got {n_test} test samples out of {n}"
         )
-    if isinstance(n_repeats, bool) or not isinstance(n_repeats, Integral) or n_repeats < 1:
-        raise ValueError(f"n_repeats must be a positive integer; got {n_repeats!r}")
+    check_integer(n_repeats, "n_repeats", minimum=1)
     sizes = tuple(int(s) for s in np.atleast_1d(np.asarray(train_sizes)))
     n_pool = n - n_test
     if not sizes or any(s < n_classes or s > n_pool for s in sizes):

@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from topotrack._validation import check_integer
 from topotrack.distances import bottleneck, wasserstein
 from topotrack.persistence import sublevel_diagram
 
@@ -56,8 +57,7 @@ def stability_curve(values, noise_levels, *, n_trials=5, seed=0, p=2):
         raise ValueError(f"noise_levels must be a non-empty 1-D sequence, got {noise_levels!r}")
     if not np.all(np.isfinite(levels)) or np.any(levels < 0):
         raise ValueError(f"noise_levels must be finite and >= 0, got {noise_levels!r}")
-    if isinstance(n_trials, bool) or not isinstance(n_trials, int | np.integer) or n_trials < 1:
-        raise ValueError(f"n_trials must be a positive integer, got {n_trials!r}")
+    check_integer(n_trials, "n_trials", minimum=1)
     rng = np.random.default_rng(seed)
     clean = sublevel_diagram(values)
     rows = []

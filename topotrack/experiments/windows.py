@@ -28,6 +28,7 @@ from joblib import Parallel, delayed
 from sklearn.base import clone
 from tqdm.auto import tqdm
 
+from topotrack._validation import check_integer
 from topotrack.experiments.evaluation import evaluate
 from topotrack.experiments.splits import held_out_splits
 from topotrack.features import BinnedDiagram
@@ -254,8 +255,7 @@ def _study(
     signals, y, pairs, *, n_runs, test_size, train_size, models, binner, augmented, essential,
     seed, n_jobs, progress,
 ):
-    if isinstance(n_runs, bool) or not isinstance(n_runs, Integral) or n_runs < 1:
-        raise ValueError(f"n_runs must be a positive integer; got {n_runs!r}")
+    check_integer(n_runs, "n_runs", minimum=1)
     n = y.size
     n_classes = np.unique(y).size
     n_test = _n_test(n, test_size)

@@ -7,6 +7,8 @@ dated header comment is removed).
 
 from pathlib import Path
 
+from topotrack._validation import check_integer
+
 from ._sumo import run_tool, strip_header
 
 __all__ = ["build_grid_network", "build_intersection_network", "INTERSECTION_TLS"]
@@ -19,12 +21,6 @@ def _positive(name, value):
     if isinstance(value, bool) or not isinstance(value, (int, float)) or not value > 0:
         raise ValueError(f"{name} must be a positive number, got {value!r}")
     return float(value)
-
-
-def _count(name, value, minimum):
-    if isinstance(value, bool) or not isinstance(value, int) or value < minimum:
-        raise ValueError(f"{name} must be an integer >= {minimum}, got {value!r}")
-    return value
 
 
 def build_grid_network(
@@ -57,9 +53,9 @@ def build_grid_network(
     pathlib.Path
         The network file.
     """
-    n = _count("n_junctions", n_junctions, 3)
+    n = check_integer(n_junctions, "n_junctions", minimum=3)
     length = _positive("block_length", block_length)
-    lanes = _count("lanes", lanes, 1)
+    lanes = check_integer(lanes, "lanes", minimum=1)
     speed = _positive("speed", speed)
     out = Path(directory) / f"{name}.net.xml"
     run_tool(
@@ -96,7 +92,7 @@ def build_intersection_network(
     """
     a = _positive("approach_length", approach_length)
     e = _positive("exit_length", exit_length)
-    lanes = _count("lanes", lanes, 1)
+    lanes = check_integer(lanes, "lanes", minimum=1)
     speed = _positive("speed", speed)
     directory = Path(directory)
     nodes = directory / f"{name}.nod.xml"

@@ -24,6 +24,8 @@ from pathlib import Path
 
 import numpy as np
 
+from topotrack._validation import check_integer
+
 from ._sumo import LIBSUMO_LOCK, sumo_binary, sumo_home, sumo_version
 from .drivers import CLASS_NAMES, DRIVER_CLASSES, draw_driver_params, vtype_xml
 from .network import build_grid_network
@@ -96,14 +98,6 @@ def write_sumo_config(path, net_file, options):
     lines += ["    </processing>", "</configuration>", ""]
     Path(path).write_text("\n".join(lines), encoding="utf-8")
     return Path(path)
-
-
-def _check_count(name, value, minimum):
-    if isinstance(value, bool) or not isinstance(value, (int, np.integer)):
-        raise TypeError(f"{name} must be an integer >= {minimum}, got {type(value).__name__}")
-    if value < minimum:
-        raise ValueError(f"{name} must be an integer >= {minimum}, got {value!r}")
-    return int(value)
 
 
 def check_seed(seed):
@@ -275,11 +269,11 @@ def generate_behavior_dataset(
     """
     from sklearn.utils import Bunch
 
-    n_paths = _check_count("n_paths", n_paths, 2)
-    n_samples = _check_count("n_samples", n_samples, 2)
+    n_paths = check_integer(n_paths, "n_paths", minimum=2)
+    n_samples = check_integer(n_samples, "n_samples", minimum=2)
     seed = check_seed(seed)
-    n_jobs = _check_count("n_jobs", n_jobs, 1)
-    chunk_size = _check_count("chunk_size", chunk_size, 1)
+    n_jobs = check_integer(n_jobs, "n_jobs", minimum=1)
+    chunk_size = check_integer(chunk_size, "chunk_size", minimum=1)
 
     rng = np.random.default_rng(seed)
     target = rng.permutation(np.arange(n_paths, dtype=np.int64) % 2)

@@ -7,6 +7,8 @@ import heapq
 import numpy as np
 from scipy.optimize import linear_sum_assignment
 
+from topotrack._validation import check_integer
+
 __all__ = ["k_best_assignments"]
 
 
@@ -60,8 +62,7 @@ def k_best_assignments(cost, k):
         raise ValueError(f"cost must be a 2-D array with rows <= columns, got shape {C.shape}")
     if np.any(np.isnan(C)) or np.any(C == -np.inf):
         raise ValueError("cost must not contain NaN or -inf")
-    if int(k) < 1:
-        raise ValueError(f"k must be an integer >= 1, got {k!r}")
+    k = check_integer(k, "k", minimum=1)
     n = C.shape[0]
     if n == 0:
         return [(0.0, np.empty(0, dtype=int))]

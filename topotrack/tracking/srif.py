@@ -16,6 +16,8 @@ from functools import cached_property
 import numpy as np
 from scipy.linalg import cholesky
 
+from topotrack._validation import check_integer
+
 __all__ = [
     "InformationState",
     "from_moments",
@@ -272,8 +274,7 @@ def update_nonlinear(
     iterations : int
     """
     y, L = _check_measurement(measurement, noise_cholesky)
-    if int(max_iterations) < 1:
-        raise ValueError(f"max_iterations must be an integer >= 1, got {max_iterations!r}")
+    max_iterations = check_integer(max_iterations, "max_iterations", minimum=1)
     x = state.mean
     post, e2 = state, 0.0
     it = 0
