@@ -255,3 +255,16 @@ def test_damped_velocity_bad_input():
         DampedVelocity(time_constant=0.0)
     with pytest.raises(ValueError, match="dt must be a finite number >= 0"):
         DampedVelocity().transition(-1.0)
+
+
+def test_cli_verifies_the_shipped_models(capsys, tmp_path):
+    import argparse
+
+    from topotrack.tracking.behavior import add_cli_arguments, run_cli
+
+    parser = add_cli_arguments(argparse.ArgumentParser())
+    assert run_cli(parser.parse_args([])) == 0
+    out = capsys.readouterr().out
+    assert "persistence_w10: held-out accuracy" in out
+    assert run_cli(parser.parse_args(["--output", str(tmp_path)])) == 1
+    assert "has no 'behavior_model' section" in capsys.readouterr().err
