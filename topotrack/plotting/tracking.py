@@ -16,6 +16,7 @@ __all__ = [
     "plot_p_speeder",
     "plot_scenario",
     "plot_tracks",
+    "track_colors",
     "track_history",
 ]
 
@@ -158,7 +159,8 @@ def track_history(node):
     return np.array(times[::-1]), np.array(states[::-1])
 
 
-def _colors(runs):
+def track_colors(runs):
+    """``{track_id: colour}`` for the confirmed tracks of ``runs``, in order of appearance."""
     ids = []
     for run in runs:
         for tracks in run.best_tracks:
@@ -177,7 +179,7 @@ def plot_tracks(trial, run, t, *, ax=None, keep=None, colors=None, xlim=(-50.0, 
     """
     ax = new_axes(ax, figsize=(5.0, 4.5))
     keep = np.ones(len(trial.times), dtype=bool) if keep is None else keep
-    colors = _colors([run]) if colors is None else colors
+    colors = track_colors([run]) if colors is None else colors
     times = np.array([r.time for r in run.results])
     k = int(np.searchsorted(times, t - 1e-9))
     k = min(k, len(times) - 1)
@@ -212,7 +214,7 @@ def plot_p_speeder(trial, run, t, *, ax=None, colors=None, title=None):
     Without a behavior term it is 0.5 for every track (as in the paper).
     """
     ax = new_axes(ax, figsize=(5.0, 3.0))
-    colors = _colors([run]) if colors is None else colors
+    colors = track_colors([run]) if colors is None else colors
     times = np.array([r.time for r in run.results])
     k = min(int(np.searchsorted(times, t - 1e-9)), len(times) - 1)
     for nd in sorted(run.best_tracks[k], key=lambda n: n.track_id):
