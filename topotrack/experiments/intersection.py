@@ -9,6 +9,17 @@ detection falling with speed (:class:`~topotrack.tracking.SpeedDetectionModel`)
 and Poisson clutter. One seed gives the truth and one set of scans; every
 requested tracker runs on those same scans (paired trials).
 
+**Known limitation (measured, see the issue 7 note).** With the core MHT and
+any single linear motion model, the stop dominates the kinematic tracker's
+errors, not the angle noise: while the cars wait side by side, 3.2 m apart and
+almost never detected, the tracks coast on the velocity they had at their
+last detection (:class:`~topotrack.tracking.damped.DampedVelocity` decays it,
+but the position uncertainty it needs for braking is tens of metres), and at
+green either track may pick up either car: about 50-80 % of trials end wrong
+from 100 to 600 microradians on seeds 0-23. A stopped-target model (IMM, or
+the negative information of a miss under speed-dependent :math:`P_D`) in the
+tracker core would be the remedy.
+
 Seeds: :class:`numpy.random.SeedSequence` ``(seed)`` spawns two children, one
 for the truth (the scenario's integer seed is drawn from it) and one for the
 measurements, so the two are independent and each is repeatable.
