@@ -5,7 +5,9 @@
 ``execute NOTEBOOK ...``
     run notebooks at their small defaults and store their text outputs (for committing);
 ``data [--regenerate] [--jobs N]``
-    verify, or regenerate through SUMO, the shipped behavior data set.
+    verify, or regenerate through SUMO, the shipped behavior data set;
+``behavior-model [--regenerate]``
+    verify, or refit, the tracker's shipped behavior classifiers.
 """
 
 from __future__ import annotations
@@ -33,6 +35,12 @@ COMMANDS = {
         "add_cli_arguments",
         "run_cli",
         "verify or regenerate the SUMO data sets in data/",
+    ),
+    "behavior-model": (
+        "topotrack.tracking.behavior",
+        "add_cli_arguments",
+        "run_cli",
+        "verify or refit the behavior classifiers the tracker loads from data/",
     ),
 }
 

@@ -7,11 +7,14 @@
 - :mod:`~topotrack.experiments.calibration`: reliability curves;
 - :mod:`~topotrack.experiments.binning`: choosing the bin partition by cross-validation;
 - :mod:`~topotrack.experiments.windows`: the window-length invariance grid;
-- :mod:`~topotrack.experiments.stability`: diagram distances against sup-norm noise.
+- :mod:`~topotrack.experiments.stability`: diagram distances against sup-norm noise;
+- :mod:`~topotrack.experiments.intersection`: one intersection trial through the MHT, paired trackers;
+- :mod:`~topotrack.experiments.ablation`: behavior-term variants on paired trials.
 
 Records convert to a table with ``pandas.DataFrame(records)``.
 """
 
+from topotrack.experiments.ablation import ablation_table, run_ablation
 from topotrack.experiments.baselines import (
     PersistenceImages,
     baseline_curves,
@@ -21,6 +24,7 @@ from topotrack.experiments.baselines import (
 from topotrack.experiments.binning import best_partitions, binning_study, lifetime_contrast
 from topotrack.experiments.calibration import reliability_curves
 from topotrack.experiments.evaluation import evaluate, log_posterior, summarize, wilson_interval
+from topotrack.experiments.intersection import run_intersection_trial
 from topotrack.experiments.learning_curves import (
     BEHAVIOR_KINDS,
     BinnedFeatures,
@@ -50,6 +54,7 @@ __all__ = [
     "ErrorGrid",
     "HeldOutSplits",
     "PersistenceImages",
+    "ablation_table",
     "baseline_curves",
     "error_grid",
     "random_windows",
@@ -68,6 +73,8 @@ __all__ = [
     "learning_curves",
     "log_posterior",
     "reliability_curves",
+    "run_ablation",
+    "run_intersection_trial",
     "scaled_logistic",
     "summarize",
     "summary_statistics",

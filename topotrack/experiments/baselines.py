@@ -19,7 +19,6 @@ from __future__ import annotations
 import numbers
 
 import numpy as np
-from gudhi.representations import PersistenceImage
 from sklearn.base import BaseEstimator, TransformerMixin, clone
 from sklearn.pipeline import Pipeline
 from sklearn.preprocessing import StandardScaler
@@ -170,6 +169,8 @@ class PersistenceImages(TransformerMixin, BaseEstimator):
             diagrams = [d[d[:, 1] > d[:, 0]] for d in diagrams]
         else:
             weight = _one
+        from gudhi.representations import PersistenceImage  # 1.5 s to import: only when used
+
         imager = PersistenceImage(
             bandwidth=self.sigma_,
             weight=weight,

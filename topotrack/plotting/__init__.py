@@ -137,10 +137,24 @@ from topotrack.plotting.persistence import (  # noqa: E402
     plot_skewed,
     plot_stability,
 )
+from topotrack.plotting.tracking import (  # noqa: E402
+    TRACK_COLORS,
+    plot_block_diagram,
+    plot_p_speeder,
+    plot_scenario,
+    plot_tracks,
+    track_colors,
+)
 from topotrack.plotting.windows import plot_error_curve, plot_error_grid  # noqa: E402
 
 __all__ += [
     "MODEL_LABELS",
+    "TRACK_COLORS",
+    "plot_block_diagram",
+    "plot_p_speeder",
+    "plot_scenario",
+    "plot_tracks",
+    "track_colors",
     "MODEL_MARKERS",
     "plot_baselines",
     "plot_bin_image",

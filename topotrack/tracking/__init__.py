@@ -5,6 +5,8 @@ Data flow: ground truth -> :func:`simulate_scans` (seeded angle scans) ->
 recursion) -> :mod:`topotrack.tracking.metrics`.
 """
 
+from .behavior import BehaviorTerm, load_behavior_models
+from .damped import DampedVelocity
 from .measurements import CLUTTER, Scan, simulate_scans
 from .metrics import TrackingMetrics, evaluate_tracking
 from .mht import Hypothesis, MultipleHypothesisTracker, ScanResult, TrackNode, TrackReport
@@ -18,7 +20,9 @@ from .synthetic import Truth, crossing_truth, stop_and_go_truth
 __all__ = [
     "CLUTTER",
     "AirborneEOSensor",
+    "BehaviorTerm",
     "ConstantVelocity",
+    "DampedVelocity",
     "Hypothesis",
     "InformationState",
     "MultiRateTerm",
@@ -37,6 +41,7 @@ __all__ = [
     "evaluate_tracking",
     "from_moments",
     "k_best_assignments",
+    "load_behavior_models",
     "predict",
     "simulate_scans",
     "stop_and_go_truth",
