@@ -29,7 +29,11 @@ def test_same_seed_same_table():
 
 @pytest.mark.parametrize(
     ("levels", "trials", "match"),
-    [([], 1, "non-empty"), ([-1.0], 1, ">= 0"), ([0.1], 0, "n_trials must be an integer >= 1, got 0")],
+    [
+        ([], 1, "non-empty"),
+        ([-1.0], 1, ">= 0"),
+        ([0.1], 0, "n_trials must be an integer >= 1, got 0"),
+    ],
 )
 def test_bad_arguments(levels, trials, match):
     with pytest.raises(ValueError, match=match):

@@ -8,7 +8,7 @@
 - :mod:`~topotrack.experiments.binning`: choosing the bin partition by cross-validation;
 - :mod:`~topotrack.experiments.windows`: the window-length invariance grid;
 - :mod:`~topotrack.experiments.stability`: diagram distances against sup-norm noise;
-- :mod:`~topotrack.experiments.intersection`: one intersection trial through the MHT, paired trackers;
+- :mod:`~topotrack.experiments.intersection`: one intersection trial, paired trackers;
 - :mod:`~topotrack.experiments.ablation`: behavior-term variants on paired trials.
 
 Records convert to a table with ``pandas.DataFrame(records)``.
