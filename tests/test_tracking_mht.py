@@ -218,3 +218,126 @@ def test_default_same_state():
     assert not t.same_state((1.0, np.array([0.5, 0.5])), (1.0, np.array([0.4, 0.6])))
     assert not t.same_state(np.zeros(2), np.zeros(3))
     assert not t.same_state(object(), object())
+
+
+def test_miss_posterior_matches_weighted_samples():
+    """The moment-matched miss update against importance weights (1 - P_D) on samples."""
+    from topotrack.tracking import SpeedDetectionModel
+    from topotrack.tracking.mht import _miss_posterior
+
+    det = SpeedDetectionModel()
+    rng = np.random.default_rng(0)
+    mean = np.array([[3.0, -1.0, 2.5, 0.8], [0.0, 0.0, 6.0, 0.0]])
+    A = rng.normal(size=(2, 4, 4))
+    cov = A @ np.swapaxes(A, 1, 2) + np.eye(4)
+    R, z, m_post, P_post = _miss_posterior(mean, cov, det)
+    for k in range(2):
+        x = rng.multivariate_normal(mean[k], cov[k], size=400_000)
+        w = 1.0 - det.pd(np.hypot(x[:, 2], x[:, 3]))
+        w /= w.sum()
+        m_mc = w @ x
+        P_mc = (x - m_mc).T @ ((x - m_mc) * w[:, None])
+        np.testing.assert_allclose(m_post[k], m_mc, atol=0.03)
+        np.testing.assert_allclose(P_post[k], P_mc, atol=0.06 * np.abs(P_mc).max())
+        np.testing.assert_allclose(R[k].T @ R[k] @ P_post[k], np.eye(4), atol=1e-9)
+        np.testing.assert_allclose(np.linalg.solve(R[k], z[k]), m_post[k], atol=1e-9)
+    # the miss pulls the velocity towards 0 (slow cars are rarely detected)
+    assert np.all(np.hypot(m_post[:, 2], m_post[:, 3]) < np.hypot(mean[:, 2], mean[:, 3]))
+
+
+def test_negative_information_slows_a_coasting_track():
+    """A track that stops getting detections slows down faster with the miss update."""
+    from topotrack.tracking.damped import DampedVelocity
+
+    sensor = AirborneEOSensor(sigma_angle=1e-4, clutter_rate=1e-3)
+    truth = crossing_truth(speed=5.0, duration=6.0, dt=0.5)
+    scans = simulate_scans(times=truth.times[:9], positions=truth.positions[:1, :9],
+                           sensor=sensor, seed=0)
+    empty = [Scan(time=t, measurements=np.empty((0, 2)), origins=np.empty(0, dtype=int),
+                  volume=scans[0].volume)
+             for t in truth.times[9:]]
+    speeds = {}
+    for neg in (False, True):
+        mht = MultipleHypothesisTracker(sensor=sensor, motion=DampedVelocity(),
+                                        deletion_drop=50.0, negative_information=neg)
+        res = mht.run(scans + empty)
+        last = [t for t in res[-1].tracks if t.confirmed]
+        assert len(last) == 1
+        speeds[neg] = float(np.hypot(*last[0].state[2:]))
+    assert speeds[True] < 0.5 * speeds[False]
+
+
+def _stop_and_go_run(stopped_mode, seed, gap=3.2):
+    from topotrack.tracking import stop_and_go_truth
+    from topotrack.tracking.damped import DampedVelocity
+    from topotrack.tracking.metrics import evaluate_tracking
+
+    truth = stop_and_go_truth(gap=gap, stop=8.0)
+    sensor = AirborneEOSensor(sigma_angle=1e-4, clutter_rate=2.0, frame_rate=2.0,
+                              orbit_radius=4000.0, altitude=3000.0)
+    scans = simulate_scans(times=truth.times[::5], positions=truth.positions[:, ::5],
+                           sensor=sensor, seed=seed)
+    mht = MultipleHypothesisTracker(sensor=sensor, motion=DampedVelocity(), deletion_drop=30.0,
+                                    stopped_mode=stopped_mode)
+    results, best = [], []
+    mht.reset()
+    for scan in scans:
+        results.append(mht.step(scan))
+        best.append(mht.hypotheses_[0].tracks)
+    m = evaluate_tracking(truth_times=truth.times, truth_positions=truth.positions,
+                          results=results, t_intersection=truth.t_intersection - 8.0)
+    return truth, results, best, m
+
+
+@pytest.mark.parametrize("seed", [0, 1, 2])
+def test_stop_and_go_pair_keeps_its_identities_with_the_stopped_mode(seed):
+    """Two cars 3.2 m apart wait 8 s almost undetected at 0.5 m noise: no swap, no loss."""
+    from topotrack.tracking.stopped import StoppedMode
+
+    truth, results, best, m = _stop_and_go_run(StoppedMode(), seed)
+    assert bool(np.all(m.association_correct)), m.matches.tolist()
+    # while they wait, both tracks believe their car is parked, their position
+    # uncertainty no longer grows (without the mode it grows by metres) and
+    # each stays nearer its own lane (y = 0 or gap)
+    t = np.array([r.time for r in results])
+    early, late = (int(np.argmin(np.abs(t - (truth.t_intersection - d)))) for d in (6.0, 2.0))
+    sd = {}
+    for k in (early, late):
+        confirmed = [nd for nd in best[k] if nd.confirmed]
+        assert len(confirmed) == 2
+        for nd in confirmed:
+            assert nd.p_stop > 0.9
+            sd.setdefault(nd.track_id, []).append(np.sqrt(nd.info.covariance[1, 1]))
+            lane = int(np.argmin(np.abs(nd.mean[1] - np.array([0.0, 3.2]))))
+            held = np.flatnonzero(m.matches[k] == nd.track_id)
+            assert held.size == 1 and lane == held[0]
+    for a, b in sd.values():
+        assert b < a + 0.3
+
+
+def test_without_the_stopped_mode_a_waiting_track_forgets_its_lane():
+    truth, results, best, m = _stop_and_go_run(None, 0)
+    t = np.array([r.time for r in results])
+    k = int(np.argmin(np.abs(t - (truth.t_intersection - 2.0))))
+    sds = [np.sqrt(nd.info.covariance[1, 1]) for nd in best[k] if nd.confirmed]
+    assert sds and min(sds) > 3.2
+
+
+def test_stopped_mode_bad_input_and_collapse_moments():
+    from topotrack.tracking.stopped import StoppedMode, collapse
+
+    for name in ("stop_time", "go_time", "speed_sigma", "position_noise"):
+        for bad in (0.0, -1.0, float("nan"), True):
+            with pytest.raises(ValueError, match=f"{name} must be a finite number > 0"):
+                StoppedMode(**{name: bad})
+    rng = np.random.default_rng(1)
+    ma, mb = rng.normal(size=(2, 1, 3))
+    A = rng.normal(size=(2, 3, 3))
+    Pa, Pb = A @ np.swapaxes(A, 1, 2) + np.eye(3)
+    w = 0.3
+    x = np.where(rng.random(300_000)[:, None] < w,
+                 rng.multivariate_normal(ma[0], Pa, 300_000),
+                 rng.multivariate_normal(mb[0], Pb, 300_000))
+    m, P = collapse(np.array([w]), ma, Pa[None], mb, Pb[None])
+    np.testing.assert_allclose(m[0], x.mean(axis=0), atol=0.02)
+    np.testing.assert_allclose(P[0], np.cov(x.T), atol=0.05)

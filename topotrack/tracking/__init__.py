@@ -15,6 +15,7 @@ from .murty import k_best_assignments
 from .scoring import MultiRateTerm, ScoreTerm, TypeTerm
 from .sensor import AirborneEOSensor, PlanarTerrain, SpeedDetectionModel, wrap_angle
 from .srif import InformationState, from_moments, predict, update, update_nonlinear
+from .stopped import StoppedMode
 from .synthetic import Truth, crossing_truth, stop_and_go_truth
 
 __all__ = [
@@ -32,6 +33,7 @@ __all__ = [
     "ScanResult",
     "ScoreTerm",
     "SpeedDetectionModel",
+    "StoppedMode",
     "TrackNode",
     "TrackReport",
     "TrackingMetrics",

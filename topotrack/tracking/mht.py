@@ -28,7 +28,9 @@ tracks are deleted when their score falls ``deletion_drop`` below its maximum.
 speed, as the paper's setting asks: misses cost a track whose estimate has
 slowed almost nothing. (A track that did not see its car brake, because
 detections thin out as it slows, coasts on at speed and is deleted after a few
-seconds of misses: the confused tracklets at intersections the paper describes.)
+seconds of misses: the confused tracklets at intersections the paper describes.
+With ``stopped_mode`` the confirmed tracks use the mean :math:`P_D` too, and a
+parked car is a mode of its own; see :mod:`topotrack.tracking.stopped`.)
 A tentative track's velocity is barely known (a new
 track starts at zero velocity with ``initial_speed_sigma``), and
 :math:`P_D(0)` would make tracks born on false alarms immortal; for those we use
@@ -60,6 +62,7 @@ from scipy.stats import chi2
 
 from .murty import k_best_assignments
 from .srif import InformationState, predict_batch, update_nonlinear_batch
+from .stopped import collapse
 
 __all__ = [
     "Hypothesis",
@@ -83,6 +86,46 @@ def _information(R, z, mean, covariance=None):
     return info
 
 
+def _covariance(R):
+    Rinv = np.linalg.inv(R)
+    return Rinv @ np.swapaxes(Rinv, 1, 2)
+
+
+def _to_information(mean, cov):
+    """``(R, z)`` with :math:`R^T R = P^{-1}`, :math:`z = R x`, batched."""
+    R = np.swapaxes(np.linalg.cholesky(np.linalg.inv(cov)), 1, 2)
+    return R, np.einsum("kij,kj->ki", R, mean)
+
+
+def _miss_posterior(mean, cov, detection):
+    r"""Moment-matched state after a missed detection under speed-dependent :math:`P_D`.
+
+    Batched over the leading axis of ``mean`` (k, 4) and ``cov`` (k, 4, 4);
+    returns ``(R, z, mean, cov)`` of the posterior (see
+    :class:`MultipleHypothesisTracker`, ``negative_information``).
+    """
+    p_max, p_min, v0 = detection.p_max, detection.p_min, detection.v_ref
+    mu, Svv = mean[:, 2:], cov[:, 2:, 2:]
+    S = Svv + (v0**2 / 2.0) * np.eye(2)
+    Sinv = np.linalg.inv(S)
+    # E[exp(-|v|^2 / v0^2)] under N(mu, Svv)
+    quad = np.einsum("ki,kij,kj->k", mu, Sinv, mu) / 2.0
+    kernel = np.exp(-quad) / np.sqrt(np.linalg.det(2.0 * S / v0**2))
+    w_stop = (p_max - p_min) * kernel
+    b = w_stop / ((1.0 - p_max) + w_stop)  # weight of the "slow" component
+    K = cov[:, :, 2:] @ Sinv  # (k, 4, 2): update on the pseudo-measurement v = 0
+    m2 = mean - np.einsum("kij,kj->ki", K, mu)
+    P2 = cov - K @ cov[:, 2:, :]
+    d = m2 - mean
+    new_mean = mean + b[:, None] * d
+    a = 1.0 - b
+    new_cov = a[:, None, None] * cov + b[:, None, None] * P2 \
+        + (a * b)[:, None, None] * d[:, :, None] * d[:, None, :]
+    new_cov = (new_cov + np.swapaxes(new_cov, 1, 2)) / 2.0
+    R, z = _to_information(new_mean, new_cov)
+    return R, z, new_mean, new_cov
+
+
 @dataclass(frozen=True, eq=False, slots=True)
 class TrackNode:
     """One track's state after one scan; immutable, shared between hypotheses.
@@ -103,6 +146,8 @@ class TrackNode:
         One state per score term.
     confirmed : bool
     parent : TrackNode or None
+    p_stop : float
+        Probability that the vehicle is stopped (0 without a stopped mode).
     """
 
     track_id: int
@@ -116,6 +161,7 @@ class TrackNode:
     term_states: tuple
     confirmed: bool
     parent: TrackNode | None = None
+    p_stop: float = 0.0
 
     def history(self, window):
         """``(times (w,), states (w, 4))`` of the track over the last ``window`` s, oldest first."""
@@ -219,6 +265,37 @@ class MultipleHypothesisTracker:
         ``0`` (the default) merges identical children only: on the crossing of
         ``benchmarks/tracker.py`` (30 seeds) ``1e-3`` and ``0`` gave the same
         number of identity switches to within noise.
+    negative_information : bool, default=False
+        Update the state on a missed detection as well as the score. With
+        :math:`P_D(v) = P_{\max} - (P_{\max} - P_{\min}) e^{-|v|^2/v_0^2}`
+        (:class:`~topotrack.tracking.SpeedDetectionModel`) and the predicted
+        state :math:`\mathcal N(\bar x, P)`, the posterior after a miss is
+        exactly the two-component mixture
+
+        .. math::
+
+            p(x \mid \text{miss}) \propto (1 - P_{\max})\,\mathcal N(x; \bar x, P)
+              + (P_{\max} - P_{\min})\, e^{-|v|^2/v_0^2}\,\mathcal N(x; \bar x, P),
+
+        whose second component is the Kalman update of :math:`\bar x` on the
+        pseudo-measurement :math:`v = 0` with noise :math:`(v_0^2/2) I`, of
+        weight :math:`(P_{\max} - P_{\min})\,\mathbb E[e^{-|v|^2/v_0^2}]`; the
+        mixture is moment-matched to one Gaussian. A track that stops being
+        detected is thereby told its car slowed (and is behind the coasted
+        position). The paper does not describe a miss update; off by default
+        (on the intersection trials it turns tracks lost during the stop into
+        swapped ones: see :mod:`topotrack.experiments.intersection`).
+    stopped_mode : StoppedMode, optional
+        A second motion mode for parked vehicles
+        (:class:`~topotrack.tracking.stopped.StoppedMode`: each confirmed
+        track carries :math:`P(\text{stopped})`, both modes are predicted,
+        updated and merged every scan). With it the moving mode's :math:`P_D`
+        is the mean over its predicted velocity law
+        (:meth:`~topotrack.tracking.sensor.SpeedDetectionModel.expected`),
+        for confirmed tracks too: a moving-mode estimate near 0 m/s with a
+        spread of metres per second is not a slow car, and only then do
+        misses tell the two modes apart. Default ``None``: one mode, as
+        before.
 
     Attributes
     ----------
@@ -259,6 +336,8 @@ class MultipleHypothesisTracker:
         n_scan=None,
         max_iterations=5,
         merge_threshold=0.0,
+        negative_information=False,
+        stopped_mode=None,
     ):
         self.sensor = sensor
         self.motion = motion
@@ -275,6 +354,8 @@ class MultipleHypothesisTracker:
         self.n_scan = n_scan
         self.max_iterations = max_iterations
         self.merge_threshold = merge_threshold
+        self.negative_information = negative_information
+        self.stopped_mode = stopped_mode
 
     # ------------------------------------------------------------------ setup
     def _validate(self):
@@ -343,7 +424,7 @@ class MultipleHypothesisTracker:
             node.track_id, node.time, node.info, node.mean, score, node.birth_score,
             max(node.max_score, score), measurement, tuple(term_states),
             node.confirmed or score - node.birth_score >= self.confirm_threshold,
-            node.parent,
+            node.parent, node.p_stop,
         )
 
     def _alive(self, node):
@@ -361,7 +442,6 @@ class MultipleHypothesisTracker:
         out = {}
         if not nodes:
             return out
-        L = sensor.noise_cholesky
         dts = np.array([t - nd.time for nd in nodes])
         Rb = np.empty((len(nodes), 4, 4))
         zb = np.empty((len(nodes), 4))
@@ -377,33 +457,59 @@ class MultipleHypothesisTracker:
         xbar = np.einsum("kij,kj->ki", Rinv, zb)
         confirmed = np.array([nd.confirmed for nd in nodes])
         pd = np.where(
-            confirmed,
+            confirmed & (self.stopped_mode is None),
             sensor.detection.pd(np.hypot(xbar[:, 2], xbar[:, 3])),
             sensor.detection.expected(xbar[:, 2:], P[:, 2:, 2:]),
         )
         ln_pd, ln_miss = np.log(pd), np.log1p(-pd)
+        stop = self.stopped_mode
+        if stop is not None:
+            # the stopped mode's prediction, prior weight and detection probability
+            cov0 = np.stack([nd.info.covariance for nd in nodes])
+            mean0 = np.stack([nd.mean for nd in nodes])
+            xs, Ps = stop.predict(mean0, cov0, dts)
+            Rs_, zs_ = _to_information(xs, Ps)
+            p_ms, p_sm = stop.switch(dts)
+            mu0 = np.array([nd.p_stop for nd in nodes])
+            mu = np.where(confirmed, mu0 * (1.0 - p_sm) + (1.0 - mu0) * p_ms, 0.0)
+            pd_s = float(sensor.detection.expected(np.zeros(2),
+                                                   stop.speed_sigma**2 * np.eye(2)))
+            with np.errstate(divide="ignore"):
+                ln_mu, ln_mv = np.log(mu), np.log1p(-mu)
         pairs = np.empty((0, 2), dtype=int)
         if len(Z):
-            H = sensor.jacobian(xbar, t)
-            S = H @ P @ np.swapaxes(H, 1, 2) + L @ L.T
-            nu = sensor.residual(Z[None, :, :], sensor.measure(xbar, t)[:, None, :])
-            d2 = np.einsum("kmi,kij,kmj->km", nu, np.linalg.inv(S), nu)
-            pairs = np.argwhere(d2 <= self._gate)
+            gated = self._gated(xbar, P, Z, t)
+            if stop is not None:
+                gated |= self._gated(xs, Ps, Z, t) & confirmed[:, None]
+            pairs = np.argwhere(gated)
         if len(pairs):
             k, j = pairs[:, 0], pairs[:, 1]
-            Rp, zp, xp, ll, _ = update_nonlinear_batch(
-                Rb[k], zb[k],
-                lambda x: sensor.measure(x, t),
-                lambda x: sensor.jacobian(x, t),
-                Z[j], L,
-                residual=sensor.residual,
-                max_iterations=self.max_iterations,
-                tolerance=1e-6,
-            )
+            Rp, zp, xp, ll = self._update(Rb[k], zb[k], Z[j], t)
+            ll = ll + ln_pd[k]
+            if stop is not None:
+                Rq, zq, xq, lq = self._update(Rs_[k], zs_[k], Z[j], t)
+                lw_s, lw_m = ln_mu[k] + np.log(pd_s) + lq, ln_mv[k] + ll
+                ll = np.logaddexp(lw_s, lw_m)
+                w = np.exp(lw_s - ll)
+                xp, Pp = collapse(w, xq, _covariance(Rq), xp, _covariance(Rp))
+                Rp, zp = _to_information(xp, Pp)
+                mu_upd = w
+        if self.negative_information:
+            Rm, zm, xm, Pm = _miss_posterior(xbar, P, sensor.detection)
+        else:
+            Rm, zm, xm, Pm = Rb, zb, xbar, P
+        mu_miss = np.zeros(len(nodes))
+        if stop is not None:
+            lw_s, lw_m = ln_mu + np.log1p(-pd_s), ln_mv + ln_miss
+            ln_miss = np.logaddexp(lw_s, lw_m)
+            mu_miss = np.exp(lw_s - ln_miss)
+            xm, Pm = collapse(mu_miss, xs, Ps, xm, Pm)
+            Rm, zm = _to_information(xm, Pm)
         for a, nd in enumerate(nodes):
-            prior = _information(Rb[a], zb[a], xbar[a], P[a])
-            base = TrackNode(nd.track_id, t, prior, xbar[a], nd.score, nd.birth_score,
-                             nd.max_score, -1, nd.term_states, nd.confirmed, nd)
+            prior = _information(Rm[a], zm[a], xm[a], Pm[a])
+            base = TrackNode(nd.track_id, t, prior, xm[a], nd.score, nd.birth_score,
+                             nd.max_score, -1, nd.term_states, nd.confirmed, nd,
+                             float(mu_miss[a]))
             delta, states = float(ln_miss[a]), []
             for term, st in zip(self.terms, nd.term_states, strict=True):
                 d, s_ = term.miss(st, scan=scan, node=base)
@@ -417,8 +523,9 @@ class MultipleHypothesisTracker:
             nd = nodes[a]
             child = TrackNode(nd.track_id, t, _information(Rp[q], zp[q], xp[q]), xp[q],
                               nd.score, nd.birth_score, nd.max_score, jj, nd.term_states,
-                              nd.confirmed, nd)
-            delta = float(ln_pd[a] + ll[q] - ln_fa)
+                              nd.confirmed, nd,
+                              0.0 if stop is None else float(mu_upd[q]))
+            delta = float(ll[q] - ln_fa)
             states = []
             for term, st in zip(self.terms, nd.term_states, strict=True):
                 d, s_ = term.update(st, scan=scan, index=jj, node=child)
@@ -428,6 +535,30 @@ class MultipleHypothesisTracker:
                 child, score_delta=delta, term_states=states, measurement=jj
             )
         return out
+
+    def _gated(self, mean, cov, Z, t):
+        """(k, m) bool: which measurements each predicted state gates."""
+        sensor = self.sensor
+        L = sensor.noise_cholesky
+        H = sensor.jacobian(mean, t)
+        S = H @ cov @ np.swapaxes(H, 1, 2) + L @ L.T
+        nu = sensor.residual(Z[None, :, :], sensor.measure(mean, t)[:, None, :])
+        d2 = np.einsum("kmi,kij,kmj->km", nu, np.linalg.inv(S), nu)
+        return d2 <= self._gate
+
+    def _update(self, R, z, Z, t):
+        """Batched Gauss-Newton angle update; ``(R, z, mean, log-likelihood)``."""
+        sensor = self.sensor
+        Rp, zp, xp, ll, _ = update_nonlinear_batch(
+            R, z,
+            lambda x: sensor.measure(x, t),
+            lambda x: sensor.jacobian(x, t),
+            Z, sensor.noise_cholesky,
+            residual=sensor.residual,
+            max_iterations=self.max_iterations,
+            tolerance=1e-6,
+        )  # fmt: skip
+        return Rp, zp, xp, ll
 
     def _births(self, Z, t, scan, ln_ratio):
         """New-track nodes for every measurement row (back-projection, batched)."""
@@ -534,7 +665,7 @@ class MultipleHypothesisTracker:
             if self.merge_threshold == 0:
                 return False
             d = nb.info.R @ (na.mean - nb.mean)
-            if float(d @ d) > self.merge_threshold:
+            if float(d @ d) > self.merge_threshold or abs(na.p_stop - nb.p_stop) > 1e-9:
                 return False
             for term, sa, sb in zip(self.terms, na.term_states, nb.term_states, strict=True):
                 if not term.same_state(sa, sb):

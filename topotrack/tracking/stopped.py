@@ -1,0 +1,115 @@
+r"""A stopped-vehicle mode for the MHT: two motion modes per track, collapsed each scan (GPB1).
+
+A car waiting at a red light does not move, and it is almost never detected
+(:class:`~topotrack.tracking.SpeedDetectionModel`). Under a single motion
+model such as :class:`~topotrack.tracking.damped.DampedVelocity` a waiting
+track's position uncertainty grows like a random walk of speed
+:math:`\sqrt{q\tau/2}` (5.5 m/s per axis at its defaults): after a few seconds
+it is wider than the gap to the car in the next lane, and at green either
+track takes either car. With a stopped mode the tracker can believe the car
+is parked, and then its position stays known.
+
+Each confirmed track carries :math:`\mu = P(\text{stopped})`. Per scan, after
+:math:`\Delta t` seconds,
+
+.. math::
+
+    \mu^- = \mu\,(1 - \pi_{sm}) + (1 - \mu)\,\pi_{ms}, \qquad
+    \pi_{ms} = 1 - e^{-\Delta t / T_{\text{stop}}}, \quad
+    \pi_{sm} = 1 - e^{-\Delta t / T_{\text{go}}},
+
+with :math:`T_{\text{stop}}` (``stop_time``) the mean time a car drives
+before it stops and :math:`T_{\text{go}}` (``go_time``) the mean wait. The
+moving mode predicts with the tracker's motion model; the stopped mode keeps
+the position (variance grows by ``position_noise`` :math:`\times \Delta t`) and
+sets the velocity to :math:`\mathcal N(0, \sigma_s^2 I)` (``speed_sigma``).
+Each mode is updated (or missed) with its own prediction and its own
+:math:`P_D` (for the stopped mode :math:`\mathbb E[P_D]` under its velocity
+law, about :math:`P_{\min}`); the mode weights are :math:`\mu^-` times the
+mode's likelihood, the track's score change is the log of their sum, and the
+two posteriors are merged into one Gaussian by moment matching
+(generalized pseudo-Bayes of order 1; Bar-Shalom, Li and Kirubarajan 2001,
+sec. 11.6.4). Tentative tracks stay in the moving mode (:math:`\mu = 0`), so a
+track born on a false alarm cannot hide as a parked car.
+
+The paper does not describe how its tracker handles stopped vehicles (it
+says its SRIF has "position, velocity and acceleration states"); this is our
+choice.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+__all__ = ["StoppedMode", "collapse"]
+
+
+class StoppedMode:
+    r"""Parameters of the stopped mode (see the module).
+
+    Parameters
+    ----------
+    stop_time : float, default=20.0
+        :math:`T_{\text{stop}}`, seconds.
+    go_time : float, default=20.0
+        :math:`T_{\text{go}}`, seconds.
+    speed_sigma : float, default=0.2
+        :math:`\sigma_s`, m/s per axis, the velocity spread of a stopped car.
+    position_noise : float, default=0.01
+        m^2/s, the growth of a stopped car's position variance per axis.
+
+    Examples
+    --------
+    >>> mode = StoppedMode(stop_time=10.0, go_time=10.0)
+    >>> [round(float(p), 4) for p in mode.switch(1.0)]
+    [0.0952, 0.0952]
+    >>> mean, cov = mode.predict(np.array([[1.0, 2.0, 3.0, 4.0]]), np.eye(4)[None], 2.0)
+    >>> mean.tolist(), np.diag(cov[0]).tolist()
+    ([[1.0, 2.0, 0.0, 0.0]], [1.02, 1.02, 0.04000000000000001, 0.04000000000000001])
+    """
+
+    def __init__(self, *, stop_time=20.0, go_time=20.0, speed_sigma=0.2, position_noise=0.01):
+        for name, v in (("stop_time", stop_time), ("go_time", go_time),
+                        ("speed_sigma", speed_sigma), ("position_noise", position_noise)):
+            if isinstance(v, bool) or not isinstance(v, (int, float, np.number)) \
+                    or not np.isfinite(v) or v <= 0:
+                raise ValueError(f"{name} must be a finite number > 0, got {v!r}")
+        self.stop_time = float(stop_time)
+        self.go_time = float(go_time)
+        self.speed_sigma = float(speed_sigma)
+        self.position_noise = float(position_noise)
+
+    def switch(self, dt):
+        """``(pi_ms, pi_sm)``: probabilities of stopping and of leaving within ``dt`` seconds."""
+        dt = np.asarray(dt, dtype=float)
+        return -np.expm1(-dt / self.stop_time), -np.expm1(-dt / self.go_time)
+
+    def predict(self, mean, cov, dt):
+        """Stopped-mode prediction of states ``mean`` (k, 4), ``cov`` (k, 4, 4) over ``dt`` (k,)."""
+        dt = np.broadcast_to(np.asarray(dt, dtype=float), (len(mean),))
+        m = np.array(mean, dtype=float)
+        m[:, 2:] = 0.0
+        P = np.zeros_like(np.asarray(cov, dtype=float))
+        P[:, :2, :2] = cov[:, :2, :2] + (self.position_noise * dt)[:, None, None] * np.eye(2)
+        P[:, 2:, 2:] = self.speed_sigma**2 * np.eye(2)
+        return m, P
+
+
+def collapse(weight, mean_a, cov_a, mean_b, cov_b):
+    r"""Moment-matched Gaussian of the mixture :math:`w\,\mathcal N_a + (1 - w)\,\mathcal N_b`.
+
+    Batched: ``weight`` (k,), means (k, n), covariances (k, n, n).
+
+    Examples
+    --------
+    >>> m, P = collapse(np.array([0.5]), np.zeros((1, 1)), np.eye(1)[None],
+    ...                 np.full((1, 1), 2.0), np.eye(1)[None])
+    >>> float(m[0, 0]), float(P[0, 0, 0])
+    (1.0, 2.0)
+    """
+    w = np.asarray(weight, dtype=float)
+    d = mean_a - mean_b
+    mean = mean_b + w[:, None] * d
+    cov = w[:, None, None] * cov_a + (1.0 - w)[:, None, None] * cov_b \
+        + (w * (1.0 - w))[:, None, None] * d[:, :, None] * d[:, None, :]
+    return mean, (cov + np.swapaxes(cov, 1, 2)) / 2.0
