@@ -9,16 +9,31 @@ detection falling with speed (:class:`~topotrack.tracking.SpeedDetectionModel`)
 and Poisson clutter. One seed gives the truth and one set of scans; every
 requested tracker runs on those same scans (paired trials).
 
-**Known limitation (measured, see the issue 7 note).** With the core MHT and
-any single linear motion model, the stop dominates the kinematic tracker's
-errors, not the angle noise: while the cars wait side by side, 3.2 m apart and
-almost never detected, the tracks coast on the velocity they had at their
-last detection (:class:`~topotrack.tracking.damped.DampedVelocity` decays it,
-but the position uncertainty it needs for braking is tens of metres), and at
-green either track may pick up either car: about 50-80 % of trials end wrong
-from 100 to 600 microradians on seeds 0-23. A stopped-target model (IMM, or
-the negative information of a miss under speed-dependent :math:`P_D`) in the
-tracker core would be the remedy.
+**The stop, measured (issue 6 follow-up).** ``python
+benchmarks/intersection_failures.py`` (seeds 0-49, both trackers; breakdown by
+:func:`failure_kind`). With a single motion model
+(``--no-stopped-mode``) the kinematic tracker ended wrong in 82 / 56 / 54 %
+of trials at 100 / 300 / 600 microradians, more at low noise than at high:
+the stop, not the angle noise, decided. Two causes, both in the tracker core:
+
+* *lost* (18 / 6 / 7 trials): a track that stops being detected while its
+  car brakes coasts on (:class:`~topotrack.tracking.damped.DampedVelocity`
+  decays the velocity only with :math:`\tau` = 3 s), is captured by false
+  alarms or deleted, and a new track takes the car at green;
+* *swapped* (23 / 22 / 20): a waiting track's velocity estimate decays to
+  0 m/s, so :math:`P_D` at that speed makes its misses cost nothing, but
+  the motion model still lets it wander at :math:`\sqrt{q\tau/2}` = 5.5 m/s
+  per axis: within a few seconds its position uncertainty exceeds the
+  3.2 m between the lanes (and the other car's first detection falls in
+  its gate), so at green either track takes either car.
+
+The trials' trackers therefore carry a stopped mode
+(:func:`default_stopped_mode`; :mod:`topotrack.tracking.stopped`): a parked
+car's position no longer diffuses, and misses of a track the moving mode
+expects to see (mean :math:`P_D` over its velocity spread) move it into the
+stopped mode. Kinematic wrong rates became 10 / 46 % at 100 / 300
+microradians (600: see the benchmark), from nearly always right to a coin
+flip as the noise grows, as the paper's premise has it.
 
 Seeds: :class:`numpy.random.SeedSequence` ``(seed)`` spawns two children, one
 for the truth (the scenario's integer seed is drawn from it) and one for the
@@ -58,6 +73,8 @@ __all__ = [
     "TrialRun",
     "association_right",
     "correction_time",
+    "default_stopped_mode",
+    "failure_kind",
     "make_sensor",
     "make_tracker",
     "select_case_trial",
@@ -86,6 +103,17 @@ def default_motion():
     from topotrack.tracking.damped import DampedVelocity
 
     return DampedVelocity()
+
+
+def default_stopped_mode():
+    """The trials' stopped mode: :class:`~topotrack.tracking.stopped.StoppedMode` ().
+
+    Without it a track waiting at the red light forgets which lane it is in
+    (see the module's note on the measured failures).
+    """
+    from topotrack.tracking.stopped import StoppedMode
+
+    return StoppedMode()
 
 
 def stop_time(trial, threshold=0.1):
@@ -261,6 +289,49 @@ def association_right(matches, frame_times, t_intersection, t_reference=None):
     return right
 
 
+def failure_kind(run, trial):
+    """How one tracker's trial ended: ``"right"``, ``"swapped"``, ``"lost"`` or ``"no-reference"``.
+
+    With each vehicle's reference track (the one holding it at its last
+    matched scan before :func:`stop_time`) and its final track (the one
+    holding it at its last matched scan after the light turns green, as
+    :func:`association_right` carries it): ``"right"`` when every final track
+    is the vehicle's reference; ``"no-reference"`` when a vehicle had no
+    track before the stop; ``"swapped"`` when the two final tracks are the two
+    reference tracks, exchanged; otherwise ``"lost"`` (a vehicle ends held by a
+    track that held neither before the stop, or by none: its reference track
+    was deleted or wandered off and a new track took the car).
+
+    Examples
+    --------
+    >>> from types import SimpleNamespace as NS
+    >>> tr = NS(times=np.arange(4.0), speeds=np.array([[1, 0, 0, 1], [1, 0, 0, 1.0]]),
+    ...         t_intersection=2.5)
+    >>> def run(m):
+    ...     return NS(metrics=NS(matches=np.array(m)),
+    ...               results=[NS(time=float(t)) for t in range(4)])
+    >>> [failure_kind(run(m), tr) for m in ([[3, 4]] * 4, [[3, 4]] * 3 + [[4, 3]],
+    ...                                     [[3, 4]] * 3 + [[3, 9]], [[3, -1]] * 4)]
+    ['right', 'swapped', 'lost', 'no-reference']
+    """
+    m = np.asarray(run.metrics.matches)
+    t = np.array([r.time for r in run.results], dtype=float)
+    t_ref = stop_time(trial)
+    held, final = [], []
+    for v in range(m.shape[1]):
+        before = np.flatnonzero((t < t_ref) & (m[:, v] >= 0))
+        after = np.flatnonzero((t >= trial.t_intersection) & (m[:, v] >= 0))
+        held.append(int(m[before[-1], v]) if before.size else None)
+        final.append(int(m[after[-1], v]) if after.size else None)
+    if None in held:
+        return "no-reference"
+    if final == held:
+        return "right"
+    if sorted(final, key=str) == sorted(held) and len(set(held)) == len(held):
+        return "swapped"
+    return "lost"
+
+
 @dataclass(frozen=True, eq=False)
 class TrialRun:
     """One tracker on one trial's scans.
@@ -319,7 +390,8 @@ def make_tracker(sensor, *, tracker="kinematic", max_hypotheses=10, update_inter
     if kind == "behavior":
         terms = (_make_term(features, window, update_interval=update_interval,
                             model_path=model_path, models=models),)
-    options = {"deletion_drop": DELETION_DROP, **dict(mht_options or {})}
+    options = {"deletion_drop": DELETION_DROP, "stopped_mode": default_stopped_mode(),
+               **dict(mht_options or {})}
     return MultipleHypothesisTracker(
         sensor=sensor, motion=default_motion() if motion is None else motion, terms=terms,
         max_hypotheses=max_hypotheses, **options,
@@ -336,7 +408,7 @@ def tracker_components(mht):
     --------
     >>> mht = make_tracker(make_sensor(sigma_angle=3e-4))
     >>> dict(tracker_components(mht))["motion model"]
-    'DampedVelocity(time_constant=3, noise_intensity=20)'
+    'DampedVelocity(time_constant=3, noise_intensity=20) + StoppedMode(stop_time=20, go_time=20)'
     """
     from topotrack.tracking import srif
 
@@ -349,7 +421,10 @@ def tracker_components(mht):
                                  "(SRIF, Gauss-Newton)"),
         ("motion model", f"{type(m).__name__}(" + ", ".join(
             f"{k}={getattr(m, k):g}" for k in ("time_constant", "noise_intensity")
-            if hasattr(m, k)) + ")"),
+            if hasattr(m, k)) + ")" + (
+            "" if mht.stopped_mode is None else
+            f" + {type(mht.stopped_mode).__name__}(stop_time={mht.stopped_mode.stop_time:g}, "
+            f"go_time={mht.stopped_mode.go_time:g})")),
         ("data association", f"{type(mht).__name__}(max_hypotheses={mht.max_hypotheses})"),
     ]  # fmt: skip
     for term in mht.terms:
