@@ -486,14 +486,17 @@ class MultipleHypothesisTracker:
             k, j = pairs[:, 0], pairs[:, 1]
             Rp, zp, xp, ll = self._update(Rb[k], zb[k], Z[j], t)
             ll = ll + ln_pd[k]
-            if stop is not None:
-                Rq, zq, xq, lq = self._update(Rs_[k], zs_[k], Z[j], t)
-                lw_s, lw_m = ln_mu[k] + np.log(pd_s) + lq, ln_mv[k] + ll
-                ll = np.logaddexp(lw_s, lw_m)
-                w = np.exp(lw_s - ll)
-                xp, Pp = collapse(w, xq, _covariance(Rq), xp, _covariance(Rp))
-                Rp, zp = _to_information(xp, Pp)
-                mu_upd = w
+            mu_upd = np.zeros(len(pairs))
+            two = np.flatnonzero(mu[k] > 0) if stop is not None else []
+            if len(two):  # pairs of tracks that may be stopped: update both modes
+                ks = k[two]
+                Rq, zq, xq, lq = self._update(Rs_[ks], zs_[ks], Z[j[two]], t)
+                lw_s, lw_m = ln_mu[ks] + np.log(pd_s) + lq, ln_mv[ks] + ll[two]
+                ll[two] = np.logaddexp(lw_s, lw_m)
+                mu_upd[two] = w = np.exp(lw_s - ll[two])
+                xm2, Pm2 = collapse(w, xq, _covariance(Rq), xp[two], _covariance(Rp[two]))
+                Rp[two], zp[two] = _to_information(xm2, Pm2)
+                xp[two] = xm2
         if self.negative_information:
             Rm, zm, xm, Pm = _miss_posterior(xbar, P, sensor.detection)
         else:
@@ -524,7 +527,7 @@ class MultipleHypothesisTracker:
             child = TrackNode(nd.track_id, t, _information(Rp[q], zp[q], xp[q]), xp[q],
                               nd.score, nd.birth_score, nd.max_score, jj, nd.term_states,
                               nd.confirmed, nd,
-                              0.0 if stop is None else float(mu_upd[q]))
+                              float(mu_upd[q]))
             delta = float(ll[q] - ln_fa)
             states = []
             for term, st in zip(self.terms, nd.term_states, strict=True):
