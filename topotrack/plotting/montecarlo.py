@@ -204,6 +204,8 @@ def plot_paired_difference(
         for xi, r in zip(xs, rows, strict=True):
             ax.annotate(f"p={r['mcnemar_p']:.2g}", (xi, r["difference_high"]),
                         textcoords="offset points", xytext=(0, 4), ha="center", fontsize=8)
+        low, high = ax.get_ylim()
+        ax.set_ylim(low, high + 0.08 * (high - low))  # room for the labels
     if log_x:
         ax.set_xscale("log")
         ax.set_xticks(xs, [f"{v:g}" for v in xs])
