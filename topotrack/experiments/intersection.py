@@ -408,7 +408,7 @@ def tracker_components(mht):
     --------
     >>> mht = make_tracker(make_sensor(sigma_angle=3e-4))
     >>> dict(tracker_components(mht))["motion model"]
-    'DampedVelocity(time_constant=3, noise_intensity=20) + StoppedMode(stop_time=20, go_time=20)'
+    'DampedVelocity(time_constant=3, noise_intensity=20) + StoppedMode'
     """
     from topotrack.tracking import srif
 
@@ -422,9 +422,7 @@ def tracker_components(mht):
         ("motion model", f"{type(m).__name__}(" + ", ".join(
             f"{k}={getattr(m, k):g}" for k in ("time_constant", "noise_intensity")
             if hasattr(m, k)) + ")" + (
-            "" if mht.stopped_mode is None else
-            f" + {type(mht.stopped_mode).__name__}(stop_time={mht.stopped_mode.stop_time:g}, "
-            f"go_time={mht.stopped_mode.go_time:g})")),
+            "" if mht.stopped_mode is None else f" + {type(mht.stopped_mode).__name__}")),
         ("data association", f"{type(mht).__name__}(max_hypotheses={mht.max_hypotheses})"),
     ]  # fmt: skip
     for term in mht.terms:
