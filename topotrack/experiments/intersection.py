@@ -72,6 +72,7 @@ __all__ = [
     "DEFAULT_WINDOW",
     "TrialRun",
     "association_right",
+    "case_moments",
     "correction_time",
     "default_stopped_mode",
     "failure_kind",
@@ -585,11 +586,13 @@ def select_case_trial(seeds, *, sigma_angle=3e-4, trackers=("kinematic", "behavi
     """The case study's trial: the first seed where both trackers swap and only one recovers.
 
     Rule (fixed before looking at any picture): walking ``seeds`` in order,
-    the first trial in which both trackers' best hypotheses are wrong at some
-    scan after the light turns green, the first tracker (no behavior term)
-    ends wrong and the second ends right. Returns ``(seed, trial, keep,
-    scans, runs)`` with ``runs`` a dict tracker -> :class:`TrialRun`; raises
-    ``ValueError`` if no seed qualifies.
+    the first trial in which the first tracker (no behavior term) ends wrong,
+    the second ends right, and at the last scan before the second tracker's
+    correcting update both trackers' best hypotheses are wrong (so there is a
+    moment after the light turns green when both hold the swapped association,
+    the paper's Fig. 24; see :func:`case_moments`). Returns ``(seed, trial,
+    keep, scans, runs)`` with ``runs`` a dict tracker -> :class:`TrialRun`;
+    raises ``ValueError`` if no seed qualifies.
     """
     if models is None:
         from topotrack.tracking.behavior import load_behavior_models
@@ -602,10 +605,43 @@ def select_case_trial(seeds, *, sigma_angle=3e-4, trackers=("kinematic", "behavi
         trial, keep, scans, sensor = simulate_trial(seed, sigma_angle=sigma_angle, **passes)
         runs = {name: track_trial(trial, keep, scans, sensor, tracker=name, models=models,
                                   **trial_options) for name in trackers}  # fmt: skip
-        t = np.array([r.time for r in runs[trackers[0]].results])
-        after = t >= trial.t_intersection
         a, b = (runs[name] for name in trackers)
-        if (not a.right[after].all() and not b.right[after].all()
-                and not a.right[-1] and b.right[-1]):  # fmt: skip
+        if not a.right[-1] and b.right[-1] and _both_wrong_before_fix(trial, a, b) is not None:
             return seed, trial, keep, scans, runs
     raise ValueError(f"no seed in {list(seeds)!r} has a swap that only {trackers[1]!r} corrects")
+
+
+def _both_wrong_before_fix(trial, first, second):
+    """Index of the last scan before ``second``'s correction where both are wrong, or None."""
+    if not np.isfinite(second.correction_time):
+        return None
+    times = np.array([r.time for r in first.results])
+    before = np.flatnonzero(
+        (times >= trial.t_intersection) & (times < trial.t_intersection + second.correction_time)
+    )
+    if before.size == 0 or first.right[before[-1]] or second.right[before[-1]]:
+        return None
+    return int(before[-1])
+
+
+def case_moments(trial, runs, *, trackers=("kinematic", "behavior"), before=3.0, after=2.0):
+    """The three moments the case-study figures show (the paper's Figs. 23-25), in seconds.
+
+    ``fig23``: ``before`` seconds before the light turns green; ``fig24``: the
+    last scan before the behavior tracker's correcting update, where both
+    trackers hold the swapped association (the rule of :func:`select_case_trial`
+    guarantees one); ``fig25``: ``after`` seconds after that update.
+    """
+    first, second = (runs[name] for name in trackers)
+    k = _both_wrong_before_fix(trial, first, second)
+    if k is None:
+        raise ValueError(
+            "runs has no scan after green where both trackers are wrong before the correction; "
+            "pick the trial with select_case_trial"
+        )
+    t_fix = trial.t_intersection + second.correction_time
+    return {
+        "fig23": trial.t_intersection - before,
+        "fig24": float(first.results[k].time),
+        "fig25": t_fix + after,
+    }
