@@ -7,7 +7,9 @@
 ``data [--regenerate] [--jobs N]``
     verify, or regenerate through SUMO, the shipped behavior data set;
 ``behavior-model [--regenerate]``
-    verify, or refit, the tracker's shipped behavior classifiers.
+    verify, or refit, the tracker's shipped behavior classifiers;
+``montecarlo [--levels ...] [--backend joblib|serial|dask]``
+    the fig26 sweep: association success against angular noise.
 """
 
 from __future__ import annotations
@@ -41,6 +43,12 @@ COMMANDS = {
         "add_cli_arguments",
         "run_cli",
         "verify or refit the behavior classifiers the tracker loads from data/",
+    ),
+    "montecarlo": (
+        "topotrack.experiments.montecarlo",
+        "add_cli_arguments",
+        "run_cli",
+        "run the fig26 Monte Carlo sweep (serial, joblib or Dask)",
     ),
 }
 

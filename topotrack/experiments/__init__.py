@@ -9,7 +9,8 @@
 - :mod:`~topotrack.experiments.windows`: the window-length invariance grid;
 - :mod:`~topotrack.experiments.stability`: diagram distances against sup-norm noise;
 - :mod:`~topotrack.experiments.intersection`: one intersection trial, paired trackers;
-- :mod:`~topotrack.experiments.ablation`: behavior-term variants on paired trials.
+- :mod:`~topotrack.experiments.ablation`: behavior-term variants on paired trials;
+- :mod:`~topotrack.experiments.montecarlo`: the fig26 sweep on serial, joblib or Dask backends.
 
 Records convert to a table with ``pandas.DataFrame(records)``.
 """
@@ -31,6 +32,16 @@ from topotrack.experiments.learning_curves import (
     behavior_diagrams,
     best_errors,
     learning_curves,
+)
+from topotrack.experiments.montecarlo import (
+    mcnemar_exact,
+    monte_carlo,
+    newcombe_paired_interval,
+    paired_comparison,
+    summarize_trials,
+    table_digest,
+    threshold_crossing,
+    trial_seeds,
 )
 from topotrack.experiments.splits import HeldOutSplits, held_out_splits
 from topotrack.experiments.stability import stability_curve
@@ -72,11 +83,19 @@ __all__ = [
     "held_out_splits",
     "learning_curves",
     "log_posterior",
+    "mcnemar_exact",
+    "monte_carlo",
+    "newcombe_paired_interval",
+    "paired_comparison",
     "reliability_curves",
     "run_ablation",
     "run_intersection_trial",
     "scaled_logistic",
     "summarize",
+    "summarize_trials",
+    "table_digest",
+    "threshold_crossing",
+    "trial_seeds",
     "summary_statistics",
     "wilson_interval",
 ]

@@ -128,6 +128,13 @@ from topotrack.plotting.classifiers import (  # noqa: E402
     plot_profiles,
     plot_reliability,
 )
+from topotrack.plotting.montecarlo import (  # noqa: E402
+    TRACKER_COLORS,
+    TRACKER_LABELS,
+    plot_fig26,
+    plot_paired_difference,
+    plot_success_rates,
+)
 from topotrack.plotting.persistence import (  # noqa: E402
     plot_bin_image,
     plot_diagram,
@@ -150,6 +157,11 @@ from topotrack.plotting.windows import plot_error_curve, plot_error_grid  # noqa
 __all__ += [
     "MODEL_LABELS",
     "TRACK_COLORS",
+    "TRACKER_COLORS",
+    "TRACKER_LABELS",
+    "plot_fig26",
+    "plot_paired_difference",
+    "plot_success_rates",
     "plot_block_diagram",
     "plot_p_speeder",
     "plot_scenario",
