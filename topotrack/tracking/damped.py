@@ -36,6 +36,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from .motion import check_dt
+
 __all__ = ["DampedVelocity"]
 
 
@@ -68,16 +70,9 @@ class DampedVelocity:
         self.time_constant = float(time_constant)
         self.noise_intensity = float(noise_intensity)
 
-    @staticmethod
-    def _check_dt(dt):
-        dt = float(dt)
-        if not np.isfinite(dt) or dt < 0:
-            raise ValueError(f"dt must be a finite number >= 0, got {dt!r}")
-        return dt
-
     def transition(self, dt):
         """The transition matrix :math:`F` (4, 4) for a step of ``dt`` seconds."""
-        dt = self._check_dt(dt)
+        dt = check_dt(dt)
         b = 1.0 / self.time_constant
         a = np.exp(-b * dt)
         F = np.eye(4)
@@ -87,7 +82,7 @@ class DampedVelocity:
 
     def covariance(self, dt):
         """The process noise covariance :math:`Q` (4, 4) for a step of ``dt`` seconds."""
-        dt = self._check_dt(dt)
+        dt = check_dt(dt)
         b = 1.0 / self.time_constant
         q = self.noise_intensity
         one_a = -np.expm1(-b * dt)  # 1 - a, accurate for small steps

@@ -11,6 +11,14 @@ import numpy as np
 __all__ = ["ConstantVelocity"]
 
 
+def check_dt(dt):
+    """A time step in seconds: finite and >= 0 (shared by the motion models)."""
+    dt = float(dt)
+    if not np.isfinite(dt) or dt < 0:
+        raise ValueError(f"dt must be a finite number >= 0, got {dt!r}")
+    return dt
+
+
 class ConstantVelocity:
     r"""Nearly-constant-velocity model driven by white-noise acceleration.
 
@@ -53,23 +61,16 @@ class ConstantVelocity:
             )
         self.noise_intensity = q
 
-    @staticmethod
-    def _check_dt(dt):
-        dt = float(dt)
-        if not np.isfinite(dt) or dt < 0:
-            raise ValueError(f"dt must be a finite number >= 0, got {dt!r}")
-        return dt
-
     def transition(self, dt):
         """The transition matrix :math:`F` (4, 4) for a step of ``dt`` seconds."""
-        dt = self._check_dt(dt)
+        dt = check_dt(dt)
         F = np.eye(4)
         F[0, 2] = F[1, 3] = dt
         return F
 
     def covariance(self, dt):
         """The process noise covariance :math:`Q` (4, 4) for a step of ``dt`` seconds."""
-        dt = self._check_dt(dt)
+        dt = check_dt(dt)
         q = self.noise_intensity
         Q = np.zeros((4, 4))
         Q[0, 0] = Q[1, 1] = q * dt**3 / 3.0
