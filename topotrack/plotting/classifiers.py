@@ -35,6 +35,16 @@ MODEL_LABELS = {
 """Legend labels of the three models."""
 
 
+def _rows_of(records, features, models, what):
+    """The records of one feature set, and the models to draw (default: all of them, in order)."""
+    rows = [r for r in records if r["features"] == features]
+    if not rows:
+        raise ValueError(f"features {features!r} is not in the {what}")
+    if models is None:
+        models = list(dict.fromkeys(r["model"] for r in rows))
+    return rows, models
+
+
 def plot_profiles(times, signals, *, ax=None, color=None, label=None, units="", time_units="s"):
     """Draw several behavior functions of one class as thin lines over time.
 
@@ -122,11 +132,7 @@ def plot_learning_curves(summary, features, *, ax=None, models=None, title=None)
     Axes
     """
     ax = new_axes(ax)
-    rows = [r for r in summary if r["features"] == features]
-    if not rows:
-        raise ValueError(f"features {features!r} is not in the summary")
-    if models is None:
-        models = list(dict.fromkeys(r["model"] for r in rows))
+    rows, models = _rows_of(summary, features, models, "summary")
     for model in models:
         mine = sorted((r for r in rows if r["model"] == model), key=lambda r: r["train_size"])
         sizes = np.array([r["train_size"] for r in mine])
@@ -213,11 +219,7 @@ def plot_reliability(curves, features, *, ax=None, models=None):
     Axes
     """
     ax = new_axes(ax)
-    rows = [r for r in curves if r["features"] == features]
-    if not rows:
-        raise ValueError(f"features {features!r} is not in the curves")
-    if models is None:
-        models = list(dict.fromkeys(r["model"] for r in rows))
+    rows, models = _rows_of(curves, features, models, "curves")
     ax.plot([0, 1], [0, 1], color=COLORS["diagonal"], lw=1, ls="--", label="perfectly calibrated")
     for model in models:
         mine = sorted((r for r in rows if r["model"] == model), key=lambda r: r["bin"])
