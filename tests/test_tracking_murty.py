@@ -7,7 +7,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from topotrack.tracking import k_best_assignments
+from topotrack.tracking import k_best_assignments, murty
 
 
 def _brute_force(C):
@@ -59,3 +59,25 @@ def test_infeasible_and_bad_input():
         k_best_assignments(np.zeros((2, 2)), 0)
     with pytest.raises(ValueError, match="NaN"):
         k_best_assignments(np.array([[np.nan]]), 1)
+
+
+@settings(max_examples=60, deadline=None)
+@given(
+    n=st.integers(1, 3),
+    extra=st.integers(0, 3),
+    k=st.integers(1, 12),
+    seed=st.integers(0, 2**32 - 1),
+    p_inf=st.sampled_from([0.0, 0.4]),
+)
+def test_enumeration_shortcut_equals_murty(n, extra, k, seed, p_inf):
+    # small problems are enumerated, not solved: the same k best, assignment by assignment
+    rng = np.random.default_rng(seed)
+    C = rng.normal(size=(n, n + extra))  # no ties: the order is unique
+    C[rng.random(C.shape) < p_inf] = np.inf
+    listed = murty._enumerate(C, k)
+    solved = murty._murty(C, k)
+    if listed is None:  # above the enumeration limit: k_best_assignments solves it
+        assert np.prod(np.isfinite(C).sum(axis=1)) > murty.ENUMERATE_LIMIT
+        return
+    assert [c for c, _ in listed] == pytest.approx([c for c, _ in solved], abs=1e-12)
+    assert [a.tolist() for _, a in listed] == [a.tolist() for _, a in solved]

@@ -57,11 +57,15 @@ from __future__ import annotations
 from dataclasses import dataclass, field, replace
 
 import numpy as np
-from scipy.special import logsumexp
 from scipy.stats import chi2
 
 from .murty import k_best_assignments
-from .srif import InformationState, predict_batch, update_nonlinear_batch
+from .srif import (
+    InformationState,
+    predict_batch_factored,
+    predict_factors,
+    update_nonlinear_batch,
+)
 from .stopped import collapse
 
 __all__ = [
@@ -89,6 +93,21 @@ def _information(R, z, mean, covariance=None):
 def _covariance(R):
     Rinv = np.linalg.inv(R)
     return Rinv @ np.swapaxes(Rinv, 1, 2)
+
+
+def _covariances(infos):
+    """Stacked covariances of InformationStates; cached ones reused, the rest in one batch."""
+    out = np.empty((len(infos), 4, 4))
+    todo = []
+    for i, info in enumerate(infos):
+        cached = info.__dict__.get("covariance")
+        if cached is None:
+            todo.append(i)
+        else:
+            out[i] = cached
+    if todo:
+        out[todo] = _covariance(np.stack([infos[i].R for i in todo]))
+    return out
 
 
 def _to_information(mean, cov):
@@ -387,6 +406,7 @@ class MultipleHypothesisTracker:
         self._next_hyp = 1
         self.hypotheses_ = [Hypothesis(tracks=(), log_weight=0.0, hid=0)]
         self.time_ = None
+        self._motion_factors = {}
         return self
 
     def run(self, scans):
@@ -417,14 +437,29 @@ class MultipleHypothesisTracker:
             raise ValueError(f"scan.volume must be a finite number > 0, got {scan.volume!r}")
         return Z, t
 
-    def _finish(self, node, *, score_delta, term_states, measurement):
-        """Attach score and status to a kinematically updated node."""
-        score = node.score + score_delta
+    def _child(self, nd, t, info, mean, row, p_stop, delta, scan):
+        """``nd``'s node at ``t`` with the given kinematics, after a miss (``row`` -1) or an update.
+
+        ``delta`` is the kinematic score change; the terms add theirs (they see
+        the new node's kinematics and history), then score and status are set.
+        """
+        states = nd.term_states
+        if self.terms:
+            base = TrackNode(nd.track_id, t, info, mean, nd.score, nd.birth_score, nd.max_score,
+                             row, states, nd.confirmed, nd, p_stop)
+            states = []
+            for term, st in zip(self.terms, nd.term_states, strict=True):
+                if row < 0:
+                    d, s_ = term.miss(st, scan=scan, node=base)
+                else:
+                    d, s_ = term.update(st, scan=scan, index=row, node=base)
+                delta += d
+                states.append(s_)
+            states = tuple(states)
+        score = nd.score + delta
         return TrackNode(
-            node.track_id, node.time, node.info, node.mean, score, node.birth_score,
-            max(node.max_score, score), measurement, tuple(term_states),
-            node.confirmed or score - node.birth_score >= self.confirm_threshold,
-            node.parent, node.p_stop,
+            nd.track_id, t, info, mean, score, nd.birth_score, max(nd.max_score, score), row,
+            states, nd.confirmed or score - nd.birth_score >= self.confirm_threshold, nd, p_stop,
         )
 
     def _alive(self, node):
@@ -449,9 +484,12 @@ class MultipleHypothesisTracker:
             sel = np.flatnonzero(dts == dt)
             Rs = np.stack([nodes[i].info.R for i in sel])
             zs = np.stack([nodes[i].info.z for i in sel])
-            Rb[sel], zb[sel] = predict_batch(
-                Rs, zs, self.motion.transition(dt), self.motion.covariance(dt)
-            )
+            factors = self._motion_factors.get(dt)
+            if factors is None:  # scans come at a few distinct intervals: factor each once
+                factors = self._motion_factors[dt] = predict_factors(
+                    self.motion.transition(dt), self.motion.covariance(dt)
+                )
+            Rb[sel], zb[sel] = predict_batch_factored(Rs, zs, *factors)
         Rinv = np.linalg.inv(Rb)
         P = Rinv @ np.swapaxes(Rinv, 1, 2)
         xbar = np.einsum("kij,kj->ki", Rinv, zb)
@@ -465,7 +503,7 @@ class MultipleHypothesisTracker:
         stop = self.stopped_mode
         if stop is not None:
             # the stopped mode's prediction, prior weight and detection probability
-            cov0 = np.stack([nd.info.covariance for nd in nodes])
+            cov0 = _covariances([nd.info for nd in nodes])
             mean0 = np.stack([nd.mean for nd in nodes])
             xs, Ps = stop.predict(mean0, cov0, dts)
             Rs_, zs_ = _to_information(xs, Ps)
@@ -478,19 +516,28 @@ class MultipleHypothesisTracker:
                 ln_mu, ln_mv = np.log(mu), np.log1p(-mu)
         pairs = np.empty((0, 2), dtype=int)
         if len(Z):
-            gated = self._gated(xbar, P, Z, t)
-            if stop is not None:
-                gated |= self._gated(xs, Ps, Z, t) & confirmed[:, None]
+            if stop is None:
+                gated = self._gated(xbar, P, Z, t)
+            else:  # both modes' gates in one stacked call
+                both = self._gated(np.concatenate([xbar, xs]), np.concatenate([P, Ps]), Z, t)
+                gated = both[: len(nodes)] | (both[len(nodes):] & confirmed[:, None])
             pairs = np.argwhere(gated)
         if len(pairs):
             k, j = pairs[:, 0], pairs[:, 1]
-            Rp, zp, xp, ll = self._update(Rb[k], zb[k], Z[j], t)
-            ll = ll + ln_pd[k]
             mu_upd = np.zeros(len(pairs))
-            two = np.flatnonzero(mu[k] > 0) if stop is not None else []
-            if len(two):  # pairs of tracks that may be stopped: update both modes
-                ks = k[two]
-                Rq, zq, xq, lq = self._update(Rs_[ks], zs_[ks], Z[j[two]], t)
+            two = np.flatnonzero(mu[k] > 0) if stop is not None else np.empty(0, dtype=int)
+            # the moving-mode updates of all pairs and the stopped-mode updates of the
+            # pairs whose track may be stopped, as one stacked Gauss-Newton problem
+            ks = k[two]
+            Rp, zp, xp, ll = self._update(
+                np.concatenate([Rb[k], Rs_[ks]]) if len(two) else Rb[k],
+                np.concatenate([zb[k], zs_[ks]]) if len(two) else zb[k],
+                Z[np.concatenate([j, j[two]])], t,
+            )
+            Rq, zq, xq, lq = Rp[len(k):], zp[len(k):], xp[len(k):], ll[len(k):]
+            Rp, zp, xp = Rp[: len(k)], zp[: len(k)], xp[: len(k)]
+            ll = ll[: len(k)] + ln_pd[k]
+            if len(two):  # pairs of tracks that may be stopped: merge both modes
                 lw_s, lw_m = ln_mu[ks] + np.log(pd_s) + lq, ln_mv[ks] + ll[two]
                 ll[two] = np.logaddexp(lw_s, lw_m)
                 mu_upd[two] = w = np.exp(lw_s - ll[two])
@@ -508,35 +555,16 @@ class MultipleHypothesisTracker:
             mu_miss = np.exp(lw_s - ln_miss)
             xm, Pm = collapse(mu_miss, xs, Ps, xm, Pm)
             Rm, zm = _to_information(xm, Pm)
+        ln_miss, mu_miss = ln_miss.tolist(), mu_miss.tolist()
         for a, nd in enumerate(nodes):
             prior = _information(Rm[a], zm[a], xm[a], Pm[a])
-            base = TrackNode(nd.track_id, t, prior, xm[a], nd.score, nd.birth_score,
-                             nd.max_score, -1, nd.term_states, nd.confirmed, nd,
-                             float(mu_miss[a]))
-            delta, states = float(ln_miss[a]), []
-            for term, st in zip(self.terms, nd.term_states, strict=True):
-                d, s_ = term.miss(st, scan=scan, node=base)
-                delta += d
-                states.append(s_)
-            out[id(nd)] = (
-                self._finish(base, score_delta=delta, term_states=states, measurement=-1),
-                {},
-            )
-        for q, (a, jj) in enumerate(pairs.tolist()):
-            nd = nodes[a]
-            child = TrackNode(nd.track_id, t, _information(Rp[q], zp[q], xp[q]), xp[q],
-                              nd.score, nd.birth_score, nd.max_score, jj, nd.term_states,
-                              nd.confirmed, nd,
-                              float(mu_upd[q]))
-            delta = float(ll[q] - ln_fa)
-            states = []
-            for term, st in zip(self.terms, nd.term_states, strict=True):
-                d, s_ = term.update(st, scan=scan, index=jj, node=child)
-                delta += d
-                states.append(s_)
-            out[id(nd)][1][jj] = self._finish(
-                child, score_delta=delta, term_states=states, measurement=jj
-            )
+            out[id(nd)] = (self._child(nd, t, prior, xm[a], -1, mu_miss[a], ln_miss[a], scan), {})
+        if len(pairs):
+            gain, mu_upd = (ll - ln_fa).tolist(), mu_upd.tolist()
+            for q, (a, jj) in enumerate(pairs.tolist()):
+                nd = nodes[a]
+                info = _information(Rp[q], zp[q], xp[q])
+                out[id(nd)][1][jj] = self._child(nd, t, info, xp[q], jj, mu_upd[q], gain[q], scan)
         return out
 
     def _gated(self, mean, cov, Z, t):
@@ -580,17 +608,19 @@ class MultipleHypothesisTracker:
         for j in range(len(Z)):
             node = TrackNode(
                 track_id=self._next_track + j, time=t,
-                info=_information(R[j], zz[j], x0[j]), mean=x0[j], score=0.0,
-                birth_score=0.0, max_score=0.0, measurement=j, term_states=(),
+                info=_information(R[j], zz[j], x0[j]), mean=x0[j], score=ln_ratio,
+                birth_score=ln_ratio, max_score=ln_ratio, measurement=j, term_states=(),
                 confirmed=False,
             )
-            delta, states = ln_ratio, []
-            for term in self.terms:
-                d, s_ = term.birth(scan=scan, index=j, node=node)
-                delta += d
-                states.append(s_)
-            out.append(replace(node, score=delta, birth_score=delta, max_score=delta,
-                               term_states=tuple(states)))
+            if self.terms:
+                delta, states = ln_ratio, []
+                for term in self.terms:
+                    d, s_ = term.birth(scan=scan, index=j, node=node)
+                    delta += d
+                    states.append(s_)
+                node = replace(node, score=delta, birth_score=delta, max_score=delta,
+                               term_states=tuple(states))
+            out.append(node)
         self._next_track += len(Z)
         return out
 
@@ -655,7 +685,9 @@ class MultipleHypothesisTracker:
                                    ancestors=anc))
             self._next_hyp += 1
         kept.sort(key=lambda h: -h.log_weight)  # merging duplicates can reorder
-        total = logsumexp([h.log_weight for h in kept])
+        lw = np.array([h.log_weight for h in kept])
+        top = lw.max()
+        total = top + np.log(np.sum(np.exp(lw - top)))  # logsumexp; scipy's costs 5 % of a scan
         self.hypotheses_ = [replace(h, log_weight=float(h.log_weight - total)) for h in kept]
         self.time_ = t
         return self._result(t)
@@ -743,6 +775,12 @@ class MultipleHypothesisTracker:
         if not ms:
             return [(base, dict(miss))]
         nt, nm = len(tr), len(ms)
+        if nt == 1 and nm == 1:  # the commonest cluster: take the measurement or miss it
+            nd, j = tracks[tr[0]], ms[0]
+            upd, b = expanded[id(nd)][1][j], birth(j)
+            take = (base + (upd.score - miss[id(nd)].score), {id(nd): upd})
+            start = (base + b.score, {**miss, ("b", j): b})
+            return ([take, start] if take[0] >= start[0] else [start, take])[:k]
         C = np.full((nm, nt + nm), np.inf)
         for a, j in enumerate(ms):
             b = birth(j)
@@ -765,13 +803,14 @@ class MultipleHypothesisTracker:
         return opts
 
     def _result(self, t):
-        best = self.hypotheses_[0]
+        best = sorted(self.hypotheses_[0].tracks, key=lambda n: n.track_id)
+        covs = _covariances([n.info for n in best])
         reports = [
             TrackReport(
-                track_id=n.track_id, state=n.mean.copy(), covariance=n.info.covariance,
+                track_id=n.track_id, state=n.mean.copy(), covariance=covs[i],
                 score=n.score, measurement=n.measurement, confirmed=n.confirmed,
             )
-            for n in sorted(best.tracks, key=lambda n: n.track_id)
+            for i, n in enumerate(best)
         ]
         hyps = [(h.probability, tuple(sorted(n.track_id for n in h.tracks)))
                 for h in self.hypotheses_]

@@ -3,13 +3,18 @@
 from __future__ import annotations
 
 import heapq
+import itertools
+import math
 
 import numpy as np
 from scipy.optimize import linear_sum_assignment
 
 from topotrack._validation import check_integer
 
-__all__ = ["k_best_assignments"]
+__all__ = ["ENUMERATE_LIMIT", "k_best_assignments"]
+
+ENUMERATE_LIMIT = 64
+"""Problems with at most this many candidate maps are enumerated instead of solved."""
 
 
 def _solve(C):
@@ -36,8 +41,12 @@ def k_best_assignments(cost, k):
     solution is found by ``scipy.optimize.linear_sum_assignment``; the solution
     space left is partitioned, for each row in turn, into the subproblem that
     keeps the earlier rows' columns and forbids this row's, and the best of all
-    open subproblems is the next solution. Ties are broken by discovery order,
-    so results are deterministic.
+    open subproblems is the next solution. Small problems (at most
+    :data:`ENUMERATE_LIMIT` candidate maps, the product of the rows' numbers
+    of finite entries, as in most gating clusters of a tracker) are
+    enumerated directly instead, which is several times faster than even one
+    call of the solver. Ties are broken deterministically: by discovery order
+    in Murty's algorithm, by the column tuple when enumerated.
 
     Parameters
     ----------
@@ -66,6 +75,26 @@ def k_best_assignments(cost, k):
     n = C.shape[0]
     if n == 0:
         return [(0.0, np.empty(0, dtype=int))]
+    listed = _enumerate(C, k)
+    return _murty(C, k) if listed is None else listed
+
+
+def _enumerate(C, k):
+    """The k best by listing every injective map of finite entries; None if too many."""
+    rows = C.tolist()
+    feasible = [[j for j, v in enumerate(row) if v != np.inf] for row in rows]
+    if math.prod(len(f) for f in feasible) > ENUMERATE_LIMIT:
+        return None
+    found = []
+    for cols in itertools.product(*feasible):
+        if len(set(cols)) == len(cols):
+            found.append((sum(rows[i][c] for i, c in enumerate(cols)), cols))
+    found.sort()
+    return [(float(c), np.array(cols, dtype=int)) for c, cols in found[:k]]
+
+
+def _murty(C, k):
+    n = C.shape[0]
     first = _solve(C)
     if first is None:
         return []

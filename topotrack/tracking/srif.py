@@ -23,6 +23,8 @@ __all__ = [
     "from_moments",
     "predict",
     "predict_batch",
+    "predict_batch_factored",
+    "predict_factors",
     "update",
     "update_nonlinear",
     "update_nonlinear_batch",
@@ -308,16 +310,30 @@ def predict_batch(R, z, transition, noise_covariance):
     One :math:`F` and :math:`Q` for the whole stack; the same stacked QR as
     :func:`predict`, done by one batched LAPACK call.
     """
-    R = np.asarray(R, dtype=float)
-    z = np.asarray(z, dtype=float)
+    return predict_batch_factored(R, z, *predict_factors(transition, noise_covariance))
+
+
+def predict_factors(transition, noise_covariance):
+    """``(F^{-1}, R_w)`` of one motion step, :math:`R_w^T R_w = Q^{-1}` (``R_w`` None if Q = 0).
+
+    Computed once per time step and reused by :func:`predict_batch_factored`.
+    """
     F = np.asarray(transition, dtype=float)
     Q = np.asarray(noise_covariance, dtype=float)
+    Rw = np.linalg.inv(cholesky(Q, lower=True)) if np.any(Q) else None
+    return np.linalg.inv(F), Rw
+
+
+def predict_batch_factored(R, z, transition_inverse, noise_root):
+    """:func:`predict_batch` from :func:`predict_factors`' ``(F^{-1}, R_w)``."""
+    R = np.asarray(R, dtype=float)
+    z = np.asarray(z, dtype=float)
     N, n = z.shape
-    RFinv = R @ np.linalg.inv(F)
-    if not np.any(Q):
+    RFinv = R @ transition_inverse
+    Rw = noise_root
+    if Rw is None:
         T = _triangularize_batch(np.concatenate([RFinv, z[:, :, None]], axis=2))
         return T[:, :n, :n], T[:, :n, n]
-    Rw = np.linalg.inv(cholesky(Q, lower=True))
     A = np.zeros((N, 2 * n, 2 * n + 1))
     A[:, :n, :n] = Rw
     A[:, n:, :n] = -RFinv
