@@ -534,7 +534,7 @@ class MultipleHypothesisTracker:
                 np.concatenate([zb[k], zs_[ks]]) if len(two) else zb[k],
                 Z[np.concatenate([j, j[two]])], t,
             )
-            Rq, zq, xq, lq = Rp[len(k):], zp[len(k):], xp[len(k):], ll[len(k):]
+            Rq, xq, lq = Rp[len(k):], xp[len(k):], ll[len(k):]
             Rp, zp, xp = Rp[: len(k)], zp[: len(k)], xp[: len(k)]
             ll = ll[: len(k)] + ln_pd[k]
             if len(two):  # pairs of tracks that may be stopped: merge both modes
