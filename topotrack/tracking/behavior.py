@@ -750,31 +750,46 @@ class BehaviorTerm(ScoreTerm):
     def step(self, posterior, times, states):
         """``(llr, new posterior)`` for one window of a track's history (times, states)."""
         s = window_speeds(times, states, window=self.window, n_samples=self.model.n_samples)
-        ll = self._kappa * self.model.fast_log_likelihood(s[None, :])[0]
+        return self._bayes(posterior, self._kappa * self.model.fast_log_likelihood(s[None, :])[0])
+
+    def _bayes(self, posterior, ll):
         joint = ll + np.log(posterior)
         norm = np.logaddexp(joint[0], joint[1])
         ref = ll + self._log_prior
         llr = float(norm - np.logaddexp(ref[0], ref[1]))
         return llr, np.exp(joint - norm)
 
-    def _maybe(self, state, node):
-        last, post, updated = state
-        if node.time - last >= self.update_interval - 1e-9:
-            times, states = node.history(self.window)
-            if times.size and times[-1] - times[0] >= self.window - 1e-6:
-                llr, post = self.step(post, times, states)
-                return llr, (float(node.time), post, True)
-        # not due, or the track is younger than a window: nothing, try again next scan
-        return 0.0, (last, post, False) if updated else state
+    def score_children(self, calls, *, scan):
+        """All of a scan's children at once: the due windows go through the model as one stack."""
+        out = [None] * len(calls)
+        due, speeds = [], []
+        for c, (state, _, node) in enumerate(calls):
+            last, post, updated = state
+            if node.time - last >= self.update_interval - 1e-9:
+                times, states = node.history(self.window)
+                if times.size and times[-1] - times[0] >= self.window - 1e-6:
+                    due.append(c)
+                    speeds.append(window_speeds(times, states, window=self.window,
+                                                n_samples=self.model.n_samples))
+                    continue
+            # not due, or the track is younger than a window: nothing, try again next scan
+            out[c] = (0.0, (last, post, False) if updated else state)
+        if due:
+            ll = self._kappa * self.model.fast_log_likelihood(np.stack(speeds))
+            for c, row in zip(due, ll, strict=True):
+                state, _, node = calls[c]
+                llr, post = self._bayes(state[1], row)
+                out[c] = (llr, (float(node.time), post, True))
+        return out
 
     def birth(self, *, scan, index, node):
         return 0.0, (float(node.time), self.prior.copy(), False)
 
     def update(self, state, *, scan, index, node):
-        return self._maybe(state, node)
+        return self.score_children([(state, index, node)], scan=scan)[0]
 
     def miss(self, state, *, scan, node):
-        return self._maybe(state, node)
+        return self.score_children([(state, -1, node)], scan=scan)[0]
 
 
 # ------------------------------------------------------------------- CLI

@@ -59,6 +59,7 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 from scipy.stats import chi2
 
+from . import _kernels
 from .murty import k_best_assignments
 from .srif import (
     InformationState,
@@ -91,7 +92,7 @@ def _information(R, z, mean, covariance=None):
 
 
 def _covariance(R):
-    Rinv = np.linalg.inv(R)
+    Rinv = _kernels.inv_upper(np.ascontiguousarray(R))
     return Rinv @ np.swapaxes(Rinv, 1, 2)
 
 
@@ -108,6 +109,16 @@ def _covariances(infos):
     if todo:
         out[todo] = _covariance(np.stack([infos[i].R for i in todo]))
     return out
+
+
+def _build(tracks, fixed, choices):
+    """A child's track nodes: the parent's tracks' successors in order, then new tracks by row."""
+    full = dict(fixed)
+    for choice in choices:
+        full.update(choice)
+    nodes = [full[id(nd)] for nd in tracks]
+    new = sorted((key[1], v) for key, v in full.items() if isinstance(key, tuple))
+    return nodes + [v for _, v in new]
 
 
 def _to_information(mean, cov):
@@ -437,30 +448,41 @@ class MultipleHypothesisTracker:
             raise ValueError(f"scan.volume must be a finite number > 0, got {scan.volume!r}")
         return Z, t
 
-    def _child(self, nd, t, info, mean, row, p_stop, delta, scan):
-        """``nd``'s node at ``t`` with the given kinematics, after a miss (``row`` -1) or an update.
+    def _score_children(self, kids, t, scan):
+        """New track nodes at ``t`` from ``(parent, info, mean, row, p_stop, delta)``.
 
-        ``delta`` is the kinematic score change; the terms add theirs (they see
-        the new node's kinematics and history), then score and status are set.
+        ``row`` is the measurement taken, -1 for a miss; ``delta`` the
+        kinematic score change. Each term scores all children in one call
+        (:meth:`~topotrack.tracking.scoring.ScoreTerm.score_children`: it sees
+        the new node's kinematics and history); then score and status are set.
         """
-        states = nd.term_states
+        deltas = [kid[5] for kid in kids]
+        states = [nd.term_states for nd, *_ in kids]
         if self.terms:
-            base = TrackNode(nd.track_id, t, info, mean, nd.score, nd.birth_score, nd.max_score,
-                             row, states, nd.confirmed, nd, p_stop)
+            bases = [TrackNode(nd.track_id, t, info, mean, nd.score, nd.birth_score,
+                               nd.max_score, row, nd.term_states, nd.confirmed, nd, p_stop)
+                     for nd, info, mean, row, p_stop, _ in kids]
+            per_term = [
+                term.score_children(
+                    [(nd.term_states[i], row, base) for (nd, _, _, row, _, _), base
+                     in zip(kids, bases, strict=True)],
+                    scan=scan,
+                )
+                for i, term in enumerate(self.terms)
+            ]
             states = []
-            for term, st in zip(self.terms, nd.term_states, strict=True):
-                if row < 0:
-                    d, s_ = term.miss(st, scan=scan, node=base)
-                else:
-                    d, s_ = term.update(st, scan=scan, index=row, node=base)
-                delta += d
-                states.append(s_)
-            states = tuple(states)
-        score = nd.score + delta
-        return TrackNode(
-            nd.track_id, t, info, mean, score, nd.birth_score, max(nd.max_score, score), row,
-            states, nd.confirmed or score - nd.birth_score >= self.confirm_threshold, nd, p_stop,
-        )
+            for c, scored in enumerate(zip(*per_term, strict=True)):
+                for d, _ in scored:  # in the terms' order, as the score adds them
+                    deltas[c] += d
+                states.append(tuple(st for _, st in scored))
+        out = []
+        for (nd, info, mean, row, p_stop, _), delta, st in zip(kids, deltas, states, strict=True):
+            score = nd.score + delta
+            out.append(TrackNode(
+                nd.track_id, t, info, mean, score, nd.birth_score, max(nd.max_score, score), row,
+                st, nd.confirmed or score - nd.birth_score >= self.confirm_threshold, nd, p_stop,
+            ))
+        return out
 
     def _alive(self, node):
         if node.confirmed:
@@ -490,7 +512,7 @@ class MultipleHypothesisTracker:
                     self.motion.transition(dt), self.motion.covariance(dt)
                 )
             Rb[sel], zb[sel] = predict_batch_factored(Rs, zs, *factors)
-        Rinv = np.linalg.inv(Rb)
+        Rinv = _kernels.inv_upper(Rb)
         P = Rinv @ np.swapaxes(Rinv, 1, 2)
         xbar = np.einsum("kij,kj->ki", Rinv, zb)
         confirmed = np.array([nd.confirmed for nd in nodes])
@@ -555,16 +577,20 @@ class MultipleHypothesisTracker:
             mu_miss = np.exp(lw_s - ln_miss)
             xm, Pm = collapse(mu_miss, xs, Ps, xm, Pm)
             Rm, zm = _to_information(xm, Pm)
-        ln_miss, mu_miss = ln_miss.tolist(), mu_miss.tolist()
-        for a, nd in enumerate(nodes):
-            prior = _information(Rm[a], zm[a], xm[a], Pm[a])
-            out[id(nd)] = (self._child(nd, t, prior, xm[a], -1, mu_miss[a], ln_miss[a], scan), {})
+        # every child's kinematics: (parent, info, mean, row or -1, P(stopped), score change)
+        p_miss, ln_miss = mu_miss.tolist(), ln_miss.tolist()
+        kids = [(nd, _information(Rm[a], zm[a], xm[a], Pm[a]), xm[a], -1, p_miss[a], ln_miss[a])
+                for a, nd in enumerate(nodes)]
         if len(pairs):
             gain, mu_upd = (ll - ln_fa).tolist(), mu_upd.tolist()
-            for q, (a, jj) in enumerate(pairs.tolist()):
-                nd = nodes[a]
-                info = _information(Rp[q], zp[q], xp[q])
-                out[id(nd)][1][jj] = self._child(nd, t, info, xp[q], jj, mu_upd[q], gain[q], scan)
+            kids += [(nodes[a], _information(Rp[q], zp[q], xp[q]), xp[q], jj, mu_upd[q], gain[q])
+                     for q, (a, jj) in enumerate(pairs.tolist())]
+        for kid, child in zip(kids, self._score_children(kids, t, scan), strict=True):
+            nd, row = kid[0], kid[3]
+            if row < 0:
+                out[id(nd)] = (child, {})
+            else:
+                out[id(nd)][1][row] = child
         return out
 
     def _gated(self, mean, cov, Z, t):
@@ -649,8 +675,8 @@ class MultipleHypothesisTracker:
         lone_rows = (gated, sum(b.score for b in lone.values()), lone)
         children = []
         for hyp in self.hypotheses_:
-            for score, build in self._children(hyp, expanded, lone_rows, k, birth, cache):
-                children.append((hyp.log_weight + score, hyp, build))
+            for score, parts in self._children(hyp, expanded, lone_rows, k, birth, cache):
+                children.append((hyp.log_weight + score, hyp, parts))
         children.sort(key=lambda c: -c[0])
         n_scan = int(self.n_scan or 1)
         if self.n_scan is not None:
@@ -662,10 +688,10 @@ class MultipleHypothesisTracker:
 
         alive = {}
         kept, index = [], {}
-        for lw, parent, build in children:
+        for lw, parent, parts in children:
             if len(kept) >= self.max_hypotheses:
                 break  # children below the cut are dropped (duplicates of kept ones too)
-            tracks = build()
+            tracks = _build(parent.tracks, *parts)
             for nd in tracks:
                 if id(nd) not in alive:
                     alive[id(nd)] = self._alive(nd)
@@ -708,10 +734,10 @@ class MultipleHypothesisTracker:
         return True
 
     def _children(self, hyp, expanded, rows, k, birth, cache):
-        """The k best (score change, build) children of one parent, by cluster.
+        """The k best ``(score change, (fixed, choices))`` children of one parent, by cluster.
 
-        ``build()`` returns the child's track nodes; it is called only for
-        children that make the cut.
+        :func:`_build` turns ``(fixed, choices)`` into the child's track nodes;
+        it is called only for children that make the cut.
         """
         tracks = hyp.tracks
         n = len(tracks)
@@ -741,7 +767,7 @@ class MultipleHypothesisTracker:
         # clusters with a single option are fixed; the others' option lists are
         # combined into the k best joint options
         fixed, fixed_score = dict(lone), lone_score
-        options = [(0.0, {})]  # (score, {track position or ('b', j): node})
+        options = [(0.0, ())]  # (score, one {id(track) or ('b', j): node} per cluster)
         for tr, ms in clusters.values():
             key = (tuple(id(tracks[i]) for i in tr), tuple(ms))
             if key not in cache:  # the same cluster recurs in other parents
@@ -751,21 +777,10 @@ class MultipleHypothesisTracker:
                 fixed_score += opts[0][0]
                 fixed.update(opts[0][1])
                 continue
-            merged = [
-                (s1 + s2, {**c1, **c2}) for s1, c1 in options for s2, c2 in opts
-            ]
+            merged = [(s1 + s2, c1 + (c2,)) for s1, c1 in options for s2, c2 in opts]
             merged.sort(key=lambda o: -o[0])
             options = merged[:k]
-        def builder(choice):
-            def build():
-                full = {**fixed, **choice}
-                tr_nodes = [full[id(nd)] for nd in tracks]
-                new = sorted((kk[1], v) for kk, v in full.items() if isinstance(kk, tuple))
-                return tr_nodes + [v for _, v in new]
-
-            return build
-
-        return [(fixed_score + score, builder(choice)) for score, choice in options]
+        return [(fixed_score + score, (fixed, choice)) for score, choice in options]
 
     def _cluster_options(self, tracks, tr, ms, expanded, k, birth):
         if not tr:  # a lone measurement: it starts a track

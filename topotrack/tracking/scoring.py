@@ -63,6 +63,21 @@ class ScoreTerm:
         """Contribution of a missed detection."""
         return 0.0, state
 
+    def score_children(self, calls, *, scan):
+        """``[(llr, state), ...]`` for all of a scan's new track nodes at once.
+
+        ``calls`` lists ``(state, index, node)``, ``index`` the measurement row
+        or -1 for a miss. The tracker calls this once per scan; the default
+        calls :meth:`update` or :meth:`miss` for each. A term whose work
+        batches (one model evaluation for many windows) overrides it, and must
+        return what those methods would.
+        """
+        return [
+            self.miss(state, scan=scan, node=node) if index < 0
+            else self.update(state, scan=scan, index=index, node=node)
+            for state, index, node in calls
+        ]
+
 
 class TypeTerm(ScoreTerm):
     r"""Target-type feature term (paper, eq. joint).

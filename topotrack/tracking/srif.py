@@ -18,6 +18,8 @@ from scipy.linalg import cholesky
 
 from topotrack._validation import check_integer
 
+from . import _kernels
+
 __all__ = [
     "InformationState",
     "from_moments",
@@ -295,13 +297,8 @@ def update_nonlinear(
 
 
 def _triangularize_batch(A):
-    """:func:`_triangularize` over a stack (N, rows, cols) of matrices."""
-    T = np.linalg.qr(A, mode="r")
-    k = min(T.shape[1], T.shape[2])
-    d = np.diagonal(T[:, :k, :k], axis1=1, axis2=2)
-    signs = np.ones(T.shape[:2])
-    signs[:, :k] = np.where(d < 0, -1.0, 1.0)
-    return T * signs[:, :, None]
+    """:func:`_triangularize` over a stack (N, rows, cols) of matrices (compiled Householder)."""
+    return _kernels.triangularize(np.ascontiguousarray(A, dtype=float))
 
 
 def predict_batch(R, z, transition, noise_covariance):
@@ -378,8 +375,10 @@ def update_nonlinear_batch(
     m = L.shape[0]
     if Y.shape != (N, m) or not np.all(np.isfinite(Y)):
         raise ValueError(f"measurements must be finite with shape ({N}, {m}), got {Y.shape}")
-    Linv = np.linalg.inv(L)
-    x = np.linalg.solve(R, z[:, :, None])[:, :, 0]
+    Linv = np.ascontiguousarray(np.linalg.inv(L))
+    R = np.ascontiguousarray(R)
+    z = np.ascontiguousarray(z)
+    x = _kernels.solve_upper(R, z)
     R_post = R.copy()
     z_post = z.copy()
     e2 = np.zeros(N)
@@ -387,21 +386,15 @@ def update_nonlinear_batch(
     active = np.arange(N)
     for _ in range(int(max_iterations)):
         xa = x[active]
-        H = np.asarray(jacobian(xa), dtype=float)
+        H = np.ascontiguousarray(jacobian(xa), dtype=float)
         hx = np.asarray(measurement_function(xa), dtype=float)
         Ya = Y[active]
         r = Ya - hx if residual is None else np.asarray(residual(Ya, hx), dtype=float)
-        y = r + np.einsum("kij,kj->ki", H, xa)
-        A = np.zeros((len(active), n + m, n + 1))
-        A[:, :n, :n] = R[active]
-        A[:, :n, n] = z[active]
-        A[:, n:, :n] = Linv @ H
-        A[:, n:, n] = y @ Linv.T
-        T = _triangularize_batch(A)
-        R_post[active] = T[:, :n, :n]
-        z_post[active] = T[:, :n, n]
-        e2[active] = T[:, n, n] ** 2
-        x_new = np.linalg.solve(T[:, :n, :n], T[:, :n, n][:, :, None])[:, :, 0]
+        y = np.ascontiguousarray(r + np.einsum("kij,kj->ki", H, xa))
+        Rk, zk, e2k, x_new = _kernels.srif_update_step(R[active], z[active], H, y, Linv)
+        R_post[active] = Rk
+        z_post[active] = zk
+        e2[active] = e2k
         step = np.linalg.norm(x_new - xa, axis=1)
         x[active] = x_new
         iters[active] += 1
