@@ -196,6 +196,29 @@ def test_updates_only_every_update_interval(model):
     assert updated == [10.0, 15.0, 20.0, 25.0]
 
 
+def test_scoring_a_scan_at_once_equals_one_by_one(model):
+    # the tracker scores all of a scan's children in one call; due windows go through the
+    # model as one stack, the rest are not due (too young, or updated too recently)
+    term = BehaviorTerm(model=model, update_interval=5.0, window=10.0)
+    rng = np.random.default_rng(3)
+    calls = []
+    for c in range(12):
+        n = int(rng.integers(3, 40))
+        node = chain(np.abs(8.0 + 3.0 * rng.standard_normal(n)))
+        last = node.time - float(rng.choice([2.0, 5.0, 9.0]))
+        post = rng.dirichlet([1.0, 1.0])
+        calls.append(((last, post, bool(c % 2)), int(rng.integers(-1, 3)), node))
+    together = term.score_children(calls, scan=None)
+    alone = [term.update(st, scan=None, index=i, node=nd) if i >= 0
+             else term.miss(st, scan=None, node=nd) for st, i, nd in calls]
+    assert sum(st[2] for _, st in together) >= 3  # some were due, some not
+    assert any(not st[2] for _, st in together)
+    for (l1, s1), (l2, s2) in zip(together, alone, strict=True):
+        assert l1 == pytest.approx(l2, abs=1e-12)
+        assert s1[0] == s2[0] and s1[2] == s2[2]
+        np.testing.assert_allclose(s1[1], s2[1], atol=1e-12)
+
+
 def test_state_is_never_modified_in_place(model):
     term = BehaviorTerm(model=model, update_interval=5.0, window=10.0)
     post = np.array([0.3, 0.7])

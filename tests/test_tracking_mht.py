@@ -341,3 +341,20 @@ def test_stopped_mode_bad_input_and_collapse_moments():
     m, P = collapse(np.array([w]), ma, Pa[None], mb, Pb[None])
     np.testing.assert_allclose(m[0], x.mean(axis=0), atol=0.02)
     np.testing.assert_allclose(P[0], np.cov(x.T), atol=0.05)
+
+
+def test_default_score_children_calls_update_or_miss():
+    # a term without a batched scorer is scored one child at a time, miss for row -1
+    from types import SimpleNamespace
+
+    term = TypeTerm(confusion=[[0.9, 0.1], [0.2, 0.8]])
+    scan = SimpleNamespace(features=np.array([1, 0]))
+    post = np.array([0.5, 0.5])
+    got = term.score_children([(post, 0, None), (post, -1, None), (post, 1, None)], scan=scan)
+    expected = [term.update(post, scan=scan, index=0, node=None),
+                term.miss(post, scan=scan, node=None),
+                term.update(post, scan=scan, index=1, node=None)]
+    assert [g[0] for g in got] == [e[0] for e in expected]
+    assert got[1][0] == 0.0 and got[1][1] is post  # a miss keeps the type posterior
+    for g, e in zip(got, expected, strict=True):
+        np.testing.assert_array_equal(g[1], e[1])
