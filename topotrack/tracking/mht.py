@@ -108,6 +108,8 @@ def _covariances(infos):
             out[i] = cached
     if todo:
         out[todo] = _covariance(np.stack([infos[i].R for i in todo]))
+        for i in todo:  # kept, as InformationState.covariance would keep it
+            infos[i].__dict__["covariance"] = out[i]
     return out
 
 
