@@ -70,3 +70,22 @@ def test_srif_update_step_is_the_stacked_least_squares_update(m):
         np.testing.assert_allclose(R_post[k] @ x[k], z_post[k], rtol=1e-10, atol=1e-10)
         e2_ref = float(np.sum((A @ x_ref - b) ** 2))
         assert e2[k] == pytest.approx(e2_ref, rel=1e-9, abs=1e-12)
+
+
+@settings(max_examples=40, deadline=None)
+@given(N=st.integers(1, 6), n=st.integers(1, 5), seed=st.integers(0, 2**32 - 1))
+def test_information_from_moments_equals_cholesky_of_the_inverse(N, n, seed):
+    rng = np.random.default_rng(seed)
+    G = rng.normal(size=(N, n, n))
+    P = G @ np.swapaxes(G, 1, 2) + 0.1 * np.eye(n)
+    x = rng.normal(size=(N, n))
+    R, z = _kernels.information_from_moments(x, P)
+    R_ref = np.swapaxes(np.linalg.cholesky(np.linalg.inv(P)), 1, 2)
+    np.testing.assert_allclose(R, R_ref, rtol=1e-7, atol=1e-7 * np.abs(R_ref).max())
+    np.testing.assert_allclose(z, np.einsum("kij,kj->ki", R_ref, x), rtol=1e-7,
+                               atol=1e-7 * np.abs(R_ref).max() * (1 + np.abs(x).max()))
+
+
+def test_information_from_moments_rejects_an_indefinite_covariance():
+    with pytest.raises(ValueError, match="positive definite"):
+        _kernels.information_from_moments(np.zeros((1, 2)), np.array([[[1.0, 2.0], [2.0, 1.0]]]))

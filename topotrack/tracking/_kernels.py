@@ -17,7 +17,13 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-__all__ = ["inv_upper", "solve_upper", "srif_update_step", "triangularize"]
+__all__ = [
+    "information_from_moments",
+    "inv_upper",
+    "solve_upper",
+    "srif_update_step",
+    "triangularize",
+]
 
 
 @njit(cache=True)
@@ -154,3 +160,47 @@ def srif_update_step(R, z, H, y, Linv):
             e2[k] = A[n, n] * A[n, n]
         _back_substitute(R_post[k], z_post[k], x[k])
     return R_post, z_post, e2, x
+
+
+@njit(cache=True)
+def information_from_moments(mean, cov):
+    r"""``(R, z)`` of stacked Gaussians: upper-triangular :math:`R^T R = P^{-1}`, :math:`z = R x`.
+
+    ``mean`` (N, n), ``cov`` (N, n, n) symmetric positive definite. With the
+    "upper" Cholesky factorization :math:`P = U U^T` (:math:`U` upper
+    triangular, positive diagonal), :math:`R = U^{-1}`: upper triangular with
+    a positive diagonal and :math:`R^T R = (U U^T)^{-1}`, so it is the unique
+    factor that :math:`\mathrm{chol}(P^{-1})^T` gives, without inverting
+    :math:`P`. Raises ``ValueError`` if a covariance is not positive definite.
+    """
+    N, n = mean.shape
+    R = np.zeros((N, n, n))
+    z = np.empty((N, n))
+    U = np.zeros((n, n))
+    e = np.zeros(n)
+    col = np.empty(n)
+    for k in range(N):
+        P = cov[k]
+        for j in range(n - 1, -1, -1):
+            s = P[j, j]
+            for q in range(j + 1, n):
+                s -= U[j, q] * U[j, q]
+            if not s > 0.0:
+                raise ValueError("covariance must be positive definite")
+            U[j, j] = np.sqrt(s)
+            for i in range(j):
+                s = P[i, j]
+                for q in range(j + 1, n):
+                    s -= U[i, q] * U[j, q]
+                U[i, j] = s / U[j, j]
+        for j in range(n):
+            e[:] = 0.0
+            e[j] = 1.0
+            _back_substitute(U, e, col)
+            R[k, :, j] = col
+        for i in range(n):
+            s = 0.0
+            for j in range(i, n):
+                s += R[k, i, j] * mean[k, j]
+            z[k, i] = s
+    return R, z

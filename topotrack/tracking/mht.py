@@ -125,8 +125,8 @@ def _build(tracks, fixed, choices):
 
 def _to_information(mean, cov):
     """``(R, z)`` with :math:`R^T R = P^{-1}`, :math:`z = R x`, batched."""
-    R = np.swapaxes(np.linalg.cholesky(np.linalg.inv(cov)), 1, 2)
-    return R, np.einsum("kij,kj->ki", R, mean)
+    return _kernels.information_from_moments(np.ascontiguousarray(mean, dtype=float),
+                                             np.ascontiguousarray(cov, dtype=float))
 
 
 def _miss_posterior(mean, cov, detection):
