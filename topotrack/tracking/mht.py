@@ -43,10 +43,12 @@ Per parent, tracks and the measurements they gate form independent clusters
 measurements; columns the :math:`n` tracks, cost :math:`-(\Delta L_{update} -
 \Delta L_{miss})` inside the gate, then one new-track column per measurement,
 cost :math:`-\Delta L_{new}`; an unused track column is a miss) gives its k best
-assignments by Murty's algorithm; the clusters' lists are combined into the
-parent's k best children. All children of all parents are ranked, N-scan pruned
-if asked, duplicates merged, and the best ``max_hypotheses`` kept (children
-below the cut are dropped, even a duplicate of a kept one) and normalized.
+assignments by Murty's algorithm (:func:`~topotrack.tracking.murty.k_best_assignments`;
+a cluster of one track and one measurement, the commonest, needs no solver); the
+clusters' lists are combined into the parent's k best children. All children of
+all parents are ranked, N-scan pruned if asked, duplicates merged, and the best
+``max_hypotheses`` kept (children below the cut are dropped, even a duplicate of a
+kept one) and normalized.
 
 Tracks are immutable nodes in a tree: children share their parent, and
 hypotheses share nodes, so a scan's work is done once per distinct node.
