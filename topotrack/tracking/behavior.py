@@ -91,6 +91,7 @@ DEFAULT_TRAINING = {
     "r_v": 10,
     "r_h": 10,
     "logistic_alpha": 1e-3,
+    "stopped_mode": True,
 }
 """Training parameters of the shipped models (recorded in the manifest)."""
 
@@ -444,19 +445,30 @@ class BehaviorModels:
 
 # ------------------------------------------------------------ training data
 def _training_filter(xy, v_true, sensor, motion, rng, initial_speed_sigma=10.0,
-                     max_iterations=5):
+                     max_iterations=5, stopped_mode=None):
     """SRIF estimates (N, K, 4) of N paths xy (N, K, 2) at the sensor's frame times from 0.
 
     Track start as in the MHT (back-projected first measurement, zero velocity
     with ``initial_speed_sigma``); each frame: predict, then update with the
-    measurement if the car was detected (:math:`P_D` at its true speed).
+    measurement if the car was detected (:math:`P_D` at its true speed). With
+    ``stopped_mode`` each path carries the moving and the stopped mode and
+    they are updated or missed and collapsed every frame exactly as a
+    confirmed track of the MHT is (:mod:`topotrack.tracking.stopped`), so the
+    classifiers learn from the estimates the tracker makes.
     """
+    from .mht import _covariance, _to_information
     from .srif import predict_batch, update_nonlinear_batch
+    from .stopped import collapse
 
     N, K, _ = xy.shape
     dt = 1.0 / sensor.frame_rate
     L = sensor.noise_cholesky
     F, Q = motion.transition(dt), motion.covariance(dt)
+    stop = stopped_mode
+    if stop is not None:
+        p_ms, p_sm = stop.switch(dt)
+        pd_s = float(sensor.detection.expected(np.zeros(2), stop.speed_sigma**2 * np.eye(2)))
+    mu = np.zeros(N)  # P(stopped)
     out = np.empty((N, K, 4))
     for k in range(K):
         t = k * dt
@@ -473,22 +485,48 @@ def _training_filter(xy, v_true, sensor, motion, rng, initial_speed_sigma=10.0,
             zz = np.einsum("kij,kj->ki", R, x0)
             out[:, 0] = x0
             continue
-        R, zz = predict_batch(R, zz, F, Q)
         sel = np.flatnonzero(detected)
-        if sel.size:
-            Rp, zp, _, _, _ = update_nonlinear_batch(
-                R[sel], zz[sel], lambda x, t=t: sensor.measure(x, t),
-                lambda x, t=t: sensor.jacobian(x, t),
-                sensor.residual(z[sel], 0.0 * z[sel]), L, residual=sensor.residual,
+
+        def update(R_, z_, t=t, sel=sel, y=z):
+            return update_nonlinear_batch(
+                R_[sel], z_[sel], lambda x: sensor.measure(x, t),
+                lambda x: sensor.jacobian(x, t),
+                sensor.residual(y[sel], 0.0 * y[sel]), L, residual=sensor.residual,
                 max_iterations=max_iterations,
             )  # fmt: skip
-            R[sel], zz[sel] = Rp, zp
+
+        if stop is None:
+            R, zz = predict_batch(R, zz, F, Q)
+            if sel.size:
+                Rp, zp, _, _, _ = update(R, zz)
+                R[sel], zz[sel] = Rp, zp
+        else:
+            mean0 = np.linalg.solve(R, zz[:, :, None])[:, :, 0]
+            xs, Ps = stop.predict(mean0, _covariance(R), dt)
+            Rs, zs = _to_information(xs, Ps)
+            R, zz = predict_batch(R, zz, F, Q)
+            xm = np.linalg.solve(R, zz[:, :, None])[:, :, 0]
+            Pm = _covariance(R)
+            prior = mu * (1.0 - p_sm) + (1.0 - mu) * p_ms
+            pd_m = sensor.detection.expected(xm[:, 2:], Pm[:, 2:, 2:])
+            lw_s = np.log(prior) + np.log1p(-pd_s)  # a miss, unless detected below
+            lw_m = np.log1p(-prior) + np.log1p(-pd_m)
+            if sel.size:
+                Rp, _, xp, llm, _ = update(R, zz)
+                Rq, _, xq, lls, _ = update(Rs, zs)
+                lw_s[sel] = np.log(prior[sel]) + np.log(pd_s) + lls
+                lw_m[sel] = np.log1p(-prior[sel]) + np.log(pd_m[sel]) + llm
+                xs[sel], Ps[sel] = xq, _covariance(Rq)
+                xm[sel], Pm[sel] = xp, _covariance(Rp)
+            mu = np.exp(lw_s - np.logaddexp(lw_s, lw_m))
+            mean, cov = collapse(mu, xs, Ps, xm, Pm)
+            R, zz = _to_information(mean, cov)
         out[:, k] = np.linalg.solve(R, zz[:, :, None])[:, :, 0]
     return out
 
 
 def training_speeds(*, windows, sigma_angles, frame_rate=2.0, burn_in=10.0, seed=0,
-                    motion=None, detection=None, data=None):
+                    motion=None, detection=None, data=None, stopped_mode=True):
     """Estimated-speed windows of the SUMO paths as the tracker sees them.
 
     Each path of the behavior data set (360 s at 1 s) is cut into segments of
@@ -499,8 +537,10 @@ def training_speeds(*, windows, sigma_angles, frame_rate=2.0, burn_in=10.0, seed
     :math:`P_D` at the true speed) with an angle noise drawn from
     ``sigma_angles`` (the noise levels the tracker meets, one per segment,
     balanced), and filtered by the SRIF with ``motion`` (default the trials'
-    :func:`~topotrack.experiments.intersection.default_motion`). The window of
-    each length ends at the segment's end.
+    :func:`~topotrack.experiments.intersection.default_motion`) with, if
+    ``stopped_mode``, the trials' stopped mode
+    (:func:`~topotrack.experiments.intersection.default_stopped_mode`), as the
+    trials' tracker runs. The window of each length ends at the segment's end.
 
     Returns
     -------
@@ -509,7 +549,11 @@ def training_speeds(*, windows, sigma_angles, frame_rate=2.0, burn_in=10.0, seed
         ``target`` (n,), ``path`` (n,) path index, ``sigma_angle`` (n,).
     """
     from topotrack.datasets import load_behavior_dataset
-    from topotrack.experiments.intersection import default_motion, make_sensor
+    from topotrack.experiments.intersection import (
+        default_motion,
+        default_stopped_mode,
+        make_sensor,
+    )
 
     windows = [float(w) for w in windows]
     if not windows or min(windows) <= 0:
@@ -518,6 +562,7 @@ def training_speeds(*, windows, sigma_angles, frame_rate=2.0, burn_in=10.0, seed
         raise ValueError(f"burn_in must be >= 0 seconds, got {burn_in!r}")
     data = load_behavior_dataset() if data is None else data
     motion = default_motion() if motion is None else motion
+    stop = default_stopped_mode() if stopped_mode else None
     rng = np.random.default_rng(seed)
     times = np.asarray(data.times, dtype=float)
     seg_len = burn_in + max(windows)
@@ -543,7 +588,8 @@ def training_speeds(*, windows, sigma_angles, frame_rate=2.0, burn_in=10.0, seed
         sel = np.flatnonzero(sig == s)
         sensor = make_sensor(sigma_angle=float(s), frame_rate=frame_rate, clutter_rate=0.0,
                              detection=detection)  # fmt: skip
-        est[sel] = _training_filter(xy[sel], v_true[sel], sensor, motion, rng)
+        est[sel] = _training_filter(xy[sel], v_true[sel], sensor, motion, rng,
+                                    stopped_mode=stop)
     speeds = track_speeds(est)
     out = {}
     for w in windows:
@@ -567,7 +613,7 @@ def fit_behavior_models(*, progress=False, data=None, **params):
     start = time.perf_counter()
     tr = training_speeds(windows=p["windows"], sigma_angles=p["sigma_angles"],
                          frame_rate=p["frame_rate"], burn_in=p["burn_in"], seed=p["seed"],
-                         data=data)  # fmt: skip
+                         data=data, stopped_mode=p["stopped_mode"])  # fmt: skip
     rng = np.random.default_rng(p["seed"])
     n_paths = int(tr["path"].max()) + 1
     target_of_path = np.zeros(n_paths, dtype=int)
