@@ -17,6 +17,7 @@ from topotrack.tracking.behavior import (
     BehaviorModels,
     BehaviorTerm,
     _fit_temperature,
+    fit_behavior_models,
     load_behavior_models,
     window_speeds,
 )
@@ -102,6 +103,30 @@ def test_saved_models_match_their_manifest(tmp_path, models):
     (tmp_path / MODEL_FILE).write_bytes(bytes(raw))
     with pytest.raises(datasets.ChecksumError, match="records"):
         load_behavior_models(tmp_path)
+
+
+def test_regenerating_gives_the_shipped_models(models):
+    # the shipped file is what `behavior-model --regenerate` fits from the shipped data with
+    # the current filter: a change to the tracker's filter that is not refitted shows here.
+    # Mean / max speed models are smooth in the speeds (tight tolerance); persistence models
+    # go through bin counts and SGD, so rounding may move a few held-out rows (loose one).
+    fresh = fit_behavior_models()
+    assert fresh.params == models.params
+    for key, m in models.models.items():
+        f = fresh.models[key]
+        if m.features == "summary":
+            np.testing.assert_allclose(f.coef, m.coef, rtol=1e-7, atol=1e-12)
+            assert f.temperature == pytest.approx(m.temperature, rel=1e-6)
+        if m.binning is None:
+            assert f.binning is None
+        else:
+            assert {k: f.binning[k] for k in ("r_v", "r_h", "zero_row")} == \
+                {k: m.binning[k] for k in ("r_v", "r_h", "zero_row")}
+            for k in ("alpha0", "alpha1", "beta"):
+                assert f.binning[k] == pytest.approx(m.binning[k], rel=1e-6)
+        assert f.metrics["held_out_accuracy"] == pytest.approx(
+            m.metrics["held_out_accuracy"], abs=0.01)
+        assert f.temperature == pytest.approx(m.temperature, abs=0.05)
 
 
 def test_round_trip_and_a_foreign_file(models, tmp_path):
