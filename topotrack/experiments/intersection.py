@@ -32,8 +32,8 @@ The trials' trackers therefore carry a stopped mode
 car's position no longer diffuses, and misses of a track the moving mode
 expects to see (mean :math:`P_D` over its velocity spread) move it into the
 stopped mode. Kinematic wrong rates became 10 / 46 / 52 % (the behavior
-tracker's 12 / 38 / 38 %), from nearly always right to a coin flip as the
-noise grows, as the paper's premise has it.
+tracker's 10 / 32 / 42 % with models trained on this filter), from nearly
+always right to a coin flip as the noise grows, as the paper's premise has it.
 
 Seeds: :class:`numpy.random.SeedSequence` ``(seed)`` spawns two children, one
 for the truth (the scenario's integer seed is drawn from it) and one for the
