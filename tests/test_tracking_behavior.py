@@ -274,6 +274,35 @@ def test_trackers_agree_until_the_first_behavior_update(models):
 
 
 # ---------------------------------------------------------------- motion
+def test_training_filter_keeps_a_parked_car_where_the_tracker_would():
+    # the classifiers learn from the trials' filter: with the stopped mode a car waiting at a
+    # light (P_D near P_min, so almost never seen) stays put and its speed estimate at 0, as
+    # in the tracker; the single-mode filter lets the waiting car's estimate wander off
+    from topotrack.experiments.intersection import (
+        default_motion,
+        default_stopped_mode,
+        make_sensor,
+    )
+    from topotrack.tracking.behavior import _training_filter
+
+    t = np.arange(0.0, 60.0, 1.0 / RATE)
+    v = np.where(t < 15, 10.0, np.where(t < 40, 0.0, 10.0))  # drive, wait 25 s, drive
+    xy = np.zeros((50, t.size, 2))
+    xy[:, :, 0] = np.cumsum(v) / RATE - 300.0
+    v_true = np.tile(v, (50, 1))
+    sensor = make_sensor(sigma_angle=3e-4, frame_rate=RATE, clutter_rate=0.0)
+    parked = (t >= 20) & (t < 40)
+    err, speed = {}, {}
+    for name, stop in (("single", None), ("two-mode", default_stopped_mode())):
+        est = _training_filter(xy, v_true, sensor, default_motion(), np.random.default_rng(0),
+                               stopped_mode=stop)
+        err[name] = np.abs(est[:, parked, 0] - xy[:, parked, 0]).mean()
+        speed[name] = np.hypot(est[:, parked, 2], est[:, parked, 3]).mean()
+    assert err["two-mode"] < 4.0  # metres, mean over the wait (the lanes are 3.2 m apart)
+    assert 2.0 * err["two-mode"] < err["single"]
+    assert speed["two-mode"] < 0.05 < speed["single"]
+
+
 def test_damped_velocity_is_the_exact_discretization():
     m = DampedVelocity(time_constant=2.0, noise_intensity=3.0)
     dt = 0.7
