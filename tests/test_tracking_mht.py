@@ -343,6 +343,23 @@ def test_stopped_mode_bad_input_and_collapse_moments():
     np.testing.assert_allclose(P[0], np.cov(x.T), atol=0.05)
 
 
+def test_stopped_mode_prior_and_detection_probability():
+    from topotrack.tracking import SpeedDetectionModel
+    from topotrack.tracking.stopped import StoppedMode
+
+    mode = StoppedMode(stop_time=10.0, go_time=5.0, speed_sigma=0.3)
+    # a two-state Markov chain: from moving, stop w.p. 1 - exp(-dt/T_stop); from stopped,
+    # stay w.p. exp(-dt/T_go)
+    np.testing.assert_allclose(mode.prior(np.array([0.0, 1.0, 0.4]), 2.0),
+                               [1 - np.exp(-0.2), np.exp(-0.4),
+                                0.4 * np.exp(-0.4) + 0.6 * (1 - np.exp(-0.2))])
+    det = SpeedDetectionModel()
+    rng = np.random.default_rng(2)
+    v = rng.normal(scale=0.3, size=(400_000, 2))
+    assert mode.detection_probability(det) == pytest.approx(
+        det.pd(np.hypot(v[:, 0], v[:, 1])).mean(), abs=1e-3)
+
+
 def test_default_score_children_calls_update_or_miss():
     # a term without a batched scorer is scored one child at a time, miss for row -1
     from types import SimpleNamespace

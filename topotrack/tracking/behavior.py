@@ -466,8 +466,7 @@ def _training_filter(xy, v_true, sensor, motion, rng, initial_speed_sigma=10.0,
     F, Q = motion.transition(dt), motion.covariance(dt)
     stop = stopped_mode
     if stop is not None:
-        p_ms, p_sm = stop.switch(dt)
-        pd_s = float(sensor.detection.expected(np.zeros(2), stop.speed_sigma**2 * np.eye(2)))
+        pd_s = stop.detection_probability(sensor.detection)
     mu = np.zeros(N)  # P(stopped)
     out = np.empty((N, K, 4))
     for k in range(K):
@@ -507,7 +506,7 @@ def _training_filter(xy, v_true, sensor, motion, rng, initial_speed_sigma=10.0,
             R, zz = predict_batch(R, zz, F, Q)
             xm = np.linalg.solve(R, zz[:, :, None])[:, :, 0]
             Pm = _covariance(R)
-            prior = mu * (1.0 - p_sm) + (1.0 - mu) * p_ms
+            prior = stop.prior(mu, dt)
             pd_m = sensor.detection.expected(xm[:, 2:], Pm[:, 2:, 2:])
             lw_s = np.log(prior) + np.log1p(-pd_s)  # a miss, unless detected below
             lw_m = np.log1p(-prior) + np.log1p(-pd_m)

@@ -533,11 +533,9 @@ class MultipleHypothesisTracker:
             mean0 = np.stack([nd.mean for nd in nodes])
             xs, Ps = stop.predict(mean0, cov0, dts)
             Rs_, zs_ = _to_information(xs, Ps)
-            p_ms, p_sm = stop.switch(dts)
             mu0 = np.array([nd.p_stop for nd in nodes])
-            mu = np.where(confirmed, mu0 * (1.0 - p_sm) + (1.0 - mu0) * p_ms, 0.0)
-            pd_s = float(sensor.detection.expected(np.zeros(2),
-                                                   stop.speed_sigma**2 * np.eye(2)))
+            mu = np.where(confirmed, stop.prior(mu0, dts), 0.0)
+            pd_s = stop.detection_probability(sensor.detection)
             with np.errstate(divide="ignore"):
                 ln_mu, ln_mv = np.log(mu), np.log1p(-mu)
         pairs = np.empty((0, 2), dtype=int)

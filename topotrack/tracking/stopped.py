@@ -84,6 +84,15 @@ class StoppedMode:
         dt = np.asarray(dt, dtype=float)
         return -np.expm1(-dt / self.stop_time), -np.expm1(-dt / self.go_time)
 
+    def prior(self, p_stop, dt):
+        r""":math:`\mu^-`: P(stopped) ``dt`` seconds after P(stopped) = ``p_stop``."""
+        p_ms, p_sm = self.switch(dt)
+        return p_stop * (1.0 - p_sm) + (1.0 - p_stop) * p_ms
+
+    def detection_probability(self, detection):
+        r"""A stopped car's mean :math:`P_D` under its velocity law :math:`N(0, \sigma_s^2 I)`."""
+        return float(detection.expected(np.zeros(2), self.speed_sigma**2 * np.eye(2)))
+
     def predict(self, mean, cov, dt):
         """Stopped-mode prediction of states ``mean`` (k, 4), ``cov`` (k, 4, 4) over ``dt`` (k,)."""
         dt = np.broadcast_to(np.asarray(dt, dtype=float), (len(mean),))
