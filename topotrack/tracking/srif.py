@@ -66,10 +66,7 @@ class InformationState:
 
 def _triangularize(A):
     """Upper-triangular factor of ``A`` by Householder QR, rows signed so the diagonal is >= 0."""
-    T = np.linalg.qr(A, mode="r")
-    signs = np.where(np.diag(T) < 0, -1.0, 1.0)
-    signs = np.concatenate([signs, np.ones(T.shape[0] - signs.size)])
-    return T * signs[:, None]
+    return _triangularize_batch(np.asarray(A, dtype=float)[None])[0]
 
 
 def from_moments(mean, covariance):
