@@ -456,7 +456,7 @@ def _training_filter(xy, v_true, sensor, motion, rng, initial_speed_sigma=10.0,
     confirmed track of the MHT is (:mod:`topotrack.tracking.stopped`), so the
     classifiers learn from the estimates the tracker makes.
     """
-    from .mht import _covariance, _to_information
+    from .mht import _covariance, _to_information, birth_information
     from .srif import predict_batch, update_nonlinear_batch
     from .stopped import collapse
 
@@ -474,15 +474,7 @@ def _training_filter(xy, v_true, sensor, motion, rng, initial_speed_sigma=10.0,
         z = sensor.measure_points(xy[:, k], t) + rng.standard_normal((N, 2)) @ L.T
         detected = rng.random(N) < sensor.detection.pd(v_true[:, k])
         if k == 0:
-            p0 = sensor.back_project(z, t)
-            x0 = np.column_stack([p0, np.zeros((N, 2))])
-            A = np.linalg.solve(L, sensor.jacobian(x0, t)[:, :, :2])
-            info = np.zeros((N, 4, 4))
-            info[:, :2, :2] = np.swapaxes(A, 1, 2) @ A
-            info[:, 2, 2] = info[:, 3, 3] = 1.0 / initial_speed_sigma**2
-            R = np.swapaxes(np.linalg.cholesky(info), 1, 2)
-            zz = np.einsum("kij,kj->ki", R, x0)
-            out[:, 0] = x0
+            R, zz, out[:, 0] = birth_information(sensor, z, t, initial_speed_sigma)
             continue
         sel = np.flatnonzero(detected)
 

@@ -77,6 +77,7 @@ __all__ = [
     "ScanResult",
     "TrackNode",
     "TrackReport",
+    "birth_information",
 ]
 
 
@@ -113,6 +114,24 @@ def _covariances(infos):
         for i in todo:  # kept, as InformationState.covariance would keep it
             infos[i].__dict__["covariance"] = out[i]
     return out
+
+
+def birth_information(sensor, Z, t, initial_speed_sigma):
+    """``(R, z, x0)`` of new tracks started by angle measurements ``Z`` (m, 2) at time ``t``.
+
+    The position is the measurement back-projected to the ground with the
+    information of one angle measurement; the velocity is zero with
+    ``initial_speed_sigma`` (m/s) per axis. Shared by the tracker's births and
+    the behavior models' training filter.
+    """
+    xy = sensor.back_project(Z, t)
+    x0 = np.column_stack([xy, np.zeros((len(Z), 2))])
+    A = np.linalg.solve(sensor.noise_cholesky, sensor.jacobian(x0, t)[:, :, :2])
+    info = np.zeros((len(Z), 4, 4))
+    info[:, :2, :2] = np.swapaxes(A, 1, 2) @ A
+    info[:, 2, 2] = info[:, 3, 3] = 1.0 / initial_speed_sigma**2
+    R = np.swapaxes(np.linalg.cholesky(info), 1, 2)
+    return R, np.einsum("kij,kj->ki", R, x0), x0
 
 
 def _build(tracks, fixed, choices):
@@ -624,14 +643,7 @@ class MultipleHypothesisTracker:
         sensor = self.sensor
         if not len(Z):
             return []
-        xy = sensor.back_project(Z, t)
-        x0 = np.column_stack([xy, np.zeros((len(Z), 2))])
-        A = np.linalg.solve(sensor.noise_cholesky, sensor.jacobian(x0, t)[:, :, :2])
-        info = np.zeros((len(Z), 4, 4))
-        info[:, :2, :2] = np.swapaxes(A, 1, 2) @ A
-        info[:, 2, 2] = info[:, 3, 3] = 1.0 / self.initial_speed_sigma**2
-        R = np.swapaxes(np.linalg.cholesky(info), 1, 2)
-        zz = np.einsum("kij,kj->ki", R, x0)
+        R, zz, x0 = birth_information(sensor, Z, t, self.initial_speed_sigma)
         out = []
         for j in range(len(Z)):
             node = TrackNode(
