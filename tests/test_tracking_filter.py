@@ -193,6 +193,69 @@ def test_predict_with_a_stopped_mode():
     assert zs.shape == (6, 4)
 
 
+def test_predict_with_mode_conditioned_states_is_the_imm_mixing_by_hand():
+    # each mode starts from the mixture of both modes' own posteriors, weighted by
+    # P(previous mode | this mode) (Bar-Shalom, Li and Kirubarajan 2001, sec. 11.6.6)
+    f = _filter(stopped=True)
+    R, z, mean, cov, dt, confirmed, p_stop = _tracks(4)
+    rng = np.random.default_rng(4)
+    mean_s = mean + rng.normal(scale=2.0, size=mean.shape)  # the stopped mode's own estimate
+    mean_s[:, 2:] = 0.0
+    cov_s = cov * 0.3
+    modes = (mean, cov, mean_s, cov_s)
+    merged = [_mix(w, ms, Ps, m, P) for w, ms, Ps, m, P in zip(p_stop, mean_s, cov_s, mean, cov,
+                                                                 strict=True)]
+    xm, Pm = np.stack([m for m, _ in merged]), np.stack([P for _, P in merged])
+    Rm, zm = information_from_moments(xm, Pm)
+    p = f.predict(Rm, zm, dt, confirmed=confirmed, mean=xm, cov=Pm, p_stop=p_stop, modes=modes)
+    stop = f.stopped_mode
+    for i in range(len(dt)):
+        mu0 = p_stop[i] if confirmed[i] else 0.0
+        go, halt = 1 - np.exp(-dt[i] / stop.go_time), 1 - np.exp(-dt[i] / stop.stop_time)
+        mu = mu0 * (1 - go) + (1 - mu0) * halt if confirmed[i] else 0.0
+        # the moving mode: from stopped w.p. mu0 go / (1 - mu), then the motion model
+        m0, P0 = _mix(mu0 * go / (1 - mu), mean_s[i], cov_s[i], mean[i], cov[i])
+        F, Q = f.motion.transition(dt[i]), f.motion.covariance(dt[i])
+        np.testing.assert_allclose(p.mean[i], F @ m0, rtol=1e-9, atol=1e-9)
+        np.testing.assert_allclose(p.cov[i], F @ P0 @ F.T + Q, rtol=1e-8, atol=1e-9)
+        # the stopped mode: from stopped w.p. mu0 (1 - go) / mu, then frozen
+        ws = mu0 * (1 - go) / mu if mu > 0 else 0.0
+        s0, S0 = _mix(ws, mean_s[i], cov_s[i], mean[i], cov[i])
+        np.testing.assert_allclose(p.stopped[2][i], np.r_[s0[:2], 0.0, 0.0], atol=1e-9)
+        np.testing.assert_allclose(p.stopped[3][i][:2, :2],
+                                   S0[:2, :2] + stop.position_noise * dt[i] * np.eye(2),
+                                   rtol=1e-9, atol=1e-12)
+        assert p.stopped[4][i] == pytest.approx(mu, abs=1e-15)
+    # without the mode-conditioned states both modes start from the merged posterior
+    q = f.predict(Rm, zm, dt, confirmed=confirmed, mean=xm, cov=Pm, p_stop=p_stop)
+    np.testing.assert_allclose(q.mean, _cv_predict(f.motion, Rm, zm, dt)[0], atol=1e-9)
+    assert not np.allclose(q.mean[confirmed], p.mean[confirmed])
+
+
+def test_update_and_miss_return_the_mode_conditioned_posteriors():
+    f, p, mean, cov, dt, confirmed, p_stop = _stopped_prediction(13)
+    tracks = np.arange(len(p))
+    Z = _measure(f.sensor, p.mean, seed=14)
+    est = f.update(p, tracks, Z, T)
+    miss = f.miss(p)
+    for i in tracks:
+        xs, Ps, mu, _, _ = _hand_modes(f, p, mean, cov, dt, p_stop, i)
+        mm, Pmm, _ = _one_update(f, p.mean[i], p.cov[i], Z[i])
+        np.testing.assert_allclose(est.modes[0][i], mm, rtol=1e-8, atol=1e-8)
+        np.testing.assert_allclose(est.modes[1][i], Pmm, rtol=1e-7, atol=1e-9)
+        if mu > 0:  # the stopped mode's own update; tentative tracks keep the moving one
+            ms, Pss, _ = _one_update(f, xs, Ps, Z[i])
+        else:
+            ms, Pss = mm, Pmm
+        np.testing.assert_allclose(est.modes[2][i], ms, rtol=1e-8, atol=1e-8)
+        np.testing.assert_allclose(est.modes[3][i], Pss, rtol=1e-7, atol=1e-9)
+        # and the merged estimate is their mixture
+        m, P = _mix(est.p_stop[i], est.modes[2][i], est.modes[3][i], mm, Pmm)
+        np.testing.assert_allclose(est.mean[i], m, rtol=1e-8, atol=1e-8)
+        np.testing.assert_allclose(miss.modes[0][i], p.mean[i])
+        np.testing.assert_allclose(miss.modes[2][i], xs, atol=1e-12)
+
+
 def test_predict_needs_the_moments_with_a_stopped_mode():
     f = _filter(stopped=True)
     R, z, mean, cov, dt, confirmed, p_stop = _tracks(3)

@@ -456,8 +456,9 @@ def test_output_ids_are_stable_when_the_best_hypothesis_changes():
 def test_missed_detections_do_not_park_a_fast_car():
     # a car at 10 m/s missed for three frames in a row: the stopped mode explains misses far
     # better than the moving mode (0.98 against 0.05 each), but a car seen at 10 m/s cannot
-    # be standing 1.5 s later; with a stopped mode that ignores it (instant stops) the track
-    # parks, is still parked when the car is seen again, and a new track takes the car
+    # be standing 0.5 s later. With the speed floor the track stays moving early in the gap;
+    # with instant stops it soon believes the car parked, and only the moving mode's own
+    # (mode-conditioned) estimate, which coasted on, lets it take the car when it is seen again
     from topotrack.tracking.damped import DampedVelocity
     from topotrack.tracking.stopped import StoppedMode
 
@@ -470,7 +471,7 @@ def test_missed_detections_do_not_park_a_fast_car():
     scans = [s if k not in gap else Scan(time=s.time, measurements=s.measurements[s.origins < 0],
                                          origins=s.origins[s.origins < 0], volume=s.volume)
              for k, s in enumerate(scans)]
-    after, n_tracks = {}, {}
+    during, after, n_tracks = {}, {}, {}
     for name, mode in (("physical", StoppedMode()),
                        ("instant", StoppedMode(max_deceleration=1e9))):
         mht = MultipleHypothesisTracker(sensor=sensor, motion=DampedVelocity(),
@@ -478,12 +479,19 @@ def test_missed_detections_do_not_park_a_fast_car():
         mht.reset()
         for k, scan in enumerate(scans):
             mht.step(scan)
+            confirmed = [n for n in mht.hypotheses_[0].tracks if n.confirmed]
+            if k in gap:
+                during.setdefault(name, []).append([n.p_stop for n in confirmed])
             if k == gap[-1] + 1:  # the car is seen again
-                after[name] = [n.p_stop for n in mht.hypotheses_[0].tracks if n.confirmed]
+                after[name] = [n.p_stop for n in confirmed]
         n_tracks[name] = sum(n.confirmed for n in mht.hypotheses_[0].tracks)
-    assert len(after["physical"]) == 1 and after["physical"][0] < 0.05
-    assert n_tracks["physical"] == 1
-    assert after["instant"][0] > 0.5 and n_tracks["instant"] == 2
+    # the floor: seen at 10 m/s, the car cannot stand 0.5 s or 1 s later (v_min 6 and 2 m/s)
+    (phys,), (inst,) = zip(*during["physical"]), zip(*during["instant"])
+    assert phys[0] < 1e-3 and phys[1] < 0.2 and inst[0] > 0.2 and inst[1] > 0.7
+    assert all(p < q for p, q in zip(phys, inst, strict=True))
+    for name in ("physical", "instant"):
+        assert len(after[name]) == 1 and after[name][0] < 0.05
+        assert n_tracks[name] == 1
 
 
 def test_stopped_mode_prior_with_the_speed_floor_by_hand():

@@ -4,7 +4,9 @@ Every track state is an information pair :math:`(R, z)` (:mod:`~topotrack.tracki
 with its mean and, with a stopped mode, :math:`\mu = P(\text{stopped})`. One step of
 :math:`k` tracks over :math:`\Delta t_i` seconds is
 
-1. :meth:`TwoModeFilter.predict`: the moving mode by the motion model (the square-root
+1. :meth:`TwoModeFilter.predict`: with a stopped mode, first the IMM mixing of the two
+   modes' own posteriors (:attr:`Estimate.modes`) into each mode's start; then the moving
+   mode by the motion model (the square-root
    time update, factored once per distinct :math:`\Delta t`), its detection probability
    :math:`P_D` (at the predicted speed for a confirmed single-mode track, else the mean of
    :math:`P_D` over the predicted velocity law), and with a stopped mode its prediction,
@@ -13,8 +15,9 @@ with its mean and, with a stopped mode, :math:`\mu = P(\text{stopped})`. One ste
 2. :meth:`TwoModeFilter.gate`: which measurements each track's modes gate;
 3. :meth:`TwoModeFilter.update`: the Gauss-Newton angle update of each (track, measurement)
    pair in both modes as one stacked problem, the log-likelihood
-   :math:`\ln \sum_{\text{mode}} w\, P_D\, \mathcal N(\nu; 0, S)`, and the moment-matched
-   merge of the two modes (GPB1, :func:`~topotrack.tracking.stopped.collapse`);
+   :math:`\ln \sum_{\text{mode}} w\, P_D\, \mathcal N(\nu; 0, S)`, each mode's posterior
+   (kept for the next mixing) and their moment-matched merge, the track's one estimate
+   (:func:`~topotrack.tracking.stopped.collapse`);
 4. :meth:`TwoModeFilter.miss`: the same for a missed detection, :math:`\ln \sum w (1 - P_D)`
    (with ``negative_information`` the moving mode's state is updated on the miss too:
    :func:`miss_posterior`).
@@ -161,6 +164,11 @@ class Estimate:
         probability, residual density and mode mixing included.
     p_stop : (k,) array
         :math:`P(\\text{stopped})` after the step (0 without a stopped mode).
+    modes : tuple of 4 arrays or None
+        With a stopped mode, the mode-conditioned posteriors ``(mean_moving, cov_moving,
+        mean_stopped, cov_stopped)``, (k, 4) and (k, 4, 4) each, which the next
+        :meth:`TwoModeFilter.predict` mixes (IMM); ``R, z, mean`` are their moment-matched
+        merge. ``None`` without a stopped mode.
     """
 
     R: np.ndarray
@@ -169,6 +177,7 @@ class Estimate:
     cov: np.ndarray | None
     log_likelihood: np.ndarray
     p_stop: np.ndarray
+    modes: tuple | None = None
 
 
 class TwoModeFilter:
@@ -209,7 +218,7 @@ class TwoModeFilter:
         return factors
 
     def predict(self, R, z, dt, *, confirmed, mean=None, cov=None, p_stop=None, seen_speed=None,
-                since_seen=None):
+                since_seen=None, modes=None):
         """Predict ``k`` tracks ``dt`` seconds ahead; returns a :class:`Prediction`.
 
         Parameters
@@ -227,9 +236,32 @@ class TwoModeFilter:
             Each track's speed estimate at its last detection (m/s) and the seconds from
             that detection to the predicted time: a car last seen fast cannot be standing
             yet (:meth:`~topotrack.tracking.stopped.StoppedMode.prior`).
+        modes : tuple of 4 arrays, optional
+            The mode-conditioned posteriors (:attr:`Estimate.modes`); without them both
+            modes start from ``mean, cov`` (a track's first step).
         """
         dts = np.asarray(dt, dtype=float)
         confirmed = np.asarray(confirmed, dtype=bool)
+        stop = self.stopped_mode
+        if stop is not None:
+            if mean is None or cov is None or p_stop is None:
+                raise ValueError("mean, cov and p_stop are needed with a stopped mode, got None")
+            xm0, Pm0, xs0, Ps0 = (mean, cov, mean, cov) if modes is None else modes
+            p_ms, p_sm = stop.transitions(dts, seen_speed=seen_speed, since_seen=since_seen)
+            mu0 = np.where(confirmed, np.asarray(p_stop, dtype=float), 0.0)
+            mu = np.where(confirmed, mu0 * (1.0 - p_sm) + (1.0 - mu0) * p_ms, 0.0)
+            # IMM mixing: each mode starts from the mixture of the mode-conditioned
+            # posteriors weighted by P(previous mode | this mode)
+            w_move = mu0 * p_sm / (1.0 - mu)
+            with np.errstate(divide="ignore", invalid="ignore"):
+                w_stop = np.where(mu > 0, mu0 * (1.0 - p_sm) / mu, 0.0)
+            mixed = np.flatnonzero(mu0 > 0) if modes is not None else np.empty(0, int)
+            if mixed.size:  # the moving mode's mixed start replaces the merged posterior
+                xmix, Pmix = collapse(w_move[mixed], xs0[mixed], Ps0[mixed], xm0[mixed],
+                                      Pm0[mixed])
+                R, z = np.array(R, dtype=float), np.array(z, dtype=float)
+                R[mixed], z[mixed] = information_from_moments(xmix, Pmix)
+            xs, Ps = stop.predict(*collapse(w_stop, xs0, Ps0, xm0, Pm0), dts)
         Rb = np.empty((len(R), 4, 4))
         zb = np.empty((len(R), 4))
         for step in np.unique(dts):
@@ -239,7 +271,6 @@ class TwoModeFilter:
         P = Rinv @ np.swapaxes(Rinv, 1, 2)
         xbar = np.einsum("kij,kj->ki", Rinv, zb)
         detection = self.sensor.detection
-        stop = self.stopped_mode
         pd = np.where(
             confirmed & (stop is None),
             detection.pd(np.hypot(xbar[:, 2], xbar[:, 3])),
@@ -247,13 +278,7 @@ class TwoModeFilter:
         )
         stopped = None
         if stop is not None:
-            if mean is None or cov is None or p_stop is None:
-                raise ValueError("mean, cov and p_stop are needed with a stopped mode, got None")
-            xs, Ps = stop.predict(mean, cov, dts)
             Rs, zs = information_from_moments(xs, Ps)
-            prior = stop.prior(np.asarray(p_stop, dtype=float), dts, seen_speed=seen_speed,
-                               since_seen=since_seen)
-            mu = np.where(confirmed, prior, 0.0)
             with np.errstate(divide="ignore"):
                 ln_mu, ln_mv = np.log(mu), np.log1p(-mu)
             stopped = (Rs, zs, xs, Ps, mu, ln_mu, ln_mv, stop.detection_probability(detection))
@@ -320,15 +345,22 @@ class TwoModeFilter:
         Rq, xq, lq = Rp[len(k):], xp[len(k):], ll[len(k):]
         Rp, zp, xp = Rp[: len(k)], zp[: len(k)], xp[: len(k)]
         ll = ll[: len(k)] + p.ln_pd[k]
+        modes = None
+        if stopped is not None:  # the moving mode's posterior; the stopped one where it may be
+            Pp = covariances(Rp)
+            modes = (xp.copy(), Pp, xp.copy(), Pp.copy())
         if len(two):  # pairs of tracks that may be stopped: merge both modes
             ln_mu, ln_mv, pd_s = stopped[5], stopped[6], stopped[7]
             lw_s, lw_m = ln_mu[ks] + np.log(pd_s) + lq, ln_mv[ks] + ll[two]
             ll[two] = np.logaddexp(lw_s, lw_m)
             p_upd[two] = w = np.exp(lw_s - ll[two])
-            xm2, Pm2 = collapse(w, xq, covariances(Rq), xp[two], covariances(Rp[two]))
+            Pq = covariances(Rq)
+            modes[2][two], modes[3][two] = xq, Pq
+            xm2, Pm2 = collapse(w, xq, Pq, xp[two], Pp[two])
             Rp[two], zp[two] = information_from_moments(xm2, Pm2)
             xp[two] = xm2
-        return Estimate(R=Rp, z=zp, mean=xp, cov=None, log_likelihood=ll, p_stop=p_upd)
+        return Estimate(R=Rp, z=zp, mean=xp, cov=None, log_likelihood=ll, p_stop=p_upd,
+                        modes=modes)
 
     def miss(self, prediction):
         """Every track of ``prediction`` missed; returns an :class:`Estimate` per track."""
@@ -339,11 +371,14 @@ class TwoModeFilter:
             Rm, zm, xm, Pm = p.R, p.z, p.mean, p.cov
         ln_miss = p.ln_miss
         p_miss = np.zeros(len(p))
+        modes = None
         if p.stopped is not None:
             _, _, xs, Ps, _, ln_mu, ln_mv, pd_s = p.stopped
             lw_s, lw_m = ln_mu + np.log1p(-pd_s), ln_mv + ln_miss
             ln_miss = np.logaddexp(lw_s, lw_m)
             p_miss = np.exp(lw_s - ln_miss)
+            modes = (xm, Pm, xs, Ps)
             xm, Pm = collapse(p_miss, xs, Ps, xm, Pm)
             Rm, zm = information_from_moments(xm, Pm)
-        return Estimate(R=Rm, z=zm, mean=xm, cov=Pm, log_likelihood=ln_miss, p_stop=p_miss)
+        return Estimate(R=Rm, z=zm, mean=xm, cov=Pm, log_likelihood=ln_miss, p_stop=p_miss,
+                        modes=modes)

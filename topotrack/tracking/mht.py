@@ -96,6 +96,11 @@ def _build(tracks, fixed, choices):
     return nodes + [v for _, v in new]
 
 
+def _one(modes, a):
+    """Track ``a``'s mode-conditioned posteriors out of a batch's (None stays None)."""
+    return None if modes is None else tuple(m[a] for m in modes)
+
+
 class _Kinematics(NamedTuple):
     """One child's kinematics before its score terms: what a scan did to a parent node."""
 
@@ -105,6 +110,7 @@ class _Kinematics(NamedTuple):
     row: int  # the measurement taken, -1 for a miss
     p_stop: float
     delta: float  # the kinematic score change
+    modes: tuple | None = None  # the mode-conditioned posteriors (Estimate.modes), one track's
 
 
 @dataclass(frozen=True, eq=False, slots=True)
@@ -130,7 +136,12 @@ class TrackNode:
     p_stop : float
         Probability that the vehicle is stopped (0 without a stopped mode).
     seen_time, seen_speed : float
-        Time (s) of the track's last detection and its speed estimate then (m/s).
+        Time (s) of the track's last detection and its moving-mode speed estimate then (m/s).
+    modes : tuple or None
+        With a stopped mode, the mode-conditioned posteriors ``(mean_moving, cov_moving,
+        mean_stopped, cov_stopped)`` that the next prediction mixes
+        (:class:`~topotrack.tracking.filter.TwoModeFilter`); ``info`` and ``mean`` are their
+        merge.
     """
 
     track_id: int
@@ -147,6 +158,7 @@ class TrackNode:
     p_stop: float = 0.0
     seen_time: float = 0.0
     seen_speed: float = 0.0
+    modes: tuple | None = None
 
     def history(self, window):
         """``(times (w,), states (w, 4))`` of the track over the last ``window`` s, oldest first."""
@@ -449,7 +461,7 @@ class MultipleHypothesisTracker:
         if self.terms:
             bases = [TrackNode(nd.track_id, t, info, mean, nd.score, nd.birth_score,
                                nd.max_score, row, nd.term_states, nd.confirmed, nd, p_stop)
-                     for nd, info, mean, row, p_stop, _ in kids]
+                     for nd, info, mean, row, p_stop, _, _ in kids]
             per_term = [
                 term.score_children(
                     [(kid.parent.term_states[i], kid.row, base)
@@ -464,14 +476,16 @@ class MultipleHypothesisTracker:
                     deltas[c] += d
                 states.append(tuple(st for _, st in scored))
         out = []
-        for (nd, info, mean, row, p_stop, _), delta, st in zip(kids, deltas, states, strict=True):
+        for (nd, info, mean, row, p_stop, _, modes), delta, st in zip(kids, deltas, states,
+                                                                       strict=True):
             score = nd.score + delta
-            seen = (t, float(np.hypot(mean[2], mean[3]))) if row >= 0 else (nd.seen_time,
-                                                                             nd.seen_speed)
+            v = mean if modes is None else modes[0]  # the speed if it moves
+            seen = (t, float(np.hypot(v[2], v[3]))) if row >= 0 else (nd.seen_time,
+                                                                       nd.seen_speed)
             out.append(TrackNode(
                 nd.track_id, t, info, mean, score, nd.birth_score, max(nd.max_score, score), row,
                 st, nd.confirmed or score - nd.birth_score >= self.confirm_threshold, nd, p_stop,
-                *seen,
+                *seen, modes,
             ))
         return out
 
@@ -493,15 +507,22 @@ class MultipleHypothesisTracker:
         filt = self._filter
         two_mode = filt.stopped_mode is not None
         infos = [nd.info for nd in nodes]
+        modes = None
+        if two_mode:
+            means, covs = np.stack([nd.mean for nd in nodes]), stacked_covariances(infos)
+            modes = tuple(np.stack([merged if nd.modes is None else nd.modes[i]
+                                    for nd, merged in zip(nodes, both, strict=True)])
+                          for i, both in enumerate((means, covs, means, covs)))
         pred = filt.predict(
             np.stack([i.R for i in infos]), np.stack([i.z for i in infos]),
             np.array([t - nd.time for nd in nodes]),
             confirmed=np.array([nd.confirmed for nd in nodes]),
-            mean=np.stack([nd.mean for nd in nodes]) if two_mode else None,
-            cov=stacked_covariances(infos) if two_mode else None,
+            mean=means if two_mode else None,
+            cov=covs if two_mode else None,
             p_stop=np.array([nd.p_stop for nd in nodes]) if two_mode else None,
             seen_speed=np.array([nd.seen_speed for nd in nodes]) if two_mode else None,
             since_seen=np.array([t - nd.seen_time for nd in nodes]) if two_mode else None,
+            modes=modes,
         )  # fmt: skip
         pairs = np.argwhere(filt.gate(pred, Z, t, self._gate)) if len(Z) else np.empty((0, 2), int)
         miss = filt.miss(pred)
@@ -509,14 +530,14 @@ class MultipleHypothesisTracker:
         p_miss, ln_miss = miss.p_stop.tolist(), miss.log_likelihood.tolist()
         kids = [_Kinematics(nd, InformationState.with_moments(miss.R[a], miss.z[a], miss.mean[a],
                                                               miss.cov[a]),
-                            miss.mean[a], -1, p_miss[a], ln_miss[a])
+                            miss.mean[a], -1, p_miss[a], ln_miss[a], _one(miss.modes, a))
                 for a, nd in enumerate(nodes)]  # fmt: skip
         if len(pairs):
             upd = filt.update(pred, pairs[:, 0], Z[pairs[:, 1]], t)
             gain, p_upd = (upd.log_likelihood - ln_fa).tolist(), upd.p_stop.tolist()
             kids += [_Kinematics(nodes[a], InformationState.with_moments(upd.R[q], upd.z[q],
                                                                          upd.mean[q]),
-                                 upd.mean[q], jj, p_upd[q], gain[q])
+                                 upd.mean[q], jj, p_upd[q], gain[q], _one(upd.modes, q))
                      for q, (a, jj) in enumerate(pairs.tolist())]  # fmt: skip
         for kid, child in zip(kids, self._score_children(kids, t, scan), strict=True):
             if kid.row < 0:

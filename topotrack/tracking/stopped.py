@@ -1,4 +1,4 @@
-r"""A stopped-vehicle mode for the MHT: two motion modes per track, collapsed each scan (GPB1).
+r"""A stopped-vehicle mode for the MHT: two interacting motion modes per track (IMM).
 
 A car waiting at a red light does not move, and it is almost never detected
 (:class:`~topotrack.tracking.SpeedDetectionModel`). Under a single motion
@@ -33,11 +33,24 @@ sets the velocity to :math:`\mathcal N(0, \sigma_s^2 I)` (``speed_sigma``).
 Each mode is updated (or missed) with its own prediction and its own
 :math:`P_D` (for the stopped mode :math:`\mathbb E[P_D]` under its velocity
 law, about :math:`P_{\min}`); the mode weights are :math:`\mu^-` times the
-mode's likelihood, the track's score change is the log of their sum, and the
-two posteriors are merged into one Gaussian by moment matching
-(generalized pseudo-Bayes of order 1; Bar-Shalom, Li and Kirubarajan 2001,
-sec. 11.6.4). Tentative tracks stay in the moving mode (:math:`\mu = 0`), so a
-track born on a false alarm cannot hide as a parked car.
+mode's likelihood and the track's score change is the log of their sum.
+
+Each track keeps both modes' own posteriors (the interacting multiple model, IMM;
+Bar-Shalom, Li and Kirubarajan 2001, sec. 11.6.6): before a prediction, each mode starts
+from the mixture of the two posteriors weighted by the probability of the previous mode
+given this one, moment-matched (:func:`collapse`): the moving mode from the stopped one
+with weight :math:`\mu\,\pi_{sm} / (1 - \mu^-)`, the stopped mode from the stopped one
+with weight :math:`\mu (1 - \pi_{sm}) / \mu^-`. The track's one Gaussian (its output,
+gate-free quantities, the smoother's input) is the moment-matched merge of the two
+posteriors. **Measured against** merging the two modes into one Gaussian every scan
+(generalized pseudo-Bayes of order 1, which this module did before): a launching car's
+moving-mode velocity was pulled to zero by the merge, so at green a track that missed
+its car twice fell back into the stopped mode while the car drove off, and the other
+car's track took it (``python benchmarks/intersection_failures.py --seeds 200
+--sigmas 5e-5 1e-4 --trackers kinematic``, seeds 5000-5199: wrong in 2 and 10 of 200
+trials at 50 and 100 microradians with GPB1, 0 and 4 with IMM). Tentative tracks stay in
+the moving mode (:math:`\mu = 0`), so a track born on a false alarm cannot hide as a
+parked car.
 
 The paper does not describe how its tracker handles stopped vehicles (it
 says its SRIF has "position, velocity and acceleration states"); this is our
@@ -107,12 +120,21 @@ class StoppedMode:
         is damped by :math:`e^{-v_{\min}^2 / v_0^2}` (see the module); without them it is
         :math:`\pi_{ms}`.
         """
+        p_ms, p_sm = self.transitions(dt, seen_speed=seen_speed, since_seen=since_seen)
+        return p_stop * (1.0 - p_sm) + (1.0 - p_stop) * p_ms
+
+    def transitions(self, dt, *, seen_speed=None, since_seen=None):
+        r"""``(pi_ms, pi_sm)`` over ``dt`` seconds, the stopping one damped by the speed floor.
+
+        :meth:`switch` with :math:`\pi_{ms}` times :math:`e^{-v_{\min}^2 / v_0^2}` when
+        ``seen_speed`` and ``since_seen`` are given (see :meth:`prior`).
+        """
         p_ms, p_sm = self.switch(dt)
         if seen_speed is not None:
             v_min = np.maximum(0.0, np.asarray(seen_speed, dtype=float)
                                - self.max_deceleration * np.asarray(since_seen, dtype=float))
             p_ms = p_ms * np.exp(-np.square(v_min / self.stop_speed))
-        return p_stop * (1.0 - p_sm) + (1.0 - p_stop) * p_ms
+        return p_ms, p_sm
 
     def detection_probability(self, detection):
         r"""A stopped car's mean :math:`P_D` under its velocity law :math:`N(0, \sigma_s^2 I)`."""
