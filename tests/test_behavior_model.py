@@ -22,12 +22,21 @@ def test_tempered_log_likelihood_equals_class_log_likelihood(model):
 
 
 def test_models_cover_the_ablation_and_classify_above_chance(models):
-    for features in ("persistence", "summary"):
+    for features in ("persistence", "summary", "samples"):
         for w in (5.0, 10.0, 20.0):
             m = models.get(features=features, window=w)
             assert m.n_samples == int(round(w * RATE)) + 1
             assert m.metrics["held_out_log_loss_tempered"] <= m.metrics["held_out_log_loss_raw"]
     assert models.get(features="persistence", window=20.0).metrics["held_out_accuracy"] > 0.6
+
+
+def test_samples_features_are_the_speeds_themselves(models):
+    m = models.get(features="samples", window=10.0)
+    s = np.abs(np.random.default_rng(1).normal(8.0, 3.0, size=(4, m.n_samples)))
+    np.testing.assert_array_equal(m.transform(s), s)
+    d = s @ m.coef + m.intercept  # the logistic model on the samples, by hand
+    ll = m.tempered_log_likelihood(s)
+    np.testing.assert_allclose(ll[:, 1] - ll[:, 0], m.temperature * d, rtol=1e-12, atol=1e-12)
 
 
 def test_temperature_recovers_an_overconfidence_factor():

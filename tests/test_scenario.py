@@ -14,7 +14,8 @@ def test_parse_tracker():
     assert parse_tracker("behavior") == ("behavior", "persistence", 10.0)
     assert parse_tracker("behavior-w5") == ("behavior", "persistence", 5.0)
     assert parse_tracker("behavior-summary") == ("behavior", "summary", 10.0)
-    for bad in ("kinematic-w5", "behaviour", "behavior-w", 3):
+    assert parse_tracker("behavior-samples-w20") == ("behavior", "samples", 20.0)
+    for bad in ("kinematic-w5", "behaviour", "behavior-w", "behavior-sample", 3):
         with pytest.raises(ValueError, match="tracker must be 'kinematic' or 'behavior"):
             parse_tracker(bad)
 

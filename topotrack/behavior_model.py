@@ -4,7 +4,8 @@ The paper ("The Improved Tracker") feeds the track score with the likelihood of 
 given a behavior, :math:`p(x \mid b)`, from a classifier trained by "the logistic regression
 approach described previously". A :class:`BehaviorModel` is one such classifier for one window
 length: the features of a window of speeds :math:`s` (the augmented 0-dim sublevel diagram,
-binned, or the mean and maximum speed for the ablation), a two-class logistic model, and a
+binned, or for the ablation the mean and maximum speed or the speed samples themselves), a
+two-class logistic model, and a
 temperature :math:`\tau`. :func:`fit_behavior_model` fits one; :class:`BehaviorModels` holds the
 fitted set and converts it to and from the arrays stored in ``data/behavior_model.npz``
 (:func:`topotrack.datasets.load_behavior_models` reads and checks that file;
@@ -31,8 +32,9 @@ from scipy.special import logsumexp
 
 __all__ = ["FEATURE_KINDS", "BehaviorModel", "BehaviorModels", "fit_behavior_model"]
 
-FEATURE_KINDS = ("persistence", "summary")
-"""Feature kinds of a behavior model: binned augmented diagrams, or (mean, max) speed."""
+FEATURE_KINDS = ("persistence", "summary", "samples")
+"""Feature kinds of a behavior model: binned augmented diagrams, (mean, max) speed, or the
+window's speed samples themselves (the plain baseline of the ablation)."""
 
 
 def _summary_features(speeds):
@@ -59,7 +61,8 @@ class BehaviorModel:
     Features of a window of speeds :math:`s` (``n_samples`` values): for
     ``"persistence"`` the counts of its augmented 0-dim sublevel diagram in
     the :class:`~topotrack.features.BinnedDiagram` partition ``binning``;
-    for ``"summary"`` (mean, max). The classifier is logistic,
+    for ``"summary"`` (mean, max); for ``"samples"`` the ``n_samples`` speeds themselves
+    (oldest first). The classifier is logistic,
     :math:`\log p(b = 1 \mid x) - \log p(b = 0 \mid x) = \langle\theta, x\rangle + c`
     (``coef``, ``intercept``); :meth:`log_likelihood` is
     :math:`\tau \log p(x \mid b)` up to a term constant in :math:`b`
@@ -68,7 +71,7 @@ class BehaviorModel:
 
     Attributes
     ----------
-    features : {"persistence", "summary"}
+    features : {"persistence", "summary", "samples"}
     window : float
         Seconds.
     frame_rate : float
@@ -130,6 +133,8 @@ class BehaviorModel:
             raise ValueError("speeds must be finite, got NaN or inf")
         if self.features == "summary":
             return _summary_features(s)
+        if self.features == "samples":
+            return s
         from topotrack.persistence import sublevel_diagrams
 
         diagrams = sublevel_diagrams(s, augmented=True, essential="max")
@@ -188,7 +193,7 @@ def fit_behavior_model(speeds, y, train, *, features, window, frame_rate, seed=0
         0 normal, 1 speeder.
     train : (n,) bool array
         Training rows; the others fit the temperature and give the metrics.
-    features : {"persistence", "summary"}
+    features : {"persistence", "summary", "samples"}
     window, frame_rate : float
     seed : int, default=0
         The logistic regression's SGD seed.
@@ -221,8 +226,10 @@ def fit_behavior_model(speeds, y, train, *, features, window, frame_rate, seed=0
         X = binner.transform(diagrams).astype(float)
         binning = {"alpha0": binner.alpha0_, "alpha1": binner.alpha1_, "beta": binner.beta_,
                    "r_v": int(r_v), "r_h": int(r_h), "zero_row": bool(binner.zero_row)}  # fmt: skip
-    else:
+    elif features == "summary":
         X = _summary_features(speeds)
+    else:
+        X = speeds
     # standardize for SGD, then fold the scaling into the coefficients
     mu = X[train].mean(axis=0)
     sd = X[train].std(axis=0)

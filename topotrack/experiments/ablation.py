@@ -2,7 +2,8 @@
 
 Variants (:func:`~topotrack.experiments.scenario.parse_tracker`): no
 behavior term; the term on persistence features; on mean / max speed
-features; each with windows of 5, 10 and 20 seconds. Every variant runs on the
+features; on the window's speed samples themselves (the plain baseline); each with windows
+of 5, 10 and 20 seconds. Every variant runs on the
 same scans of each seed (paired), so differences are the variants' own.
 """
 
@@ -16,6 +17,7 @@ ABLATION_TRACKERS = (
     "kinematic",
     "behavior-w5", "behavior-w10", "behavior-w20",
     "behavior-summary-w5", "behavior-summary-w10", "behavior-summary-w20",
+    "behavior-samples-w5", "behavior-samples-w10", "behavior-samples-w20",
 )  # fmt: skip
 
 

@@ -92,14 +92,14 @@ def make_sensor(*, sigma_angle, frame_rate=2.0, clutter_rate=2.0, detection=None
     )  # fmt: skip
 
 
-_TRACKER = re.compile(r"^(kinematic|behavior)(-summary)?(?:-w(\d+(?:\.\d+)?))?$")
+_TRACKER = re.compile(r"^(kinematic|behavior)(?:-(summary|samples))?(?:-w(\d+(?:\.\d+)?))?$")
 
 
 def parse_tracker(name):
     """``(kind, features, window)`` of a tracker name.
 
     ``kind`` is ``"kinematic"`` or ``"behavior"``, ``features`` ``None``,
-    ``"persistence"`` or ``"summary"``, ``window`` seconds or ``None``.
+    ``"persistence"``, ``"summary"`` or ``"samples"``, ``window`` seconds or ``None``.
 
     Examples
     --------
@@ -111,12 +111,12 @@ def parse_tracker(name):
     m = _TRACKER.match(str(name)) if isinstance(name, str) else None
     if m is None or (m.group(1) == "kinematic" and (m.group(2) or m.group(3))):
         raise ValueError(
-            "tracker must be 'kinematic' or 'behavior[-summary][-w<seconds>]' "
+            "tracker must be 'kinematic' or 'behavior[-summary|-samples][-w<seconds>]' "
             f"(e.g. 'behavior-w20'), got {name!r}"
         )
     if m.group(1) == "kinematic":
         return "kinematic", None, None
-    features = "summary" if m.group(2) else "persistence"
+    features = m.group(2) or "persistence"
     window = float(m.group(3)) if m.group(3) else DEFAULT_WINDOW
     return "behavior", features, window
 

@@ -24,13 +24,15 @@ __all__ = [
     "plot_success_rates",
 ]
 
-TRACKER_COLORS = {"kinematic": "0.35", "behavior": "#d62728", "behavior-summary": "#1f77b4"}
+TRACKER_COLORS = {"kinematic": "0.35", "behavior": "#d62728", "behavior-summary": "#1f77b4",
+                  "behavior-samples": "#2ca02c"}
 """Colour of each tracker variant (others cycle through matplotlib's defaults)."""
 
 TRACKER_LABELS = {
     "kinematic": "without topology (kinematic MHT)",
     "behavior": "with topology (behavior LLR)",
     "behavior-summary": "mean/max speed features",
+    "behavior-samples": "speed samples as features",
 }
 """Legend label of each tracker variant (others are shown by name)."""
 
