@@ -35,15 +35,19 @@ def test_saved_models_match_their_manifest(tmp_path, models):
 def test_regenerating_gives_the_shipped_models(models):
     # the shipped file is what `behavior-model --regenerate` fits from the shipped data with
     # the current filter: a change to the tracker's filter that is not refitted shows here.
-    # Mean / max speed models are smooth in the speeds (tight tolerance); persistence models
-    # go through bin counts and SGD, so rounding may move a few held-out rows (loose one).
+    # Mean / max speed and speed-sample models are smooth in the speeds (tighter tolerance);
+    # persistence models go through bin counts, so rounding may move a few held-out rows
+    # (loose one). Both are fitted by SGD, whose path follows the last bits of each sum:
+    # between two CPUs (AVX2 and AVX-512 BLAS kernels, same packages) a coefficient moved by
+    # 0.2 %, so the tolerance is 2 %, far below what a refit after a filter change moves.
     fresh = fit_behavior_models()
     assert fresh.params == models.params
+    assert sorted(fresh.models) == sorted(models.models)
     for key, m in models.models.items():
         f = fresh.models[key]
-        if m.features == "summary":
-            np.testing.assert_allclose(f.coef, m.coef, rtol=1e-7, atol=1e-12)
-            assert f.temperature == pytest.approx(m.temperature, rel=1e-6)
+        if m.features in ("summary", "samples"):
+            np.testing.assert_allclose(f.coef, m.coef, rtol=2e-2, atol=2e-2 * np.abs(m.coef).max())
+            assert f.temperature == pytest.approx(m.temperature, rel=2e-2)
         if m.binning is None:
             assert f.binning is None
         else:

@@ -3,7 +3,10 @@
 ``figures/fig26.csv`` (and the two sweep tables beside it) are written by notebook 05 through
 ``python -m topotrack reproduce 05``. A change that moves a trial's outcome without regenerating
 them would leave figures that no longer belong to the code; these tests recompute a fixed sample
-of rows (the same trials every run: no tuning on them) and compare every deterministic field.
+of rows (the same trials every run: no tuning on them) and compare every deterministic field:
+counts, verdicts and labels exactly, real numbers to 1e-9 relative (BLAS kernels differ between
+CPUs, e.g. AVX2 and AVX-512 ones, in the last bits of a sum: measured 4e-13 relative on
+``p_right`` between two machines, same packages).
 """
 
 import csv
@@ -27,6 +30,12 @@ def _rows(name):
 
 def _as_written(value):
     return repr(value) if isinstance(value, float) else str(value)
+
+
+def _same(written, value):
+    if isinstance(value, float):
+        return math.isclose(float(written), value, rel_tol=1e-9, abs_tol=1e-12)
+    return written == str(value)
 
 
 def _cases():
@@ -61,4 +70,4 @@ def test_committed_trial_records_equal_the_code(name, group):
             if isinstance(value, float) and math.isnan(value):
                 assert written[key] == "nan", key
             else:
-                assert written[key] == _as_written(value), (key, written[key], value)
+                assert _same(written[key], value), (key, written[key], _as_written(value))

@@ -36,10 +36,12 @@ from topotrack.tracking.filter import TwoModeFilter, birth_information, covarian
 __all__ = [
     "DEFAULT_TRAINING",
     "REGENERATE_COMMAND",
+    "INTERSECTION_EVALUATION_ROOT",
     "INTERSECTION_TRAINING_ROOT",
     "fit_behavior_models",
     "intersection_speeds",
     "intersection_training_seeds",
+    "pair_evidence",
     "regenerate_behavior_models",
     "training_filter",
     "training_speeds",
@@ -86,6 +88,7 @@ def training_filter(xy, v_true, sensor, motion, rng, initial_speed_sigma=10.0,
     confirmed = np.ones(N, dtype=bool)
     p_stop = np.zeros(N)
     seen_time, seen_speed = np.zeros(N), np.zeros(N)  # the last detection, as a track keeps it
+    modes = None  # the mode-conditioned posteriors, as a track node keeps them
     out = np.empty((N, K, 4))
     covs = np.empty((N, K, 4, 4)) if return_covariances else None
     for k in range(K):
@@ -99,16 +102,23 @@ def training_filter(xy, v_true, sensor, motion, rng, initial_speed_sigma=10.0,
                 covs[:, 0] = cov
             continue
         pred = filt.predict(R, zz, dt, confirmed=confirmed, mean=out[:, k - 1], cov=cov,
-                            p_stop=p_stop, seen_speed=seen_speed, since_seen=t - seen_time)
+                            p_stop=p_stop, seen_speed=seen_speed, since_seen=t - seen_time,
+                            modes=modes)
         est = filt.miss(pred)
         R, zz, out[:, k], cov, p_stop = (est.R.copy(), est.z.copy(), est.mean.copy(),
                                           est.cov.copy(), est.p_stop.copy())
+        modes = None if est.modes is None else tuple(m.copy() for m in est.modes)
         sel = np.flatnonzero(detected)
         if sel.size:
             upd = filt.update(pred, sel, sensor.residual(z[sel], 0.0 * z[sel]), t)
             R[sel], zz[sel], out[sel, k], p_stop[sel] = upd.R, upd.z, upd.mean, upd.p_stop
             cov[sel] = covariances(upd.R)
-            seen_time[sel], seen_speed[sel] = t, np.hypot(upd.mean[:, 2], upd.mean[:, 3])
+            moving = upd.mean
+            if modes is not None:
+                for m, m_sel in zip(modes, upd.modes, strict=True):
+                    m[sel] = m_sel
+                moving = upd.modes[0]
+            seen_time[sel], seen_speed[sel] = t, np.hypot(moving[:, 2], moving[:, 3])
         if covs is not None:
             covs[:, k] = cov
     return (out, covs) if return_covariances else out
@@ -195,21 +205,32 @@ INTERSECTION_TRAINING_ROOT = 20261215
 as the trials draw theirs from their own seeds, so no training scenario is a trial's."""
 
 
-def intersection_training_seeds(n_scenarios):
-    """The SUMO seeds of the training scenarios (disjoint from every trial's truth seed)."""
-    children = np.random.SeedSequence(INTERSECTION_TRAINING_ROOT).spawn(int(n_scenarios))
+INTERSECTION_EVALUATION_ROOT = 20261218
+"""Root of the held-out scenarios that choose and judge the models (:func:`pair_evidence`):
+apart from the training scenarios and from every trial."""
+
+
+def intersection_training_seeds(n_scenarios, *, root=None):
+    """The SUMO seeds of the training scenarios (disjoint from every trial's truth seed).
+
+    ``root`` (default :data:`INTERSECTION_TRAINING_ROOT`) gives another disjoint family.
+    """
+    root = INTERSECTION_TRAINING_ROOT if root is None else int(root)
+    children = np.random.SeedSequence(root).spawn(int(n_scenarios))
     return [int(c.generate_state(1)[0] & 0x7FFFFFFF) for c in children]
 
 
 def intersection_speeds(*, n_scenarios, windows, sigma_angles, frame_rate=2.0, lead=20.0,
                         after=30.0, every=2.5, min_age=10.0, seed=0, motion=None,
-                        detection=None, stopped_mode=True, smoothing=False, n_jobs=1):
+                        detection=None, stopped_mode=True, smoothing=False, n_jobs=1,
+                        root=None):
     """Speed windows of both vehicles of intersection scenarios, as the tracker estimates them.
 
     The domain that decides a trial: the approach, the stop at the red light, the launch at
     green and the exits. Each of ``n_scenarios``
     :func:`~topotrack.simulation.intersection_scenario` runs (seeds
-    :func:`intersection_training_seeds`) is cut from ``lead`` s before green to ``after`` s
+    :func:`intersection_training_seeds`, or the children of ``root`` for held-out scenarios,
+    e.g. :data:`INTERSECTION_EVALUATION_ROOT`) is cut from ``lead`` s before green to ``after`` s
     after it (shorter runs are dropped), sampled at ``frame_rate``, observed by the trials'
     sensor at one angle noise of ``sigma_angles`` (balanced over scenarios) and filtered by
     :func:`training_filter` (optionally smoothed per window as the behavior term reads it).
@@ -220,7 +241,8 @@ def intersection_speeds(*, n_scenarios, windows, sigma_angles, frame_rate=2.0, l
     -------
     dict
         ``speeds`` {window: (n, round(window * frame_rate) + 1)}, ``target`` (n,),
-        ``path`` (n,) vehicle index (two per scenario), ``sigma_angle`` (n,).
+        ``path`` (n,) vehicle index (two per scenario, ``2 i`` and ``2 i + 1``),
+        ``sigma_angle`` (n,), ``end`` (n,) the window's end in seconds after green.
     """
     from joblib import Parallel, delayed
 
@@ -229,7 +251,7 @@ def intersection_speeds(*, n_scenarios, windows, sigma_angles, frame_rate=2.0, l
     windows = [float(w) for w in windows]
     motion = default_motion() if motion is None else motion
     stop = default_stopped_mode() if stopped_mode else None
-    seeds = intersection_training_seeds(n_scenarios)
+    seeds = intersection_training_seeds(n_scenarios, root=root)
     trials = Parallel(n_jobs=n_jobs)(delayed(intersection_scenario)(s) for s in seeds)
     n_frames = int(round((lead + after) * frame_rate)) + 1
     local = np.arange(n_frames) / frame_rate
@@ -269,8 +291,73 @@ def intersection_speeds(*, n_scenarios, windows, sigma_angles, frame_rate=2.0, l
         out[w] = track_speeds(m) if smoother is None else smoother.window_speeds(
             1.0 / frame_rate, m, P)
     vehicles = np.arange(len(xy))
+    end = np.repeat(local[keep_ends] - lead, len(xy))
     return {"speeds": out, "target": np.tile(target, len(keep_ends)),
-            "path": np.tile(vehicles, len(keep_ends)), "sigma_angle": np.tile(sig, len(keep_ends))}
+            "path": np.tile(vehicles, len(keep_ends)), "sigma_angle": np.tile(sig, len(keep_ends)),
+            "end": end}
+
+
+def pair_evidence(models, *, n_scenarios=90, sigma_angles=(1e-4, 3e-4, 6e-4),
+                  update_interval=5.0, after=30.0, root=INTERSECTION_EVALUATION_ROOT, seed=1,
+                  n_jobs=1):
+    r"""What each model gives the tracker, on held-out intersection scenarios.
+
+    The scenarios (``n_scenarios``, seeds from ``root``: neither training scenarios nor
+    trials) are estimated as in training (:func:`intersection_speeds`, the shipped models'
+    smoothing; each pair of vehicles at one angle noise of ``sigma_angles``, balanced). Per
+    model and angle noise:
+
+    * ``accuracy`` and ``log_loss`` (nats, tempered posterior) of the windows one by one;
+    * the **right-versus-swapped evidence** of each scenario: the behavior term's windows
+      after green (ending every ``update_interval`` s up to ``after`` s), scored under the
+      true labels against the swapped ones,
+      :math:`\sum_e \pm\,(d_A(e) - d_B(e))` with :math:`d = \tau(\log p(x \mid
+      \text{speeder}) - \log p(x \mid \text{normal}))` and the sign of "A is the speeder":
+      the nats a tracker that knew which car was which before the stop would get for the
+      right pairing over the swapped one. Its median and quartiles, and the fraction of
+      scenarios in which it favours the right pairing (``positive``).
+
+    Returns a list of dict rows (model, features, window, sigma_angle, n_scenarios,
+    n_windows, accuracy, log_loss, evidence_median, evidence_q25, evidence_q75, positive).
+    """
+    windows = sorted({m.window for m in models.models.values()})
+    data = intersection_speeds(n_scenarios=n_scenarios, windows=windows,
+                               sigma_angles=list(sigma_angles), after=after, seed=seed,
+                               stopped_mode=models.params.get("stopped_mode", True),
+                               smoothing=models.params.get("smoothing", False), n_jobs=n_jobs,
+                               root=root)  # fmt: skip
+    y, path, sig, end = data["target"], data["path"], data["sigma_angle"], data["end"]
+    n_pairs = int(path.max()) // 2 + 1
+    decides = (end > 0) & np.isclose(np.mod(end + 1e-9, update_interval), 0.0, atol=1e-6)
+    rows = []
+    for key in sorted(models.models):
+        m = models.models[key]
+        ll = m.tempered_log_likelihood(data["speeds"][m.window])
+        d = ll[:, 1] - ll[:, 0]
+        post = np.exp(ll - np.logaddexp(ll[:, :1], ll[:, 1:]))
+        for s_ in sigma_angles:
+            at = np.isclose(sig, s_)
+            ok = (d[at] > 0) == (y[at] == 1)
+            loss = -np.mean(np.log(post[at, 1][y[at] == 1]).tolist()
+                            + np.log(post[at, 0][y[at] == 0]).tolist())
+            ev = []
+            for i in range(n_pairs):
+                a, b = 2 * i, 2 * i + 1
+                sel = at & decides
+                da, db = d[sel & (path == a)], d[sel & (path == b)]
+                ya, yb = y[path == a], y[path == b]
+                if not len(da) or ya[0] == yb[0]:
+                    continue  # another noise level, or not one speeder and one normal driver
+                ev.append((da.sum() - db.sum()) * (1.0 if ya[0] == 1 else -1.0))
+            ev = np.asarray(ev)
+            q25, med, q75 = np.percentile(ev, [25, 50, 75]) if ev.size else (np.nan,) * 3
+            rows.append({"model": key, "features": m.features, "window": m.window,
+                         "sigma_angle": float(s_), "n_scenarios": int(ev.size),
+                         "n_windows": int(at.sum()), "accuracy": float(ok.mean()),
+                         "log_loss": float(loss), "evidence_median": float(med),
+                         "evidence_q25": float(q25), "evidence_q75": float(q75),
+                         "positive": float(np.mean(ev > 0)) if ev.size else np.nan})
+    return rows
 
 
 def fit_behavior_models(*, progress=False, data=None, n_jobs=1, **params):
