@@ -19,12 +19,7 @@ def test_parse_tracker():
             parse_tracker(bad)
 
 
-def test_block_diagram_is_drawn_from_the_tracker_components():
-    import matplotlib
-
-    matplotlib.use("Agg")
-    from topotrack.plotting.tracking import plot_block_diagram
-
+def test_tracker_components_name_the_parts_of_the_tracker():
     sensor = make_sensor(sigma_angle=2e-4)
     kin = dict(tracker_components(make_tracker(sensor, tracker="kinematic")))
     beh = dict(tracker_components(make_tracker(sensor, tracker="behavior-summary-w5")))
@@ -32,7 +27,3 @@ def test_block_diagram_is_drawn_from_the_tracker_components():
     assert beh["behavior estimation"] == "BehaviorTerm(window=5, update_interval=5)"
     assert beh["behavior features"] == "smoothed speed -> (mean, max)"  # the shipped models
     assert "sigma_angle=0.0002" in kin["sensor"]
-    ax = plot_block_diagram(list(beh.items()))
-    text = " ".join(t.get_text().replace("\n", " ") for t in ax.texts)
-    for name in ("BehaviorTerm", "DampedVelocity", "MultipleHypothesisTracker"):
-        assert name in text

@@ -151,7 +151,9 @@ from topotrack.plotting.tracking import (  # noqa: E402
     plot_p_speeder,
     plot_scenario,
     plot_tracks,
+    scenario_legend,
     track_colors,
+    tracker_stages,
 )
 from topotrack.plotting.windows import plot_error_curve, plot_error_grid  # noqa: E402
 
@@ -167,7 +169,9 @@ __all__ += [
     "plot_p_speeder",
     "plot_scenario",
     "plot_tracks",
+    "scenario_legend",
     "track_colors",
+    "tracker_stages",
     "MODEL_MARKERS",
     "plot_baselines",
     "plot_bin_image",

@@ -5,8 +5,10 @@ Every helper takes ``ax=None`` and returns the axes; none changes global style.
 
 from __future__ import annotations
 
+import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.patches import FancyArrowPatch, FancyBboxPatch
+from matplotlib.path import Path
 
 from . import COLORS, axis_label, new_axes
 
@@ -15,107 +17,347 @@ __all__ = [
     "plot_block_diagram",
     "plot_p_speeder",
     "plot_scenario",
+    "scenario_legend",
     "plot_tracks",
     "track_colors",
     "track_history",
+    "tracker_stages",
 ]
 
 TRACK_COLORS = ("#2ca02c", "#9467bd", "#ff7f0e", "#17becf", "#8c564b", "#e377c2", "#bcbd22")
 """Track colours, assigned to track ids in the order they first appear."""
 
 
-def _wrap(text):
-    """Put a component's parameters on their own lines."""
-    return text.replace("(", "\n(", 1).replace(", ", ",\n") if len(text) > 30 else text
+def _num(x, digits=2):
+    """A parameter as a reader writes it: ``2`` not ``2.0``; ``0.05``; ``300``."""
+    return f"{float(x):.{digits}g}"
 
 
-def _box(ax, xy, text, *, width=0.26, height=0.1, color="#e8eef7", bold=False):
-    x, y = xy
-    ax.add_patch(FancyBboxPatch((x - width / 2, y - height / 2), width, height,
-                                boxstyle="round,pad=0.01", fc=color, ec="0.3", lw=1.0))  # fmt: skip
-    ax.text(x, y, text, ha="center", va="center", fontsize=6.5,
-            fontweight="bold" if bold else "normal")  # fmt: skip
+def tracker_stages(mht):
+    """The stages of a tracker in a tracking engineer's words, with its live parameters in units.
 
+    Everything is read from the tracker object (its sensor, detection model, motion model,
+    stopped mode and score terms), so the block diagrams (:func:`plot_block_diagram`) cannot
+    drift from the code.
 
-def _arrow(ax, a, b, text=""):
-    ax.add_patch(FancyArrowPatch(a, b, arrowstyle="-|>", mutation_scale=10, color="0.3", lw=1.0))
-    if text:
-        ax.text((a[0] + b[0]) / 2 + 0.01, (a[1] + b[1]) / 2, text, fontsize=6.5, color="0.3")
+    Parameters
+    ----------
+    mht : MultipleHypothesisTracker
+        E.g. :func:`~topotrack.experiments.scenario.make_tracker`.
 
-
-def plot_block_diagram(components, *, ax=None, title=None):
-    """Block diagram of a tracker from its ``(role, name)`` components.
-
-    ``components`` is
-    :func:`~topotrack.experiments.scenario.tracker_components` of a real
-    tracker: the sensor feeds the data-association block, inside which the
-    kinematic estimation (and, when present, the behavior estimation with its
-    features and likelihood) are nested inverse problems whose LLR changes
-    are summed into the track score (paper, Figs. 20 and 21).
+    Returns
+    -------
+    dict of str to (str, list of str)
+        Stage key to ``(heading, lines)``. Keys ``sensor``, ``data tap``, ``gating``,
+        ``kinematic``, ``target type``, ``score``, ``hypotheses``; with a behavior term
+        also ``behavior``, ``window``, ``classifier`` and the features: ``diagram`` and
+        ``bins`` (persistence model) or ``summary`` (mean / max speed model).
     """
-    ax = new_axes(ax, figsize=(8.0, 5.5))
-    comp = dict(components)
-    behavior = "behavior estimation" in comp
-    ax.set_xlim(0, 1)
-    ax.set_ylim(0, 1)
+    s, det, m = mht.sensor, mht.sensor.detection, mht.motion
+    slant = float(np.linalg.norm(s.platform_position(0.0) - np.array([*s.center, 0.0])))
+    side = 2.0 * s.footprint_half_width / 1e3
+    clutter = s.clutter_rate if mht.clutter_rate is None else mht.clutter_rate
+    stopped = mht.stopped_mode
+    terms = [t for t in mht.terms if hasattr(t, "model")]
+    moving = (f"moving: damped velocity, time constant {_num(m.time_constant)} s,"
+              if hasattr(m, "time_constant") else "moving: constant velocity,")
+    stages = {
+        "sensor": ("sensor: airborne EO", [
+            f"orbit radius {s.orbit_radius / 1e3:.1f} km at {s.altitude / 1e3:.1f} km altitude",
+            f"slant range to the scene {slant / 1e3:.1f} km",
+            f"frame rate {_num(s.frame_rate)} Hz (a frame every {_num(1 / s.frame_rate)} s)",
+            f"angular noise σ = {_num(s.sigma_angle * 1e6, 3)} µrad "
+            f"(≈ {s.sigma_angle * slant:.1f} m at that range)",
+            f"detection probability {100 * det.p_min:.0f} % when stopped,",
+            f"{100 * det.p_max:.0f} % above {_num(2 * det.v_ref)} m/s",
+            f"clutter: {_num(clutter)} false alarms per frame, uniform",
+            f"over the {side:.1f} km × {side:.1f} km footprint ({clutter / side**2:.1f} per km²)",
+        ]),
+        "data tap": ("data tap (upstream)", [
+            "line-of-sight angles", "(azimuth, elevation)", "of every detection"]),
+        "gating": ("screening and gating", [
+            "each track takes only the detections",
+            "inside its χ² gate on the angle residual",
+            f"(2 degrees of freedom; {100 * mht.gate_probability:.2f} % of",
+            "the track's own detections pass)",
+        ]),
+        "kinematic": ("kinematic estimation (SRIF)", [
+            "square-root information filter,",
+            f"Gauss-Newton angle update (≤ {mht.max_iterations} iterations)",
+            moving,
+            f"acceleration noise {_num(m.noise_intensity)} m²/s³",
+            *([] if stopped is None else
+              [f"stopped mode: below {_num(stopped.stop_speed)} m/s a car may stand"]),
+            f"new track: speed σ {_num(mht.initial_speed_sigma)} m/s per axis",
+        ]),
+        "target type": ("target-type estimation", [
+            "not used here: the scenario", "has no target-type features"]),
+        "score": ("track score: log-likelihood ratio (LLR)", [
+            "sum of the LLR changes of every scan: detection or miss, kinematic residual fit"
+            + (", behavior" if terms else ""),
+            f"tentative track confirmed at {mht.confirm_threshold:+.1f}, deleted at "
+            f"{mht.delete_threshold:+.1f} (sequential probability ratio test)".replace("-", "−"),
+            f"confirmed track deleted when {_num(mht.deletion_drop)} below its best score",
+        ]),
+        "hypotheses": ("hypothesis management", [
+            "per hypothesis: tracks and gated detections split into independent clusters; each",
+            "cluster's best assignments (Murty); a detection no track takes starts a new track",
+            f"new targets expected: {_num(mht.birth_rate)} per frame",
+            f"hypotheses ranked by the sum of their track scores; at most {mht.max_hypotheses}"
+            " kept",
+            "output: the confirmed tracks of the best hypothesis",
+        ]),
+    }
+    for term in terms[:1]:
+        model = term.model
+        smoother = getattr(term, "smoother", None)
+        stages["behavior"] = ("behavior estimation", [
+            "recursive Bayes over (normal, speeder),",
+            f"prior {term.prior[0]:.2g} / {term.prior[1]:.2g}, updated every "
+            f"{_num(term.update_interval)} s",
+            f"on the last {_num(term.window)} s of the track",
+            *(["overlapping windows discounted:", "each second of speed counts once"]
+              if term.overlap_discount else []),
+        ])
+        stages["window"] = ("speed window", [
+            f"last {_num(term.window)} s: {model.n_samples} speeds",
+            f"at {_num(model.frame_rate)} Hz, " + ("smoothed" if smoother else "filtered"),
+            *(["(constant velocity,", f"q = {_num(smoother.motion.noise_intensity)} m²/s³)"]
+              if smoother is not None else []),
+        ])
+        if model.features == "persistence":
+            b = model.binning
+            stages["diagram"] = ("persistence diagram", [
+                "0-dim sublevel sets", "of the speeds,", "augmented"])
+            stages["bins"] = ("binned features", [
+                f"counts in {b['r_v']} × {b['r_h']} bins", "of (birth, lifetime)",
+                *(["zero lifetimes in", "a row of their own"] if b.get("zero_row") else [])])
+        else:
+            stages["summary"] = ("summary features", ["mean and maximum", "speed of the window"])
+        stages["classifier"] = ("classifier", [
+            "logistic regression;",
+            "tempering: its log-",
+            f"likelihoods × {model.temperature:.2f},",
+            "fitted on held-out",
+            "windows so that the",
+            "probabilities are",
+            "calibrated",
+        ])
+    return stages
+
+
+_BOX_STYLE = {
+    "stage": {"fc": "#e8eef7", "ec": "0.3", "ls": "-"},
+    "sensor": {"fc": "#fdf1e0", "ec": "0.3", "ls": "-"},
+    "score": {"fc": "#e7f4e4", "ec": "0.3", "ls": "-"},
+    "behavior": {"fc": "#fbe3e3", "ec": COLORS["aggressive"], "ls": "-"},
+    "unused": {"fc": "white", "ec": "0.55", "ls": "--"},
+}
+_HEAD, _BODY, _LINE = 8.5, 7.5, 0.128  # font sizes (pt), body line height (inches)
+
+
+def _diagram_box(ax, x0, x1, top, bottom, heading, lines, kind="stage"):
+    """A rounded stage box (inches, y up) with a bold heading and its lines; returns its rect."""
+    style = _BOX_STYLE[kind]
+    ax.add_patch(FancyBboxPatch((x0, bottom), x1 - x0, top - bottom, gid="box",
+                                boxstyle="round,pad=0,rounding_size=0.08", fc=style["fc"],
+                                ec=style["ec"], ls=style["ls"], lw=1.0))  # fmt: skip
+    gray = "0.45" if kind == "unused" else "k"
+    n = len(lines) + 1
+    y = (top + bottom) / 2 + (n - 1) * _LINE / 2 + 0.03
+    ax.text((x0 + x1) / 2, y, heading, ha="center", va="center", fontsize=_HEAD,
+            fontweight="bold", color=gray)  # fmt: skip
+    if lines:
+        ax.text((x0 + x1) / 2, y - _LINE * 0.62, "\n".join(lines), ha="center", va="top",
+                fontsize=_BODY, color=gray, linespacing=1.2)  # fmt: skip
+    return x0, x1, top, bottom
+
+
+def _diagram_arrow(ax, points, label=None, at=None, ha="left", rotation=0, color="0.25"):
+    """An arrow along the polyline ``points`` (inches), its head at the last point."""
+    ax.add_patch(FancyArrowPatch(path=Path(points), arrowstyle="-|>", mutation_scale=11,
+                                 color=color, lw=1.1, gid="arrow"))  # fmt: skip
+    if label:
+        ax.text(*at, label, ha=ha, va="center", fontsize=_BODY, color=color,
+                rotation=rotation, linespacing=1.2)  # fmt: skip
+
+
+def plot_block_diagram(mht, *, ax=None, title=None):
+    """Block diagram of a tracker, in the stage words of the paper's Figs. 20 and 21.
+
+    The sensor feeds its detections (the data tap) through screening and gating into data
+    association, drawn as the paper does: nested inverse problems. Hypothesis management
+    pairs tracks with detections; the kinematic estimation (SRIF) and, with a behavior term,
+    the behavior estimation return LLR changes, summed into the track score that ranks and
+    prunes the hypotheses. With a behavior term the extra branch is drawn in red: the
+    track's smoothed speed window, its persistence diagram, the binned features, the
+    classifier (tempered log-likelihoods) and the recursive behavior estimate. The words and
+    parameters are :func:`tracker_stages` of ``mht``.
+
+    The diagram is laid out in inches: without ``ax`` it gets a figure of its own size
+    (13 in wide), with ``ax`` the axes should have that shape.
+
+    Parameters
+    ----------
+    mht : MultipleHypothesisTracker
+        The tracker drawn (e.g. :func:`~topotrack.experiments.scenario.make_tracker`).
+    ax : matplotlib Axes, default=None
+    title : str, default=None
+        Default names the tracker and the paper's figure.
+
+    Returns
+    -------
+    Axes
+    """
+    st = tracker_stages(mht)
+    behavior = "behavior" in st
+    width, height = 13.0, (7.75 if behavior else 5.95)
+    if ax is None:
+        fig = plt.figure(figsize=(width, height + 0.45))
+        ax = fig.add_axes((0.0, 0.0, 1.0, height / (height + 0.45)))
+    ax.set_xlim(0.0, width)
+    ax.set_ylim(0.0, height)
     ax.axis("off")
-    # the data-association block, enclosing the nested estimators
-    ax.add_patch(FancyBboxPatch((0.31, 0.02), 0.67, 0.86, boxstyle="round,pad=0.01",
-                                fc="#f7f7f7", ec="0.4", lw=1.2, ls="--"))  # fmt: skip
-    ax.text(0.645, 0.84, "data association (nested inverse problems)\n"
-            + comp["data association"], ha="center", va="center", fontsize=7.5,
+
+    def y(d):  # inches below the top
+        return height - d
+
+    row1 = (0.8, 1.7)
+    row2 = (2.4, 3.85)
+    row3 = (4.5, 5.85)
+    row4 = (6.5, 7.55) if behavior else (4.55, 5.75)
+    # the data-association frame, holding the nested estimators, the score and the hypotheses
+    ax.add_patch(FancyBboxPatch((3.4, y(row4[1] + 0.1)), 12.9 - 3.4, row4[1] + 0.1 - 0.15,
+                                boxstyle="round,pad=0,rounding_size=0.12", fc="#f7f7f7",
+                                ec="0.4", lw=1.2, ls="--", gid="frame"))  # fmt: skip
+    ax.text((3.4 + 12.9) / 2, y(0.45), "data association: nested inverse problems "
+            "(multiple hypothesis tracking)", ha="center", va="center", fontsize=9.5,
             fontweight="bold")  # fmt: skip
-    _box(ax, (0.14, 0.7), "sensor\n" + _wrap(comp["sensor"]), width=0.25, height=0.16,
-         color="#fdf1e0")  # fmt: skip
-    _box(ax, (0.14, 0.45), "detection\n" + _wrap(comp["detection"]), width=0.25, height=0.16,
-         color="#fdf1e0")  # fmt: skip
-    _arrow(ax, (0.265, 0.7), (0.35, 0.66))
-    ax.text(0.27, 0.73, "angle scans", fontsize=6.5, color="0.3")
-    _arrow(ax, (0.265, 0.45), (0.35, 0.62))
-    _box(ax, (0.5, 0.66), "kinematic estimation\n" + _wrap(comp["kinematic estimation"]),
-         width=0.28, height=0.13)  # fmt: skip
-    _box(ax, (0.5, 0.47), "motion model\n" + _wrap(comp["motion model"]), width=0.28,
-         height=0.14)  # fmt: skip
-    _arrow(ax, (0.5, 0.54), (0.5, 0.595))
-    _box(ax, (0.85, 0.66), "track score\nsum of LLR changes", width=0.2, height=0.1,
-         color="#e7f4e4", bold=True)  # fmt: skip
-    _arrow(ax, (0.64, 0.66), (0.75, 0.66), "kinematic")
-    _box(ax, (0.85, 0.42), "hypotheses\nexpand, gate, cluster,\nscore, prune", width=0.2,
-         height=0.13, color="#e7f4e4")  # fmt: skip
-    _arrow(ax, (0.85, 0.61), (0.85, 0.485))
+
+    # sensor, data tap, screening and gating (left, outside data association)
+    _diagram_box(ax, 0.05, 3.1, y(0.5), y(2.15), *st["sensor"], kind="sensor")
+    _diagram_box(ax, 0.05, 3.1, y(row4[0]), y(row4[1]), *st["gating"])
+    _diagram_arrow(ax, [(0.5, y(2.15)), (0.5, y(row4[0]))])
+    head, lines = st["data tap"]
+    ax.text(0.65, y(2.35), head, ha="left", va="top", fontsize=_BODY, fontweight="bold",
+            color="0.25")  # fmt: skip
+    ax.text(0.65, y(2.35) - _LINE * 1.1, "\n".join(lines), ha="left", va="top", fontsize=_BODY,
+            color="0.25", linespacing=1.2)  # fmt: skip
+    ax.legend(handles=[
+        FancyBboxPatch((0, 0), 1, 1, **_BOX_STYLE["unused"], label="in the paper's tracker,\n"
+                       "not used in this scenario"),
+        *([FancyBboxPatch((0, 0), 1, 1, fc=_BOX_STYLE["behavior"]["fc"],
+                          ec=_BOX_STYLE["behavior"]["ec"],
+                          label="behavior branch\n(added to the tracker\nof Fig. 20)")]
+          if behavior else []),
+    ], loc="upper left", bbox_to_anchor=(0.6, y(row4[0] - (1.75 if behavior else 1.05))),
+        bbox_transform=ax.transData, fontsize=_BODY, handlelength=1.6, labelspacing=0.9,
+        borderaxespad=0.0)  # fmt: skip
+    mid4 = y(sum(row4) / 2)
+    _diagram_arrow(ax, [(3.1, mid4), (4.85, mid4)], "gated\ndetections", at=(3.55, mid4 + 0.2))
+
+    # track score (top), estimators (middle), hypothesis management (bottom)
+    _diagram_box(ax, 3.65, 12.0, y(row1[0]), y(row1[1]), *st["score"], kind="score")
+    _diagram_box(ax, 4.85, 12.0, y(row4[0]), y(row4[1]), *st["hypotheses"], kind="score")
     if behavior:
-        _box(ax, (0.5, 0.27), "behavior estimation\n" + _wrap(comp["behavior estimation"]),
-             width=0.28, height=0.14, color="#fbe3e3")  # fmt: skip
-        _box(ax, (0.5, 0.1), comp["behavior features"] + "\n" + comp["behavior likelihood"],
-             width=0.36, height=0.1, color="#fbe3e3")  # fmt: skip
-        _arrow(ax, (0.5, 0.40), (0.5, 0.34))
-        ax.text(0.51, 0.365, "track's own SRIF estimates", fontsize=6.5, color="0.3")
-        _arrow(ax, (0.5, 0.15), (0.5, 0.2))
-        _arrow(ax, (0.64, 0.29), (0.8, 0.61), "behavior")
-    ax.set_title(title or ("MHT tracker with topological behavior features" if behavior
-                           else "MHT tracker (kinematics only)"))  # fmt: skip
+        _diagram_box(ax, 3.65, 6.45, y(row2[0]), y(row2[1]), *st["kinematic"])
+        _diagram_box(ax, 6.85, 8.65, y(row2[0]), y(row2[1]), *st["target type"], kind="unused")
+        _diagram_box(ax, 9.05, 12.0, y(row2[0]), y(row2[1]), *st["behavior"], kind="behavior")
+    else:
+        _diagram_box(ax, 3.65, 7.3, y(row2[0]), y(row2[1]), *st["kinematic"])
+        _diagram_box(ax, 8.3, 12.0, y(row2[0]), y(row2[1]), *st["target type"], kind="unused")
+    _diagram_arrow(ax, [(5.1, y(row4[0])), (5.1, y(row2[1]))], "track–detection\npairs",
+                   at=(5.22, y(row4[0] - 0.32)))  # fmt: skip
+    _diagram_arrow(ax, [(4.9, y(row2[0])), (4.9, y(row1[1]))], "kinematic LLR change,\n"
+                   "every frame", at=(5.02, y((row1[1] + row2[0]) / 2)))  # fmt: skip
+    mid1 = y(sum(row1) / 2)
+    _diagram_arrow(ax, [(12.0, mid1), (12.35, mid1), (12.35, mid4), (12.0, mid4)],
+                   "track scores", at=(12.55, (mid1 + mid4) / 2), ha="center", rotation=90)
+    if behavior:
+        red = COLORS["aggressive"]
+        term = next(t for t in mht.terms if hasattr(t, "model"))
+        chain = ["window", "diagram", "bins"] if "diagram" in st else ["window", "summary"]
+        widths = [1.4, 1.5, 1.4] if len(chain) == 3 else [1.4, 3.13]
+        x = 5.4
+        for k, key in enumerate([*chain, "classifier"]):
+            w = widths[k] if k < len(chain) else 12.0 - x
+            _diagram_box(ax, x, x + w, y(row3[0]), y(row3[1]), *st[key], kind="behavior")
+            if k:
+                _diagram_arrow(ax, [(x - 0.23, y(sum(row3) / 2)), (x, y(sum(row3) / 2))],
+                               color=red)
+            x += w + 0.23
+        _diagram_arrow(ax, [(6.1, y(row2[1])), (6.1, y(row3[0]))], "the track's own\n"
+                       "SRIF estimates", at=(6.22, y((row2[1] + row3[0]) / 2)), color=red)
+        _diagram_arrow(ax, [(11.2, y(row3[0])), (11.2, y(row2[1]))], "tempered class\n"
+                       "log-likelihoods", at=(11.08, y((row2[1] + row3[0]) / 2)), ha="right",
+                       color=red)  # fmt: skip
+        _diagram_arrow(ax, [(10.5, y(row2[0])), (10.5, y(row1[1]))], "behavior LLR change,\n"
+                       f"every {_num(term.update_interval)} s",
+                       at=(10.62, y((row1[1] + row2[0]) / 2)), color=red)  # fmt: skip
+    ax.set_title(title or (
+        "MHT tracker with topological behavior features (paper, Fig. 21), as run here"
+        if behavior else "MHT tracker without behavior features (paper, Fig. 20), as run here"),
+        fontsize=12)  # fmt: skip
     return ax
+
+
+_LANES = {0: "right", 1: "left"}
+
+
+def _exit_words(turn, end):
+    """``"straight on, leaves east"`` from a turn and the path's last (east, north) point."""
+    way = ("east" if end[0] > 0 else "west") if abs(end[0]) >= abs(end[1]) else (
+        "north" if end[1] > 0 else "south")
+    return f"{'straight on' if turn == 'straight' else 'turns ' + turn}, leaves {way}"
+
+
+def scenario_legend(trial, keep=None):
+    """What each car does, in words: ``[label of car 0, label of car 1, label of the stop]``.
+
+    Lane, way out (from the path's last point) and top speed (the trial's SUMO speeds over
+    ``keep``), then the driver as drawn: desired speed (SUMO's speed factor, a multiple of
+    the speed limit) and largest acceleration; last the stop: both cars' distance when the
+    light turns green, and when.
+    """
+    keep = np.ones(len(trial.times), dtype=bool) if keep is None else keep
+    k = int(np.argmin(np.abs(trial.times - trial.t_intersection)))
+    out = []
+    for i in range(2):
+        who = "speeder" if trial.behavior[i] == 1 else "normal driver"
+        driver = trial.driver_params[i]
+        out.append(f"{who}: {_LANES.get(int(trial.lanes[i]), str(trial.lanes[i]))} lane, "
+                   f"{_exit_words(trial.turns[i], trial.positions[i, keep][-1])}, "
+                   f"top speed {trial.speeds[i, keep].max():.1f} m/s;\n"
+                   f"wants {driver['speedFactor']:.2f} × the speed limit, accelerates at up to "
+                   f"{driver['accel']:.1f} m/s²")  # fmt: skip
+    gap = float(np.linalg.norm(trial.positions[0, k, :2] - trial.positions[1, k, :2]))
+    out.append(f"both waiting at the red light, {gap:.1f} m apart;\n"
+               f"the light turns green at t = {trial.t_intersection:.1f} s")
+    return out
 
 
 def plot_scenario(trial, sensor, *, ax=None, keep=None, radius=80.0):
     """The intersection, both vehicles' paths, and the direction and range of the platform.
 
-    The platform (``sensor``) orbits kilometres away; an arrow from the
-    intersection points to its position at the first frame, labelled with
-    its slant range and elevation.
+    The legend (below the axes) says what each car does (:func:`scenario_legend`); a dot
+    marks each car when the light turns green. The platform (``sensor``) orbits kilometres
+    away; an arrow from the intersection points to its position at the first frame,
+    labelled with its slant range and elevation, and an inset (upper right, over the empty
+    quadrant) draws its orbit and line of sight in km.
     """
-    ax = new_axes(ax, figsize=(6.0, 5.0))
+    ax = new_axes(ax, figsize=(6.4, 7.4))
     keep = np.ones(len(trial.times), dtype=bool) if keep is None else keep
+    words = scenario_legend(trial, keep)
     for road in trial.roads:
         ax.plot(road[:, 0], road[:, 1], color="0.75", lw=1.0, zorder=1)
+    ax.plot([], [], color="0.75", lw=1.0, label="lane centre lines")
+    k = int(np.argmin(np.abs(trial.times - trial.t_intersection)))
     for i in range(2):
         name = trial.behavior_names[int(trial.behavior[i])]
-        label = "speeder" if trial.behavior[i] == 1 else "normal driver"
         p = trial.positions[i, keep]
-        ax.plot(p[:, 0], p[:, 1], color=COLORS[name], lw=2.0, label=f"{label} ({trial.turns[i]})",
-                zorder=3)  # fmt: skip
-        k = int(np.argmin(np.abs(trial.times - trial.t_intersection)))
+        ax.plot(p[:, 0], p[:, 1], color=COLORS[name], lw=2.0, label=words[i], zorder=3)
         ax.plot(*trial.positions[i, k, :2], "o", color=COLORS[name], ms=6, zorder=4)
+    ax.plot([], [], "o", color="0.3", label=words[2])
     t0 = float(trial.times[keep][0])
     s = sensor.platform_position(t0)
     d = s[:2] - sensor.center
@@ -124,28 +366,34 @@ def plot_scenario(trial, sensor, *, ax=None, keep=None, radius=80.0):
     elev = float(np.degrees(np.arctan2(s[2], np.linalg.norm(d))))
     a = 0.55 * radius * u
     ax.annotate("", xy=a, xytext=(0, 0), arrowprops={"arrowstyle": "-|>", "color": "k"})
-    ax.text(*(a * 1.05), f"to platform\n{slant / 1000:.1f} km, {elev:.0f} deg up",
-            fontsize=8, ha="center")  # fmt: skip
-    ax.plot([], [], "o", color="0.3", label="stopped at red light")
-    # inset: the platform's orbit and line of sight, in km
-    ins = ax.inset_axes([0.03, 0.62, 0.34, 0.34])
+    below = np.array([u[1], -u[0]]) if u[0] >= 0 else np.array([-u[1], u[0]])
+    ax.annotate(f"to the platform:\n{slant / 1000:.1f} km, {elev:.0f}° up", xy=0.75 * a,
+                xytext=tuple(24 * below), textcoords="offset points", fontsize=8,
+                ha="center", va="center")  # fmt: skip
+    # inset: the platform's orbit and line of sight, in km, over the empty upper right
+    ins = ax.inset_axes([0.62, 0.6, 0.36, 0.36])
     a = np.linspace(0.0, 2.0 * np.pi, 200)
     ins.plot(sensor.orbit_radius * np.cos(a) / 1e3, sensor.orbit_radius * np.sin(a) / 1e3,
              color="0.6", lw=0.8)  # fmt: skip
     ins.plot([sensor.center[0] / 1e3, s[0] / 1e3], [sensor.center[1] / 1e3, s[1] / 1e3],
              color="k", lw=0.8, ls="--")  # fmt: skip
     ins.plot(s[0] / 1e3, s[1] / 1e3, "k^", ms=5)
-    ins.plot(*(sensor.center / 1e3), "s", color=COLORS["aggressive"], ms=4)
+    ins.plot(*(sensor.center / 1e3), "s", color="0.3", ms=4)
     ins.set_aspect("equal")
-    ins.set_title("orbit, line of sight (km)", fontsize=7)
-    ins.tick_params(labelsize=6)
+    ins.set_title("platform orbit (km)", fontsize=7)
+    ins.tick_params(labelsize=6, pad=1)
+    ins.set_facecolor("white")
+    ax.plot([], [], "k^", ms=5, ls="none",
+            label="inset: the platform at the first frame, its orbit (grey)\n"
+                  "and line of sight (dashed) to the scene (square)")  # fmt: skip
     ax.set_xlim(-radius, radius)
     ax.set_ylim(-radius, radius)
     ax.set_aspect("equal")
     ax.set_xlabel(axis_label("east", "m"))
     ax.set_ylabel(axis_label("north", "m"))
-    ax.legend(loc="lower right")
-    ax.set_title("Speeder and normal driver observed by airborne EO")
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.11), fontsize=8, labelspacing=0.8)
+    ax.set_title("Scenario: a speeder and a normal driver at a red light,\n"
+                 "observed by airborne EO")
     return ax
 
 
