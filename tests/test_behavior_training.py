@@ -102,3 +102,29 @@ def test_cli_verifies_the_shipped_models(capsys, tmp_path):
     assert "has no 'behavior_model' section" in capsys.readouterr().err
     assert main(["behavior-model", "--output", str(tmp_path / "nope")]) == 1
     assert "not found" in capsys.readouterr().err
+
+
+def _flat_and_mean_speed_models():
+    from topotrack.behavior_model import BehaviorModel, BehaviorModels
+
+    flat = BehaviorModel(features="summary", window=10.0, frame_rate=2.0, n_samples=21,
+                         coef=np.zeros(2), intercept=0.0, temperature=1.0)
+    # log p(x | speeder) - log p(x | normal) = mean speed - 9 m/s: "faster is a speeder"
+    fast = BehaviorModel(features="summary", window=5.0, frame_rate=2.0, n_samples=11,
+                         coef=np.array([1.0, 0.0]), intercept=-9.0, temperature=1.0)
+    return BehaviorModels([flat, fast], {"smoothing": True, "stopped_mode": True})
+
+
+def test_pair_evidence_of_a_model_that_ignores_the_speeds_is_zero():
+    from topotrack.experiments.behavior_training import pair_evidence
+
+    rows = pair_evidence(_flat_and_mean_speed_models(), n_scenarios=12, sigma_angles=(3e-4,))
+    flat = next(r for r in rows if r["window"] == 10.0)
+    assert flat["n_scenarios"] >= 8  # one speeder and one normal driver in (almost) every run
+    for key in ("evidence_median", "evidence_q25", "evidence_q75", "learned_median"):
+        assert flat[key] == 0.0
+    assert flat["log_loss"] == pytest.approx(np.log(2.0))
+    # the speeder wants 1.11 x the speed limit, the normal driver 0.99 x: a mean-speed model
+    # favours the right pairing after green in most scenarios, by a few nats
+    fast = next(r for r in rows if r["window"] == 5.0)
+    assert fast["positive"] >= 0.7 and fast["evidence_median"] > 0.5

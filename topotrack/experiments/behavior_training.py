@@ -315,32 +315,52 @@ def pair_evidence(models, *, n_scenarios=90, sigma_angles=(1e-4, 3e-4, 6e-4),
       \text{speeder}) - \log p(x \mid \text{normal}))` and the sign of "A is the speeder":
       the nats a tracker that knew which car was which before the stop would get for the
       right pairing over the swapped one. Its median and quartiles, and the fraction of
-      scenarios in which it favours the right pairing (``positive``).
+      scenarios in which it favours the right pairing (``positive``);
+    * the same as the behavior term sees it (``learned_*``), which must learn the labels
+      from the track's own past: each track's behavior log-likelihood
+      :math:`\log \sum_b \tfrac12 \prod_e p(x_e \mid b)^{c}` (the tempered windows, each
+      discounted by :math:`c = \min(1, \Delta_u / w)` as
+      :class:`~topotrack.tracking.behavior_term.BehaviorTerm` does) over the windows ending
+      every ``update_interval`` s up to green (the approach and the wait, from 20 s before
+      green as the window length allows) and the windows after it, right pairing minus
+      swapped one (each track keeps its windows before green and takes the other car's
+      after).
 
     Returns a list of dict rows (model, features, window, sigma_angle, n_scenarios,
-    n_windows, accuracy, log_loss, evidence_median, evidence_q25, evidence_q75, positive).
+    n_windows, accuracy, log_loss, evidence_median, evidence_q25, evidence_q75, positive,
+    learned_median, learned_q25, learned_q75, learned_positive).
     """
-    windows = sorted({m.window for m in models.models.values()})
-    data = intersection_speeds(n_scenarios=n_scenarios, windows=windows,
-                               sigma_angles=list(sigma_angles), after=after, seed=seed,
-                               stopped_mode=models.params.get("stopped_mode", True),
-                               smoothing=models.params.get("smoothing", False), n_jobs=n_jobs,
-                               root=root)  # fmt: skip
-    y, path, sig, end = data["target"], data["path"], data["sigma_angle"], data["end"]
-    n_pairs = int(path.max()) // 2 + 1
-    decides = (end > 0) & np.isclose(np.mod(end + 1e-9, update_interval), 0.0, atol=1e-6)
+    by_window = {}
+    for w in sorted({m.window for m in models.models.values()}):
+        # windows as early as their length allows: the approach is the tracker's only
+        # source of each car's label before the stop
+        by_window[w] = intersection_speeds(
+            n_scenarios=n_scenarios, windows=[w], sigma_angles=list(sigma_angles), after=after,
+            min_age=w, seed=seed, stopped_mode=models.params.get("stopped_mode", True),
+            smoothing=models.params.get("smoothing", False), n_jobs=n_jobs, root=root)
     rows = []
     for key in sorted(models.models):
         m = models.models[key]
+        data = by_window[m.window]
+        y, path, sig, end = data["target"], data["path"], data["sigma_angle"], data["end"]
+        n_pairs = int(path.max()) // 2 + 1
+        on_grid = np.isclose(np.mod(end + 1e-9, update_interval), 0.0, atol=1e-6)
+        decides, before = on_grid & (end > 0), on_grid & (end <= 0)
         ll = m.tempered_log_likelihood(data["speeds"][m.window])
         d = ll[:, 1] - ll[:, 0]
         post = np.exp(ll - np.logaddexp(ll[:, :1], ll[:, 1:]))
+        c = min(1.0, update_interval / m.window)
+
+        def track_ll(pre, post_):  # log sum_b 1/2 prod_e p(x_e | b)^c, a track's history
+            tot = c * (ll[pre].sum(axis=0) + ll[post_].sum(axis=0))
+            return float(np.logaddexp(tot[0], tot[1]) - np.log(2.0))
+
         for s_ in sigma_angles:
             at = np.isclose(sig, s_)
             ok = (d[at] > 0) == (y[at] == 1)
             loss = -np.mean(np.log(post[at, 1][y[at] == 1]).tolist()
                             + np.log(post[at, 0][y[at] == 0]).tolist())
-            ev = []
+            ev, learned = [], []
             for i in range(n_pairs):
                 a, b = 2 * i, 2 * i + 1
                 sel = at & decides
@@ -349,14 +369,21 @@ def pair_evidence(models, *, n_scenarios=90, sigma_angles=(1e-4, 3e-4, 6e-4),
                 if not len(da) or ya[0] == yb[0]:
                     continue  # another noise level, or not one speeder and one normal driver
                 ev.append((da.sum() - db.sum()) * (1.0 if ya[0] == 1 else -1.0))
-            ev = np.asarray(ev)
-            q25, med, q75 = np.percentile(ev, [25, 50, 75]) if ev.size else (np.nan,) * 3
-            rows.append({"model": key, "features": m.features, "window": m.window,
-                         "sigma_angle": float(s_), "n_scenarios": int(ev.size),
-                         "n_windows": int(at.sum()), "accuracy": float(ok.mean()),
-                         "log_loss": float(loss), "evidence_median": float(med),
-                         "evidence_q25": float(q25), "evidence_q75": float(q75),
-                         "positive": float(np.mean(ev > 0)) if ev.size else np.nan})
+                pa, pb = [np.flatnonzero(at & (path == v) & before) for v in (a, b)]
+                qa, qb = [np.flatnonzero(sel & (path == v)) for v in (a, b)]
+                learned.append(track_ll(pa, qa) + track_ll(pb, qb)
+                               - track_ll(pa, qb) - track_ll(pb, qa))
+            row = {"model": key, "features": m.features, "window": m.window,
+                   "sigma_angle": float(s_), "n_scenarios": len(ev), "n_windows": int(at.sum()),
+                   "accuracy": float(ok.mean()), "log_loss": float(loss)}
+            for name, values in (("evidence", ev), ("learned", learned)):
+                v = np.asarray(values)
+                q25, med, q75 = np.percentile(v, [25, 50, 75]) if v.size else (np.nan,) * 3
+                row.update({f"{name}_median": float(med), f"{name}_q25": float(q25),
+                            f"{name}_q75": float(q75)})
+                row["positive" if name == "evidence" else "learned_positive"] = (
+                    float(np.mean(v > 0)) if v.size else np.nan)
+            rows.append(row)
     return rows
 
 
