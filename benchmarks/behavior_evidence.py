@@ -8,7 +8,8 @@ training scenarios nor any trial), estimated by the tracker's filter and read as
 term reads its windows, per model and angle noise: the windows' accuracy and log-loss (tempered
 posterior, nats), and the per-scenario right-versus-swapped evidence (nats) of the windows that
 decide a trial (after green, every 5 s, 30 s): median [quartiles] and the fraction of scenarios
-in which it favours the right pairing (:func:`topotrack.experiments.behavior_training.pair_evidence`).
+in which it favours the right pairing, with the labels known and learned from the windows before
+green (:func:`topotrack.experiments.behavior_training.pair_evidence`).
 """
 
 import argparse

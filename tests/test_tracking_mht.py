@@ -486,7 +486,7 @@ def test_missed_detections_do_not_park_a_fast_car():
                 after[name] = [n.p_stop for n in confirmed]
         n_tracks[name] = sum(n.confirmed for n in mht.hypotheses_[0].tracks)
     # the floor: seen at 10 m/s, the car cannot stand 0.5 s or 1 s later (v_min 6 and 2 m/s)
-    (phys,), (inst,) = zip(*during["physical"]), zip(*during["instant"])
+    (phys,), (inst,) = zip(*during["physical"], strict=True), zip(*during["instant"], strict=True)
     assert phys[0] < 1e-3 and phys[1] < 0.2 and inst[0] > 0.2 and inst[1] > 0.7
     assert all(p < q for p, q in zip(phys, inst, strict=True))
     for name in ("physical", "instant"):

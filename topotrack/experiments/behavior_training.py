@@ -351,7 +351,7 @@ def pair_evidence(models, *, n_scenarios=90, sigma_angles=(1e-4, 3e-4, 6e-4),
         post = np.exp(ll - np.logaddexp(ll[:, :1], ll[:, 1:]))
         c = min(1.0, update_interval / m.window)
 
-        def track_ll(pre, post_):  # log sum_b 1/2 prod_e p(x_e | b)^c, a track's history
+        def track_ll(pre, post_, ll=ll, c=c):  # log sum_b 1/2 prod_e p(x_e | b)^c
             tot = c * (ll[pre].sum(axis=0) + ll[post_].sum(axis=0))
             return float(np.logaddexp(tot[0], tot[1]) - np.log(2.0))
 

@@ -55,7 +55,8 @@ this is exactly the filter and smoother that ``motion`` would have run on the sa
 measurements (from the same first estimate). The tracker's filter is not quite that:
 angle updates are Gauss-Newton (an iterated EKF, whose :math:`\Lambda_k, \eta_k` are those
 of the last linearization), and with a stopped mode each scan's estimate is the merge of
-two interacting modes into one Gaussian (:mod:`~topotrack.tracking.stopped`), which can widen the posterior beyond the
+two interacting modes into one Gaussian (:mod:`~topotrack.tracking.stopped`), which can
+widen the posterior beyond the
 moving mode's prediction, so that :math:`\Lambda_k` is indefinite (such steps still
 carry information, e.g. that a car stands). A step whose
 :math:`\Lambda_k + 10^{-9} \max_i |(\Lambda_k)_{ii}|\, I` has a Cholesky factor is kept as
