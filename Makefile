@@ -3,6 +3,14 @@
 # environment.txt or pyproject.toml change), with the package installed in editable mode.
 
 PYTHON ?= python3
+
+# The same numbers on every x86-64 machine with AVX2: the BLAS (OpenBLAS), NumPy's own SIMD
+# loops and the numba kernels use the Haswell (AVX2 + FMA) code paths even where AVX-512 ones
+# exist, whose sums round differently in the last bits (enough to move an SGD fit or a near-tie
+# trial). Measured: a trial's p_right differed by 4e-13 between an AVX2 and an AVX-512 machine.
+export OPENBLAS_CORETYPE       ?= Haswell
+export NUMBA_CPU_NAME          ?= haswell
+export NPY_DISABLE_CPU_FEATURES ?= X86_V4 AVX512_ICL AVX512_SPR
 VENV   := .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed

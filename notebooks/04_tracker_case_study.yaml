@@ -5,6 +5,7 @@ parameters:
   sigma_angle: 3.0e-4
   ablation_sigma: 3.0e-4
   n_ablation_seeds: 36
+  n_evidence_scenarios: 300
   n_jobs: 2
 figures:
   - fig20

@@ -250,7 +250,7 @@ def _montecarlo_options(p):
                    help="angular noise levels, microradians (default: the paper-scale 8)")
     p.add_argument("--trials", type=_integer(1), default=100, help="trials per level")
     p.add_argument("--trackers", nargs="+", default=["kinematic", "behavior"],
-                   help="tracker variants: kinematic, behavior[-summary][-w<seconds>]")
+                   help="tracker variants: kinematic, behavior[-summary|-samples][-w<seconds>]")
     p.add_argument("--seed", type=_integer(0), default=0)
     p.add_argument("--backend", choices=BACKENDS, default="joblib")
     p.add_argument("--jobs", type=_jobs, default=-1, help="workers (-1: all cores)")
