@@ -1,10 +1,43 @@
-"""Argument checks shared by every module, so each rule is worded the same way everywhere."""
+"""Argument checks shared by every module, so each rule is worded the same way everywhere.
+
+Every check returns the value it accepted (as a plain ``int``, ``float``, ``bool`` or a
+float64 array) and otherwise raises :class:`ParameterError` with one wording,
+
+    ``<name> must be <rule>, got <value>``
+
+naming the argument, the rule and what it received. Nothing is coerced silently: a bool is
+not a number, a string is not a number (``"3"`` is refused, not read as 3), an object,
+string or bool array is refused instead of being cast to float, and NaN or infinity is
+refused unless the check is told that it belongs.
+
+Examples
+--------
+>>> check_real(0.5, "weight", minimum=0.0, maximum=1.0)
+0.5
+>>> check_real("3", "clutter_rate", minimum=0.0, open_minimum=True)
+Traceback (most recent call last):
+...
+topotrack._validation.ParameterError: clutter_rate must be a finite real number > 0, got str '3'
+"""
 
 from __future__ import annotations
 
 import numbers
 
-__all__ = ["ParameterError", "check_integer"]
+import numpy as np
+
+__all__ = [
+    "ParameterError",
+    "check_array",
+    "check_bool",
+    "check_increasing",
+    "check_integer",
+    "check_positive",
+    "check_probability",
+    "check_real",
+    "check_spd",
+    "check_triangular",
+]
 
 
 class ParameterError(ValueError, TypeError):
@@ -15,8 +48,42 @@ class ParameterError(ValueError, TypeError):
     """
 
 
-def check_integer(value, name, *, minimum):
-    """Return ``value`` as an ``int`` if it is an integer (not a bool) ``>= minimum``.
+def _got(value):
+    """How a refused value is shown: its type for non-numbers, then its repr (cut at 60)."""
+    text = repr(value)
+    if len(text) > 60:
+        text = text[:57] + "..."
+    if isinstance(value, (bool, np.bool_, str, bytes)) or not isinstance(
+        value, (numbers.Number, np.ndarray)
+    ):
+        return f"{type(value).__name__} {text}"
+    return text
+
+
+def _bounds(minimum, maximum, open_minimum, open_maximum):
+    """The rule of a range in words: ``> 0``, ``>= 1``, ``in [0, 1]``, ``in (0, 1)``..."""
+    if minimum is not None and maximum is not None:
+        return (f"in {'(' if open_minimum else '['}{minimum:g}, "
+                f"{maximum:g}{')' if open_maximum else ']'}")  # fmt: skip
+    if minimum is not None:
+        return f"{'>' if open_minimum else '>='} {minimum:g}"
+    if maximum is not None:
+        return f"{'<' if open_maximum else '<='} {maximum:g}"
+    return ""
+
+
+def _in_range(x, minimum, maximum, open_minimum, open_maximum):
+    """Whether every entry of ``x`` (NaN never) lies in the range."""
+    ok = np.ones(np.shape(x), dtype=bool)
+    if minimum is not None:
+        ok &= (x > minimum) if open_minimum else (x >= minimum)
+    if maximum is not None:
+        ok &= (x < maximum) if open_maximum else (x <= maximum)
+    return ok
+
+
+def check_integer(value, name, *, minimum=None, maximum=None):
+    """Return ``value`` as an ``int`` if it is an integer (not a bool) in the range.
 
     Raises
     ------
@@ -31,11 +98,295 @@ def check_integer(value, name, *, minimum):
     Traceback (most recent call last):
     ...
     topotrack._validation.ParameterError: n_runs must be an integer >= 1, got 0
+    >>> check_integer(2.5, "max_hypotheses", minimum=1)
+    Traceback (most recent call last):
+    ...
+    topotrack._validation.ParameterError: max_hypotheses must be an integer >= 1, got float 2.5
     """
-    if isinstance(value, bool) or not isinstance(value, numbers.Integral):
-        raise ParameterError(
-            f"{name} must be an integer >= {minimum}, got {type(value).__name__} {value!r}"
-        )
-    if value < minimum:
-        raise ParameterError(f"{name} must be an integer >= {minimum}, got {value!r}")
+    rule = " ".join(filter(None, ["an integer", _bounds(minimum, maximum, False, False)]))
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Integral):
+        raise ParameterError(f"{name} must be {rule}, got {type(value).__name__} {value!r}")
+    if (minimum is not None and value < minimum) or (maximum is not None and value > maximum):
+        raise ParameterError(f"{name} must be {rule}, got {value!r}")
     return int(value)
+
+
+def check_real(value, name, *, minimum=None, maximum=None, open_minimum=False,
+               open_maximum=False, allow_inf=False, allow_nan=False):
+    """Return ``value`` as a ``float`` if it is a real number (not a bool or str) in the range.
+
+    NaN and infinity are refused unless ``allow_nan`` / ``allow_inf`` (an infinite value
+    must still satisfy the range: ``allow_inf`` with ``minimum=0`` accepts ``inf``, not
+    ``-inf``).
+
+    Examples
+    --------
+    >>> check_real(2, "v_ref", minimum=0.0, open_minimum=True)
+    2.0
+    >>> check_real(float("inf"), "birth_rate", minimum=0.0, open_minimum=True)
+    Traceback (most recent call last):
+    ...
+    topotrack._validation.ParameterError: birth_rate must be a finite real number > 0, got inf
+    >>> check_real(True, "sigma", minimum=0.0)
+    Traceback (most recent call last):
+    ...
+    topotrack._validation.ParameterError: sigma must be a finite real number >= 0, got bool True
+    >>> check_real(float("inf"), "max_time", allow_inf=True)
+    inf
+    """
+    kind = "a real number" if allow_inf else "a finite real number"
+    rule = " ".join(filter(None, [kind, _bounds(minimum, maximum, open_minimum, open_maximum)]))
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real):
+        raise ParameterError(f"{name} must be {rule}, got {_got(value)}")
+    x = float(value)
+    if np.isnan(x):
+        if allow_nan:
+            return x
+        raise ParameterError(f"{name} must be {rule}, got {value!r}")
+    if (np.isinf(x) and not allow_inf) or not _in_range(
+        x, minimum, maximum, open_minimum, open_maximum
+    ):
+        raise ParameterError(f"{name} must be {rule}, got {value!r}")
+    return x
+
+
+def check_positive(value, name, *, allow_inf=False):
+    """``check_real(value, name, minimum=0, open_minimum=True)``: a number > 0.
+
+    Examples
+    --------
+    >>> check_positive(0.05, "birth_rate")
+    0.05
+    >>> check_positive(0, "birth_rate")
+    Traceback (most recent call last):
+    ...
+    topotrack._validation.ParameterError: birth_rate must be a finite real number > 0, got 0
+    """
+    return check_real(value, name, minimum=0.0, open_minimum=True, allow_inf=allow_inf)
+
+
+def check_probability(value, name, *, open_low=False, open_high=False):
+    """Return ``value`` as a ``float`` if it is a probability in [0, 1] (ends open if asked).
+
+    Examples
+    --------
+    >>> check_probability(1, "weight")
+    1.0
+    >>> check_probability(0.9999, "gate_probability", open_low=True, open_high=True)
+    0.9999
+    >>> check_probability(1.5, "weight")
+    Traceback (most recent call last):
+    ...
+    topotrack._validation.ParameterError: weight must be a finite real number in [0, 1], got 1.5
+    """
+    return check_real(value, name, minimum=0.0, maximum=1.0, open_minimum=open_low,
+                      open_maximum=open_high)  # fmt: skip
+
+
+def check_bool(value, name):
+    """Return ``value`` as a ``bool`` if it is ``True`` or ``False`` (NumPy's too).
+
+    Strings (``"no"``), numbers and None are refused: a flag is never guessed.
+
+    Examples
+    --------
+    >>> check_bool(np.True_, "negative_information")
+    True
+    >>> check_bool("no", "negative_information")
+    Traceback (most recent call last):
+    ...
+    topotrack._validation.ParameterError: negative_information must be True or False, got str 'no'
+    """
+    if not isinstance(value, (bool, np.bool_)):
+        raise ParameterError(f"{name} must be True or False, got {_got(value)}")
+    return bool(value)
+
+
+def check_array(value, name, *, ndim=None, shape=None, allow_nan=False, allow_inf=False,
+                minimum=None, maximum=None, open_minimum=False, open_maximum=False,
+                min_size=0):
+    """Return ``value`` as a float64 array if it holds real numbers of the given shape.
+
+    Parameters
+    ----------
+    value : array-like
+        Real numbers: integer or float dtype. Object, string, bool and complex arrays are
+        refused, not cast.
+    name : str
+    ndim : int, optional
+        Required number of dimensions.
+    shape : tuple, optional
+        Required shape; ``None`` entries match any length (implies ``ndim``).
+    allow_nan, allow_inf : bool, default=False
+        Whether NaN or infinite entries belong.
+    minimum, maximum, open_minimum, open_maximum
+        A range every (non-NaN) entry must lie in.
+    min_size : int, default=0
+        Fewest entries.
+
+    Examples
+    --------
+    >>> check_array([[1, 0], [0, 1]], "H", ndim=2)
+    array([[1., 0.],
+           [0., 1.]])
+    >>> check_array([1.0, float("nan")], "mean", ndim=1)
+    Traceback (most recent call last):
+    ...
+    topotrack._validation.ParameterError: mean must hold finite real numbers, got nan at index 1
+    >>> check_array(["1", "2"], "times")
+    Traceback (most recent call last):
+    ...
+    topotrack._validation.ParameterError: times must hold real numbers, got an array of dtype <U1
+    >>> check_array(np.zeros((2, 3)), "F", shape=(2, 2))
+    Traceback (most recent call last):
+    ...
+    topotrack._validation.ParameterError: F must have shape (2, 2), got shape (2, 3)
+    """
+    if isinstance(value, (str, bytes)):
+        raise ParameterError(f"{name} must hold real numbers, got {_got(value)}")
+    try:
+        arr = np.asarray(value)
+    except ValueError as err:  # ragged nested sequences
+        raise ParameterError(f"{name} must be a rectangular array of real numbers, got "
+                             f"{_got(value)} ({err})") from err  # fmt: skip
+    if arr.dtype.kind not in "iuf":
+        raise ParameterError(f"{name} must hold real numbers, got an array of dtype {arr.dtype}")
+    arr = arr.astype(float, copy=False)
+    if shape is not None:
+        ndim = len(shape)
+    if ndim is not None and arr.ndim != ndim:
+        raise ParameterError(f"{name} must be {ndim}-D, got shape {arr.shape}")
+    if shape is not None and any(s is not None and s != a for s, a in zip(shape, arr.shape,
+                                                                          strict=True)):
+        want = "(" + ", ".join("n" if s is None else str(s) for s in shape) + \
+            ("," if len(shape) == 1 else "") + ")"
+        raise ParameterError(f"{name} must have shape {want}, got shape {arr.shape}")
+    if arr.size < min_size:
+        raise ParameterError(
+            f"{name} must hold at least {min_size} value{'s' * (min_size != 1)}, "
+            f"got shape {arr.shape}"
+        )
+    finite = np.isfinite(arr)
+    if not finite.all():
+        bad = ~finite
+        if allow_nan:
+            bad &= ~np.isnan(arr)
+        if allow_inf:
+            bad &= ~np.isinf(arr)
+        if bad.any():
+            _refuse_entry(arr, bad, name, "finite real numbers")
+    if minimum is not None or maximum is not None:
+        out = ~_in_range(arr, minimum, maximum, open_minimum, open_maximum) & ~np.isnan(arr)
+        if out.any():
+            rule = "values " + _bounds(minimum, maximum, open_minimum, open_maximum)
+            _refuse_entry(arr, out, name, rule)
+    return arr
+
+
+def _refuse_entry(arr, bad, name, rule):
+    index = tuple(int(i) for i in np.unravel_index(int(np.argmax(bad)), arr.shape))
+    where = f" at index {index[0] if len(index) == 1 else index}" if arr.ndim else ""
+    raise ParameterError(f"{name} must hold {rule}, got {float(arr[index])!r}{where}")
+
+
+def check_increasing(value, name, *, min_size=1):
+    """Return ``value`` as a 1-D float64 array of finite, strictly increasing numbers.
+
+    Examples
+    --------
+    >>> check_increasing([0, 0.5, 1.0], "truth_times")
+    array([0. , 0.5, 1. ])
+    >>> check_increasing([0.0, 1.0, 1.0], "t")  # doctest: +ELLIPSIS
+    Traceback (most recent call last):
+    ...
+    topotrack._validation.ParameterError: t must be strictly ..., got 1.0 after 1.0 at index 2
+    """
+    arr = check_array(value, name, ndim=1, min_size=min_size)
+    steps = np.diff(arr)
+    if np.any(steps <= 0):
+        k = int(np.argmax(steps <= 0)) + 1
+        raise ParameterError(
+            f"{name} must be strictly increasing, got {float(arr[k])!r} after "
+            f"{float(arr[k - 1])!r} at index {k}"
+        )
+    return arr
+
+
+def check_spd(value, name, *, semidefinite=False, ndim=None, size=None, rtol=1e-10):
+    """Return ``value`` as a float64 array of symmetric positive (semi)definite matrices.
+
+    ``value`` is one ``(n, n)`` matrix or a stack ``(..., n, n)``. Symmetry is checked up
+    to ``rtol`` times the largest entry; definiteness by the smallest eigenvalue, which must
+    be ``> 0`` (``>= -rtol * max|entry|`` if ``semidefinite``: a covariance computed in
+    floating point may be singular to round-off).
+
+    Examples
+    --------
+    >>> check_spd([[2.0, 1.0], [1.0, 2.0]], "covariance")
+    array([[2., 1.],
+           [1., 2.]])
+    >>> check_spd(-np.eye(2), "S", semidefinite=True)  # doctest: +ELLIPSIS
+    Traceback (most recent call last):
+    ...
+    topotrack._validation.ParameterError: S must be ... semidefinite, got smallest eigenvalue -1.0
+    >>> check_spd([[1.0, 2.0], [0.0, 1.0]], "P")  # doctest: +ELLIPSIS
+    Traceback (most recent call last):
+    ...
+    topotrack._validation.ParameterError: P must be symmetric ..., got an asymmetry of 2.0
+    """
+    arr = check_array(value, name, ndim=ndim)
+    rule = f"symmetric positive {'semi' if semidefinite else ''}definite"
+    if arr.ndim < 2 or arr.shape[-1] != arr.shape[-2] or (size is not None
+                                                          and arr.shape[-1] != size):
+        n = "n" if size is None else size
+        raise ParameterError(f"{name} must be ({n}, {n}) matrices, got shape {arr.shape}")
+    if arr.size == 0:
+        return arr
+    scale = float(np.max(np.abs(arr)))
+    asym = float(np.max(np.abs(arr - np.swapaxes(arr, -1, -2))))
+    if asym > rtol * scale:
+        raise ParameterError(f"{name} must be {rule}, got an asymmetry of {asym!r}")
+    low = float(np.min(np.linalg.eigvalsh(arr)))
+    if (low < -rtol * scale) if semidefinite else (low <= 0.0):
+        raise ParameterError(f"{name} must be {rule}, got smallest eigenvalue {low!r}")
+    return arr
+
+
+def check_triangular(value, name, *, lower=False, ndim=None, size=None):
+    """Return ``value`` as a float64 array of triangular matrices with a nonzero diagonal.
+
+    ``value`` is one ``(n, n)`` matrix or a stack ``(..., n, n)``, finite, exactly zero
+    below (``lower``: above) the diagonal, no diagonal entry zero: the factors of a square
+    root filter, whose log-determinant is read off the diagonal.
+
+    Examples
+    --------
+    >>> check_triangular([[2.0, 1.0], [0.0, 3.0]], "R")
+    array([[2., 1.],
+           [0., 3.]])
+    >>> check_triangular([[1.0, 0.5], [0.5, 1.0]], "L", lower=True)  # doctest: +ELLIPSIS
+    Traceback (most recent call last):
+    ...
+    topotrack._validation.ParameterError: L must be lower ..., got 0.5 above the diagonal at (0, 1)
+    """
+    arr = check_array(value, name, ndim=ndim)
+    rule = f"{'lower' if lower else 'upper'} triangular with a nonzero diagonal"
+    if arr.ndim < 2 or arr.shape[-1] != arr.shape[-2] or (size is not None
+                                                          and arr.shape[-1] != size):
+        n = "n" if size is None else size
+        raise ParameterError(f"{name} must be ({n}, {n}) matrices, got shape {arr.shape}")
+    n = arr.shape[-1]
+    off = np.triu(np.ones((n, n), dtype=bool), 1) if lower else np.tril(
+        np.ones((n, n), dtype=bool), -1)
+    wrong = (arr != 0.0) & off
+    if wrong.any():
+        index = tuple(int(i) for i in np.unravel_index(int(np.argmax(wrong)), arr.shape))
+        side = "above" if lower else "below"
+        raise ParameterError(
+            f"{name} must be {rule}, got {float(arr[index])!r} {side} the diagonal at {index[-2:]}"
+        )
+    diagonal = np.diagonal(arr, axis1=-2, axis2=-1)
+    if np.any(diagonal == 0.0):
+        k = int(np.argmax(diagonal == 0.0)) % n
+        raise ParameterError(f"{name} must be {rule}, got a zero at diagonal entry {k}")
+    return arr
