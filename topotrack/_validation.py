@@ -22,6 +22,7 @@ topotrack._validation.ParameterError: clutter_rate must be a finite real number 
 
 from __future__ import annotations
 
+import functools
 import numbers
 
 import numpy as np
@@ -352,6 +353,12 @@ def check_spd(value, name, *, semidefinite=False, ndim=None, size=None, rtol=1e-
     return arr
 
 
+@functools.lru_cache(maxsize=16)
+def _off_diagonal(n, lower):
+    """Indices of the entries that must be zero in an (n, n) upper (lower) triangular matrix."""
+    return np.triu_indices(n, 1) if lower else np.tril_indices(n, -1)
+
+
 def check_triangular(value, name, *, lower=False, ndim=None, size=None):
     """Return ``value`` as a float64 array of triangular matrices with a nonzero diagonal.
 
@@ -376,10 +383,10 @@ def check_triangular(value, name, *, lower=False, ndim=None, size=None):
         n = "n" if size is None else size
         raise ParameterError(f"{name} must be ({n}, {n}) matrices, got shape {arr.shape}")
     n = arr.shape[-1]
-    off = np.triu(np.ones((n, n), dtype=bool), 1) if lower else np.tril(
-        np.ones((n, n), dtype=bool), -1)
-    wrong = (arr != 0.0) & off
-    if wrong.any():
+    rows, cols = _off_diagonal(n, lower)
+    if arr[..., rows, cols].any():
+        wrong = np.zeros(arr.shape, dtype=bool)
+        wrong[..., rows, cols] = arr[..., rows, cols] != 0.0
         index = tuple(int(i) for i in np.unravel_index(int(np.argmax(wrong)), arr.shape))
         side = "above" if lower else "below"
         raise ParameterError(

@@ -16,7 +16,13 @@ from functools import cached_property
 import numpy as np
 from scipy.linalg import cholesky
 
-from topotrack._validation import check_integer
+from topotrack._validation import (
+    ParameterError,
+    check_array,
+    check_integer,
+    check_spd,
+    check_triangular,
+)
 
 from . import _kernels
 
@@ -101,6 +107,38 @@ def stacked_covariances(states):
     return out
 
 
+def _check_state(state, name="state"):
+    """``(R, z)`` of an InformationState: ``R`` upper triangular, nonzero diagonal, ``z`` finite."""
+    if not isinstance(state, InformationState):
+        raise ParameterError(
+            f"{name} must be an InformationState, got {type(state).__name__} {state!r:.60}"
+        )
+    R = check_triangular(state.R, f"{name}.R", ndim=2)
+    z = check_array(state.z, f"{name}.z", shape=(R.shape[0],))
+    return R, z
+
+
+def _check_pairs(R, z):
+    """A stack of pairs: ``R`` (N, n, n) upper triangular, ``z`` (N, n), all finite."""
+    R = check_triangular(R, "R", ndim=3)
+    z = check_array(z, "z", shape=R.shape[:2])
+    return R, z
+
+
+def _check_motion(transition, noise_covariance, n=None):
+    """``F`` (n, n) finite and ``Q`` (n, n) symmetric positive definite or exactly zero."""
+    F = check_array(transition, "transition", ndim=2)
+    if F.shape[0] != F.shape[1] or (n is not None and F.shape[0] != n):
+        size = F.shape[0] if n is None else n
+        raise ParameterError(f"transition must have shape ({size}, {size}), got shape {F.shape}")
+    Q = check_array(noise_covariance, "noise_covariance", shape=F.shape)
+    if np.any(Q):
+        check_spd(Q, "noise_covariance")
+    if not np.isfinite(np.linalg.cond(F)) or np.linalg.cond(F) > 1.0 / np.finfo(float).eps:
+        raise ParameterError(f"transition must be an invertible matrix, got {F.tolist()!r:.80}")
+    return F, Q
+
+
 def _triangularize(A):
     """Upper-triangular factor of ``A`` by Householder QR, rows signed so the diagonal is >= 0."""
     return _triangularize_batch(np.asarray(A, dtype=float)[None])[0]
@@ -112,13 +150,14 @@ def from_moments(mean, covariance):
     :math:`R` is the inverse of the lower Cholesky factor's transpose:
     :math:`P = L L^T`, :math:`R = L^{-1}` made upper by a QR, :math:`z = R \\hat x`.
     """
-    mean = np.asarray(mean, dtype=float)
-    P = np.asarray(covariance, dtype=float)
-    if mean.ndim != 1 or P.shape != (mean.size, mean.size):
-        raise ValueError(
+    mean = check_array(mean, "mean", ndim=1)
+    P = check_array(covariance, "covariance")
+    if P.shape != (mean.size, mean.size):
+        raise ParameterError(
             f"covariance must have shape ({mean.size}, {mean.size}) for a mean of shape "
-            f"{mean.shape}, got {P.shape}"
+            f"{mean.shape}, got shape {P.shape}"
         )
+    check_spd(P, "covariance")
     info = np.linalg.inv(P)
     R = cholesky(0.5 * (info + info.T), lower=False)
     return InformationState(R=R, z=R @ mean)
@@ -149,8 +188,8 @@ def predict(state, transition, noise_covariance):
     noise_covariance : (n, n) array
         :math:`Q`, symmetric positive definite or exactly zero.
     """
-    F = np.asarray(transition, dtype=float)
-    Q = np.asarray(noise_covariance, dtype=float)
+    R, _ = _check_state(state)
+    F, Q = _check_motion(transition, noise_covariance, R.shape[0])
     n = state.R.shape[0]
     RFinv = np.linalg.solve(F.T, state.R.T).T
     if not np.any(Q):
@@ -192,19 +231,17 @@ def _log_likelihood(prior, post, L, e2):
 
 
 def _check_measurement(y, L, m_expected=None):
-    y = np.asarray(y, dtype=float)
-    L = np.asarray(L, dtype=float)
-    if y.ndim != 1 or (m_expected is not None and y.size != m_expected):
-        raise ValueError(
+    y = check_array(y, "measurement", ndim=1)
+    if m_expected is not None and y.size != m_expected:
+        raise ParameterError(
             f"measurement must be a vector of length {m_expected}, got shape {y.shape}"
         )
-    if not np.all(np.isfinite(y)):
-        raise ValueError(f"measurement must be finite, got {y!r}")
+    L = check_array(L, "noise_cholesky")
     if L.shape != (y.size, y.size):
-        raise ValueError(
-            f"noise_cholesky must have shape ({y.size}, {y.size}), got {L.shape}"
+        raise ParameterError(
+            f"noise_cholesky must have shape ({y.size}, {y.size}), got shape {L.shape}"
         )
-    return y, L
+    return y, check_triangular(L, "noise_cholesky", lower=True)
 
 
 def update(state, measurement_matrix, measurement, noise_cholesky):
@@ -259,7 +296,13 @@ def update(state, measurement_matrix, measurement, noise_cholesky):
     >>> bool(np.isclose(ll, -0.5 * np.log(2 * np.pi * 2.0) - 0.25))
     True
     """
-    H = np.asarray(measurement_matrix, dtype=float)
+    R, _ = _check_state(state)
+    H = check_array(measurement_matrix, "measurement_matrix", ndim=2)
+    if H.shape[1] != R.shape[0]:
+        raise ParameterError(
+            f"measurement_matrix must have {R.shape[0]} columns (the state's size), "
+            f"got shape {H.shape}"
+        )
     y, L = _check_measurement(measurement, noise_cholesky, H.shape[0])
     post, e2 = _whitened_update(state, H, y, L)
     return post, _log_likelihood(state, post, L, e2)
@@ -311,6 +354,7 @@ def update_nonlinear(
     log_likelihood : float
     iterations : int
     """
+    _check_state(state)
     y, L = _check_measurement(measurement, noise_cholesky)
     max_iterations = check_integer(max_iterations, "max_iterations", minimum=1)
     x = state.mean
@@ -341,6 +385,8 @@ def predict_batch(R, z, transition, noise_covariance):
     One :math:`F` and :math:`Q` for the whole stack; the same stacked QR as
     :func:`predict`, done by one batched LAPACK call.
     """
+    R, z = _check_pairs(R, z)
+    _check_motion(transition, noise_covariance, R.shape[1])
     return predict_batch_factored(R, z, *predict_factors(transition, noise_covariance))
 
 
@@ -349,16 +395,14 @@ def predict_factors(transition, noise_covariance):
 
     Computed once per time step and reused by :func:`predict_batch_factored`.
     """
-    F = np.asarray(transition, dtype=float)
-    Q = np.asarray(noise_covariance, dtype=float)
+    F, Q = _check_motion(transition, noise_covariance)
     Rw = np.linalg.inv(cholesky(Q, lower=True)) if np.any(Q) else None
     return np.linalg.inv(F), Rw
 
 
 def predict_batch_factored(R, z, transition_inverse, noise_root):
     """:func:`predict_batch` from :func:`predict_factors`' ``(F^{-1}, R_w)``."""
-    R = np.asarray(R, dtype=float)
-    z = np.asarray(z, dtype=float)
+    R, z = _check_pairs(R, z)
     N, n = z.shape
     RFinv = R @ transition_inverse
     Rw = noise_root
@@ -401,14 +445,12 @@ def update_nonlinear_batch(
     log_likelihood : (N,)
     iterations : (N,) int
     """
-    R = np.asarray(R, dtype=float)
-    z = np.asarray(z, dtype=float)
-    Y = np.asarray(measurements, dtype=float)
-    L = np.asarray(noise_cholesky, dtype=float)
+    R, z = _check_pairs(R, z)
+    L = check_triangular(noise_cholesky, "noise_cholesky", lower=True, ndim=2)
     N, n = z.shape
     m = L.shape[0]
-    if Y.shape != (N, m) or not np.all(np.isfinite(Y)):
-        raise ValueError(f"measurements must be finite with shape ({N}, {m}), got {Y.shape}")
+    Y = check_array(measurements, "measurements", shape=(N, m))
+    max_iterations = check_integer(max_iterations, "max_iterations", minimum=1)
     Linv = np.ascontiguousarray(np.linalg.inv(L))
     R = np.ascontiguousarray(R)
     z = np.ascontiguousarray(z)
