@@ -462,5 +462,5 @@ def test_update_rejects_non_finite_measurements():
     f = _filter()
     R, z, _, _, dt, confirmed, _ = _tracks(15)
     p = f.predict(R, z, dt, confirmed=confirmed)
-    with pytest.raises(ValueError, match="measurements must hold finite real numbers, got nan"):
+    with pytest.raises(ValueError, match="measurements must hold finite numbers, got nan"):
         f.update(p, [0], np.array([[np.nan, -0.6]]), T)

@@ -205,7 +205,7 @@ def test_merging_leaves_no_equivalent_hypotheses():
             assert not (same_ids and mht._equivalent(ta, tb))
     for r in res:
         assert sum(p for p, _ in r.hypotheses) == pytest.approx(1.0)
-    with pytest.raises(ValueError, match="merge_threshold must be >= 0"):
+    with pytest.raises(ValueError, match="merge_threshold must be a finite number >= 0"):
         MultipleHypothesisTracker(sensor=AirborneEOSensor(), motion=ConstantVelocity(),
                                   merge_threshold=-1.0).reset()
 

@@ -149,7 +149,7 @@ def test_nees_and_nis_inside_chi_square_bounds():
 def test_bad_measurement_input():
     s = from_moments(np.zeros(4), np.eye(4))
     H = np.eye(2, 4)
-    with pytest.raises(ValueError, match="measurement must hold finite real numbers, got nan"):
+    with pytest.raises(ValueError, match="measurement must hold finite numbers, got nan"):
         update(s, H, [np.nan, 0.0], np.eye(2))
     with pytest.raises(ValueError, match="vector of length 2"):
         update(s, H, [0.0, 0.0, 1.0], np.eye(2))
@@ -200,7 +200,7 @@ def test_batched_predict_and_angle_update_equal_the_single_problem_functions():
         np.testing.assert_allclose(xp[i], post.mean, rtol=1e-10, atol=1e-9)
         np.testing.assert_allclose(Rp[i], post.R, rtol=1e-10, atol=1e-9)
         assert ll[i] == pytest.approx(lli, abs=1e-9)
-    with pytest.raises(ValueError, match="measurements must hold finite real numbers, got nan"):
+    with pytest.raises(ValueError, match="measurements must hold finite numbers, got nan"):
         update_nonlinear_batch(Rb, zb, h, jac, np.full((6, 2), np.nan), sensor.noise_cholesky)
 
 

@@ -51,12 +51,12 @@ def test_a_fractional_k_is_no_longer_truncated():
 @pytest.mark.parametrize(
     ("value", "match"),
     [
-        (True, r"^x must be a finite real number > 0, got bool True$"),
-        ("3", r"^x must be a finite real number > 0, got str '3'$"),
-        (float("nan"), r"^x must be a finite real number > 0, got nan$"),
-        (float("inf"), r"^x must be a finite real number > 0, got inf$"),
-        (0.0, r"^x must be a finite real number > 0, got 0.0$"),
-        (None, r"^x must be a finite real number > 0, got NoneType None$"),
+        (True, r"^x must be a finite number > 0, got bool True$"),
+        ("3", r"^x must be a finite number > 0, got str '3'$"),
+        (float("nan"), r"^x must be a finite number > 0, got nan$"),
+        (float("inf"), r"^x must be a finite number > 0, got inf$"),
+        (0.0, r"^x must be a finite number > 0, got 0.0$"),
+        (None, r"^x must be a finite number > 0, got NoneType None$"),
     ],
 )
 def test_positive_refuses(value, match):
@@ -74,7 +74,7 @@ def test_real_accepts_numpy_scalars_and_returns_float():
 
 @pytest.mark.parametrize("value", [-0.1, 1.0000001, float("nan")])
 def test_probability_refuses_outside_the_unit_interval(value):
-    with pytest.raises(ParameterError, match=r"^p must be a finite real number in \[0, 1\]"):
+    with pytest.raises(ParameterError, match=r"^p must be a finite number in \[0, 1\]"):
         check_probability(value, "p")
 
 
@@ -97,7 +97,7 @@ def test_bool_refuses_non_bools(value):
         (np.array([True, False]), r"dtype bool"),
         (np.array([1j]), r"dtype complex128"),
         ([[1.0], [1.0, 2.0]], r"rectangular"),
-        ([1.0, float("inf")], r"finite real numbers, got inf at index 1"),
+        ([1.0, float("inf")], r"finite numbers, got inf at index 1"),
     ],
 )
 def test_array_refuses_without_coercing(value, match):
@@ -137,5 +137,5 @@ def test_triangular_checks_the_zero_side_and_the_diagonal():
         check_triangular(R, "L", lower=True)
     with pytest.raises(ParameterError, match=r"got a zero at diagonal entry 1"):
         check_triangular(np.diag([1.0, 0.0]), "R")
-    with pytest.raises(ParameterError, match=r"finite real numbers, got nan"):
+    with pytest.raises(ParameterError, match=r"finite numbers, got nan"):
         check_triangular(np.diag([1.0, np.nan]), "R")

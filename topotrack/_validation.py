@@ -17,7 +17,7 @@ Examples
 >>> check_real("3", "clutter_rate", minimum=0.0, open_minimum=True)
 Traceback (most recent call last):
 ...
-topotrack._validation.ParameterError: clutter_rate must be a finite real number > 0, got str '3'
+topotrack._validation.ParameterError: clutter_rate must be a finite number > 0, got str '3'
 """
 
 from __future__ import annotations
@@ -127,15 +127,15 @@ def check_real(value, name, *, minimum=None, maximum=None, open_minimum=False,
     >>> check_real(float("inf"), "birth_rate", minimum=0.0, open_minimum=True)
     Traceback (most recent call last):
     ...
-    topotrack._validation.ParameterError: birth_rate must be a finite real number > 0, got inf
+    topotrack._validation.ParameterError: birth_rate must be a finite number > 0, got inf
     >>> check_real(True, "sigma", minimum=0.0)
     Traceback (most recent call last):
     ...
-    topotrack._validation.ParameterError: sigma must be a finite real number >= 0, got bool True
+    topotrack._validation.ParameterError: sigma must be a finite number >= 0, got bool True
     >>> check_real(float("inf"), "max_time", allow_inf=True)
     inf
     """
-    kind = "a real number" if allow_inf else "a finite real number"
+    kind = "a number" if allow_inf else "a finite number"
     rule = " ".join(filter(None, [kind, _bounds(minimum, maximum, open_minimum, open_maximum)]))
     if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real):
         raise ParameterError(f"{name} must be {rule}, got {_got(value)}")
@@ -161,7 +161,7 @@ def check_positive(value, name, *, allow_inf=False):
     >>> check_positive(0, "birth_rate")
     Traceback (most recent call last):
     ...
-    topotrack._validation.ParameterError: birth_rate must be a finite real number > 0, got 0
+    topotrack._validation.ParameterError: birth_rate must be a finite number > 0, got 0
     """
     return check_real(value, name, minimum=0.0, open_minimum=True, allow_inf=allow_inf)
 
@@ -178,7 +178,7 @@ def check_probability(value, name, *, open_low=False, open_high=False):
     >>> check_probability(1.5, "weight")
     Traceback (most recent call last):
     ...
-    topotrack._validation.ParameterError: weight must be a finite real number in [0, 1], got 1.5
+    topotrack._validation.ParameterError: weight must be a finite number in [0, 1], got 1.5
     """
     return check_real(value, name, minimum=0.0, maximum=1.0, open_minimum=open_low,
                       open_maximum=open_high)  # fmt: skip
@@ -233,7 +233,7 @@ def check_array(value, name, *, ndim=None, shape=None, allow_nan=False, allow_in
     >>> check_array([1.0, float("nan")], "mean", ndim=1)
     Traceback (most recent call last):
     ...
-    topotrack._validation.ParameterError: mean must hold finite real numbers, got nan at index 1
+    topotrack._validation.ParameterError: mean must hold finite numbers, got nan at index 1
     >>> check_array(["1", "2"], "times")
     Traceback (most recent call last):
     ...
@@ -275,7 +275,7 @@ def check_array(value, name, *, ndim=None, shape=None, allow_nan=False, allow_in
         if allow_inf:
             bad &= ~np.isinf(arr)
         if bad.any():
-            _refuse_entry(arr, bad, name, "finite real numbers")
+            _refuse_entry(arr, bad, name, "finite numbers")
     if minimum is not None or maximum is not None:
         out = ~_in_range(arr, minimum, maximum, open_minimum, open_maximum) & ~np.isnan(arr)
         if out.any():
@@ -343,13 +343,20 @@ def check_spd(value, name, *, semidefinite=False, ndim=None, size=None, rtol=1e-
         raise ParameterError(f"{name} must be ({n}, {n}) matrices, got shape {arr.shape}")
     if arr.size == 0:
         return arr
-    scale = float(np.max(np.abs(arr)))
-    asym = float(np.max(np.abs(arr - np.swapaxes(arr, -1, -2))))
-    if asym > rtol * scale:
-        raise ParameterError(f"{name} must be {rule}, got an asymmetry of {asym!r}")
-    low = float(np.min(np.linalg.eigvalsh(arr)))
-    if (low < -rtol * scale) if semidefinite else (low <= 0.0):
-        raise ParameterError(f"{name} must be {rule}, got smallest eigenvalue {low!r}")
+    scale = np.max(np.abs(arr), axis=(-2, -1))  # per matrix
+    asym = np.max(np.abs(arr - np.swapaxes(arr, -1, -2)), axis=(-2, -1))
+    if np.any(asym > rtol * scale):
+        raise ParameterError(f"{name} must be {rule}, got an asymmetry of {float(np.max(asym))!r}")
+    if arr.shape[-1] == 2:  # closed form, no LAPACK call per matrix
+        a, b, c = arr[..., 0, 0], 0.5 * (arr[..., 0, 1] + arr[..., 1, 0]), arr[..., 1, 1]
+        low = 0.5 * (a + c) - np.hypot(0.5 * (a - c), b)
+    else:
+        low = np.linalg.eigvalsh(arr)[..., 0]
+    bad = (low < -rtol * scale) if semidefinite else (low <= 0.0)
+    if np.any(bad):
+        raise ParameterError(
+            f"{name} must be {rule}, got smallest eigenvalue {float(np.min(low[bad]))!r}"
+        )
     return arr
 
 

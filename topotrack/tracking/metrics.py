@@ -30,6 +30,15 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.optimize import linear_sum_assignment
 
+from topotrack._validation import (
+    ParameterError,
+    check_array,
+    check_bool,
+    check_increasing,
+    check_positive,
+    check_real,
+)
+
 __all__ = [
     "HistoryVerdict",
     "TrackingMetrics",
@@ -212,8 +221,11 @@ def evaluate_tracking(*, truth_times, truth_positions, results, max_distance=5.0
     """All metrics of a tracker run against truth.
 
     Truth (``truth_times`` (T,), ``truth_positions`` (n, T, 2 or 3)) is linearly
-    interpolated to the scan times (NaN outside its time span). False tracks are
-    track ids never matched to a truth; missed truths are truths never matched.
+    interpolated to the scan times (NaN outside its time span; a NaN position marks a truth
+    absent at that time). False tracks are track ids never matched to a truth; missed truths
+    are truths never matched. ``truth_times`` must be finite and strictly increasing, and
+    ``results`` hold at least one scan, in increasing time: a run without scans is refused
+    rather than scored (IDF1 has no frames to count).
 
     Examples
     --------
@@ -224,9 +236,21 @@ def evaluate_tracking(*, truth_times, truth_positions, results, max_distance=5.0
     >>> m.idf1, m.id_switches, m.false_tracks
     (1.0, 0, 0)
     """
-    tt = np.asarray(truth_times, dtype=float)
-    tp = np.asarray(truth_positions, dtype=float)
-    times = np.array([r.time for r in results], dtype=float)
+    tt = check_increasing(truth_times, "truth_times")
+    tp = check_array(truth_positions, "truth_positions", ndim=3, allow_nan=True)
+    if tp.shape[1] != tt.size or tp.shape[2] not in (2, 3):
+        raise ParameterError(f"truth_positions must have shape (n, {tt.size}, 2 or 3) for "
+                             f"{tt.size} truth times, got shape {tp.shape}")  # fmt: skip
+    if isinstance(results, (str, bytes)) or len(results) == 0:
+        raise ParameterError(
+            "results must hold the ScanResult of at least one scan (an empty run has nothing "
+            f"to score), got {results!r:.60}"
+        )
+    times = check_increasing([r.time for r in results], "results' scan times")
+    max_distance = check_positive(max_distance, "max_distance")
+    if t_intersection is not None:
+        check_real(t_intersection, "t_intersection")
+    check_bool(confirmed_only, "confirmed_only")
     truth = np.full((tp.shape[0], len(times), 2), np.nan)
     inside = (times >= tt[0] - 1e-9) & (times <= tt[-1] + 1e-9)
     for v in range(tp.shape[0]):

@@ -68,6 +68,15 @@ import numpy as np
 from scipy.optimize import linear_sum_assignment
 from scipy.stats import chi2
 
+from topotrack._validation import (
+    ParameterError,
+    check_bool,
+    check_integer,
+    check_positive,
+    check_probability,
+    check_real,
+)
+
 from .filter import TwoModeFilter, birth_information
 from .murty import k_best_assignments
 from .srif import InformationState, stacked_covariances
@@ -369,27 +378,31 @@ class MultipleHypothesisTracker:
         self.merge_threshold = merge_threshold
         self.negative_information = negative_information
         self.stopped_mode = stopped_mode
+        self._validate()
 
     # ------------------------------------------------------------------ setup
     def _validate(self):
-        def need(name, ok, rule):
-            if not ok:
-                raise ValueError(f"{name} must be {rule}, got {getattr(self, name)!r}")
-
-        need("max_hypotheses", int(self.max_hypotheses) >= 1, "an integer >= 1")
-        need("k_best", self.k_best is None or int(self.k_best) >= 1, "None or an integer >= 1")
-        need("gate_probability", 0 < self.gate_probability < 1, "in (0, 1)")
+        """Check every parameter (:mod:`topotrack._validation`); return the false-alarm rate."""
+        check_integer(self.max_hypotheses, "max_hypotheses", minimum=1)
+        if self.k_best is not None:
+            check_integer(self.k_best, "k_best", minimum=1)
+        check_probability(self.gate_probability, "gate_probability", open_low=True,
+                          open_high=True)  # fmt: skip
         rate = self.sensor.clutter_rate if self.clutter_rate is None else self.clutter_rate
-        if not rate > 0:
-            raise ValueError(f"clutter_rate must be > 0, got {rate!r}")
-        need("birth_rate", self.birth_rate > 0, "> 0")
-        need("initial_speed_sigma", self.initial_speed_sigma > 0, "> 0")
-        need("deletion_drop", self.deletion_drop > 0, "> 0")
-        need("delete_threshold", self.delete_threshold < self.confirm_threshold,
-             "below confirm_threshold")
-        need("n_scan", self.n_scan is None or int(self.n_scan) >= 1, "None or an integer >= 1")
-        need("max_iterations", int(self.max_iterations) >= 1, "an integer >= 1")
-        need("merge_threshold", self.merge_threshold >= 0, ">= 0")
+        check_positive(rate, "clutter_rate")
+        check_positive(self.birth_rate, "birth_rate")
+        check_positive(self.initial_speed_sigma, "initial_speed_sigma")
+        check_real(self.confirm_threshold, "confirm_threshold")
+        check_real(self.delete_threshold, "delete_threshold")
+        if not self.delete_threshold < self.confirm_threshold:
+            raise ParameterError(f"delete_threshold must be below confirm_threshold "
+                                 f"({self.confirm_threshold!r}), got {self.delete_threshold!r}")
+        check_positive(self.deletion_drop, "deletion_drop")
+        if self.n_scan is not None:
+            check_integer(self.n_scan, "n_scan", minimum=1)
+        check_integer(self.max_iterations, "max_iterations", minimum=1)
+        check_real(self.merge_threshold, "merge_threshold", minimum=0.0)
+        check_bool(self.negative_information, "negative_information")
         return rate
 
     def reset(self):

@@ -21,6 +21,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from topotrack._validation import ParameterError, check_array, check_real, check_spd
+
 __all__ = ["AirborneEOSensor", "PlanarTerrain", "SpeedDetectionModel", "wrap_angle"]
 
 
@@ -36,11 +38,7 @@ def wrap_angle(a):
 
 
 def _positive(name, value, *, allow_zero=False):
-    v = float(value)
-    if not np.isfinite(v) or v < 0 or (v == 0 and not allow_zero):
-        rule = ">= 0" if allow_zero else "> 0"
-        raise ValueError(f"{name} must be a finite number {rule}, got {value!r}")
-    return v
+    return check_real(value, name, minimum=0.0, open_minimum=not allow_zero)
 
 
 class PlanarTerrain:
@@ -134,9 +132,19 @@ class SpeedDetectionModel:
         return self.p_min + (self.p_max - self.p_min) * (1.0 - np.exp(-((v / self.v_ref) ** 2)))
 
     def expected(self, velocity_mean, velocity_covariance):
-        r""":math:`\mathbb E[P_D(|v|)]`, :math:`v \sim \mathcal N(\mu, \Sigma)`, batched."""
-        mu = np.asarray(velocity_mean, dtype=float)
-        S = np.asarray(velocity_covariance, dtype=float)
+        r""":math:`\mathbb E[P_D(|v|)]`, :math:`v \sim \mathcal N(\mu, \Sigma)`, batched.
+
+        ``velocity_mean`` (..., 2) and ``velocity_covariance`` (..., 2, 2), finite, the
+        covariances symmetric positive semidefinite (anything else would make the
+        expectation a number outside [0, 1]).
+        """
+        mu = check_array(velocity_mean, "velocity_mean")
+        S = check_spd(velocity_covariance, "velocity_covariance", semidefinite=True, size=2)
+        if mu.shape[-1:] != (2,) or mu.shape[:-1] != S.shape[:-2]:
+            raise ParameterError(
+                f"velocity_mean must have shape {S.shape[:-2] + (2,)} for a velocity_covariance "
+                f"of shape {S.shape}, got shape {mu.shape}"
+            )
         v2 = self.v_ref**2
         det = np.linalg.det(np.eye(2) + 2.0 * S / v2)
         sol = np.linalg.solve(v2 * np.eye(2) + 2.0 * S, mu[..., None])[..., 0]

@@ -48,6 +48,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from topotrack._validation import check_array
+
 __all__ = ["StoppedMode", "collapse"]
 
 
@@ -95,8 +97,8 @@ class StoppedMode:
         self.stop_speed = float(stop_speed)
 
     def switch(self, dt):
-        """``(pi_ms, pi_sm)``: probabilities of stopping and of leaving within ``dt`` seconds."""
-        dt = np.asarray(dt, dtype=float)
+        """``(pi_ms, pi_sm)``: probabilities of stopping and of leaving within ``dt`` (>= 0) s."""
+        dt = check_array(dt, "dt", minimum=0.0)
         return -np.expm1(-dt / self.stop_time), -np.expm1(-dt / self.go_time)
 
     def prior(self, p_stop, dt, *, seen_speed=None, since_seen=None):
@@ -132,7 +134,7 @@ class StoppedMode:
 def collapse(weight, mean_a, cov_a, mean_b, cov_b):
     r"""Moment-matched Gaussian of the mixture :math:`w\,\mathcal N_a + (1 - w)\,\mathcal N_b`.
 
-    Batched: ``weight`` (k,), means (k, n), covariances (k, n, n).
+    Batched: ``weight`` (k,) in [0, 1], means (k, n), covariances (k, n, n), all finite.
 
     Examples
     --------
@@ -141,7 +143,11 @@ def collapse(weight, mean_a, cov_a, mean_b, cov_b):
     >>> float(m[0, 0]), float(P[0, 0, 0])
     (1.0, 2.0)
     """
-    w = np.asarray(weight, dtype=float)
+    w = check_array(weight, "weight", ndim=1, minimum=0.0, maximum=1.0)
+    mean_a = check_array(mean_a, "mean_a", shape=(w.size, None))
+    mean_b = check_array(mean_b, "mean_b", shape=mean_a.shape)
+    cov_a = check_array(cov_a, "cov_a", shape=mean_a.shape + mean_a.shape[1:])
+    cov_b = check_array(cov_b, "cov_b", shape=cov_a.shape)
     d = mean_a - mean_b
     mean = mean_b + w[:, None] * d
     cov = w[:, None, None] * cov_a + (1.0 - w)[:, None, None] * cov_b \
