@@ -1,7 +1,15 @@
 """Tests of topotrack.experiments.sweep: backends agree, the cache resumes, bad arguments."""
 
 import csv
+import json
 import math
+import os
+import socket
+import subprocess
+import sys
+import threading
+import time
+from pathlib import Path
 
 import pytest
 import stand_ins
@@ -115,9 +123,10 @@ def test_cache_key_covers_parameters_version_and_trial(tmp_path, monkeypatch):
     # a corrupt (cut-short) file is recomputed, not trusted
     victim = sorted(tmp_path.glob("*.json"))[0]
     victim.write_text("{\"key\": ")
-    sweep(tmp_path, n_trials=3)
-    sweep(tmp_path, n_trials=2, trial_kwargs={"scale_kinematic": 2e-4})
-    sweep(tmp_path, n_trials=2, version="2")
+    with pytest.warns(engine.CacheWarning, match="is not valid JSON"):
+        sweep(tmp_path, n_trials=3)
+        sweep(tmp_path, n_trials=2, trial_kwargs={"scale_kinematic": 2e-4})
+        sweep(tmp_path, n_trials=2, version="2")
     assert victim.read_text().startswith("{")
     assert len(list(tmp_path.glob("*.json"))) == 21
 
@@ -176,3 +185,105 @@ def test_unreachable_scheduler_fails_fast(tmp_path):
 def test_unhashable_parameter():
     with pytest.raises(TypeError, match=r"grid\['sigma_angle'\]\[0\] must be built from"):
         sweep(grid={"sigma_angle": [object()]})
+
+
+# ------------------------------------------------------------------ cache faults (issue 15)
+
+
+def _one_entry(tmp_path):
+    """A one-trial cache: (the table, the entry's path, its parsed content)."""
+    table = sweep(tmp_path, grid={"sigma_angle": [400e-6]}, n_trials=1)
+    (path,) = tmp_path.glob("*.json")
+    return table, path, json.loads(path.read_text())
+
+
+def test_an_edited_entry_is_refused_and_recomputed(tmp_path):
+    table, path, stored = _one_entry(tmp_path)
+    stored["records"][0]["correct"] = not stored["records"][0]["correct"]  # still valid JSON
+    path.write_text(json.dumps(stored))
+    with pytest.warns(engine.CacheWarning, match=r"was edited \(its checksum does not match"):
+        again = sweep(tmp_path, grid={"sigma_angle": [400e-6]}, n_trials=1)
+    assert engine.table_digest(again) == engine.table_digest(table)
+    assert json.loads(path.read_text())["records"][0]["correct"] == table[0]["correct"]
+
+
+@pytest.mark.parametrize("records", [None, [], "missing", [None], {"correct": True}])
+def test_an_entry_without_records_is_recomputed(tmp_path, records):
+    table, path, stored = _one_entry(tmp_path)
+    if records == "missing":
+        del stored["records"]
+    else:
+        stored["records"] = records
+    path.write_text(json.dumps(stored))
+    with pytest.warns(engine.CacheWarning, match="has no records"):
+        again = sweep(tmp_path, grid={"sigma_angle": [400e-6]}, n_trials=1)
+    assert engine.table_digest(again) == engine.table_digest(table)
+
+
+def test_a_sweep_waits_for_a_trial_another_sweep_claimed(tmp_path, monkeypatch):
+    reference = sweep(tmp_path / "ref", n_trials=2)
+    # the "other sweep": this process's pid (alive) holds trial 0 of the first level ...
+    cache = engine._Cache(tmp_path / "shared", engine._trial_name(stand_ins.example_trial), "1")
+    seed0 = engine.trial_seeds(0, 2)[0]
+    kwargs = {"sigma_angle": GRID["sigma_angle"][0]}
+    other = engine._Cache(cache.folder, cache.base["trial"], "1")
+    assert other.claim(seed0, kwargs)
+    # ... and stores it while this sweep waits
+    records = [dict(r) for r in stand_ins.example_trial(seed0, **kwargs)]
+    timer = threading.Timer(1.0, other.store, (seed0, kwargs, records))
+    calls = []
+    monkeypatch.setattr(stand_ins, "HOOK", calls.append)
+    timer.start()
+    try:
+        shared = sweep(tmp_path / "shared", n_trials=2)
+    finally:
+        timer.join()
+    assert calls.count(seed0) == len(GRID["sigma_angle"]) - 1  # not at the claimed level
+    assert len(calls) == 3 * 2 - 1
+    assert engine.deterministic_view(shared) == engine.deterministic_view(reference)
+    assert list((tmp_path / "shared").glob("*.claim")) == []
+
+
+def test_a_claim_of_a_dead_process_is_taken_over(tmp_path):
+    done = subprocess.run([sys.executable, "-c", "import os; print(os.getpid())"],
+                          capture_output=True, text=True, check=True)  # fmt: skip
+    dead = int(done.stdout)
+    table = sweep(tmp_path / "a", n_trials=1)
+    cache = engine._Cache(tmp_path / "b", engine._trial_name(stand_ins.example_trial), "1")
+    for point in GRID["sigma_angle"]:
+        _, path = cache._key(engine.trial_seeds(0, 1)[0], {"sigma_angle": point})
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.with_suffix(".claim").write_text(json.dumps(
+            {"host": socket.gethostname(), "pid": dead, "time": time.time()}))
+    again = sweep(tmp_path / "b", n_trials=1)
+    assert engine.deterministic_view(again) == engine.deterministic_view(table)
+    assert list((tmp_path / "b").glob("*.claim")) == []
+
+
+_CONCURRENT = """
+import sys
+import stand_ins
+from topotrack.experiments import sweep as engine
+log = open(sys.argv[2], "a")
+stand_ins.HOOK = lambda seed: (log.write(f"{seed}\\n"), log.flush())
+table = engine.monte_carlo(stand_ins.example_trial, grid={"sigma_angle": [1e-4, 4e-4, 8e-4]},
+                           n_trials=8, trial_kwargs={"cost": 200}, backend="serial",
+                           cache_dir=sys.argv[1], progress=False)
+print(engine.table_digest(table))
+"""
+
+
+def test_two_concurrent_sweeps_on_one_cache_compute_each_trial_once(tmp_path):
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join(
+        [str(Path(__file__).parent), str(Path(engine.__file__).parents[2])]))
+    logs = [tmp_path / "calls0.txt", tmp_path / "calls1.txt"]
+    runs = [subprocess.Popen([sys.executable, "-c", _CONCURRENT, str(tmp_path / "cache"),
+                              str(log)], env=env, stdout=subprocess.PIPE, text=True)
+            for log in logs]  # fmt: skip
+    digests = [run.communicate(timeout=300)[0].strip() for run in runs]
+    assert [run.returncode for run in runs] == [0, 0]
+    calls = [line for log in logs for line in log.read_text().split()]
+    assert len(calls) == 3 * 8  # each trial once, over both sweeps
+    assert digests[0] == digests[1]
+    assert len(list((tmp_path / "cache").glob("*.json"))) == 3 * 8
+    assert list((tmp_path / "cache").glob("*.claim")) == []

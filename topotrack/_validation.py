@@ -108,7 +108,7 @@ def check_integer(value, name, *, minimum=None, maximum=None):
     if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Integral):
         raise ParameterError(f"{name} must be {rule}, got {type(value).__name__} {value!r}")
     if (minimum is not None and value < minimum) or (maximum is not None and value > maximum):
-        raise ParameterError(f"{name} must be {rule}, got {value!r}")
+        raise ParameterError(f"{name} must be {rule}, got {int(value)!r}")
     return int(value)
 
 
@@ -140,14 +140,15 @@ def check_real(value, name, *, minimum=None, maximum=None, open_minimum=False,
     if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real):
         raise ParameterError(f"{name} must be {rule}, got {_got(value)}")
     x = float(value)
+    shown = repr(x) if isinstance(value, np.generic) else repr(value)
     if np.isnan(x):
         if allow_nan:
             return x
-        raise ParameterError(f"{name} must be {rule}, got {value!r}")
+        raise ParameterError(f"{name} must be {rule}, got {shown}")
     if (np.isinf(x) and not allow_inf) or not _in_range(
         x, minimum, maximum, open_minimum, open_maximum
     ):
-        raise ParameterError(f"{name} must be {rule}, got {value!r}")
+        raise ParameterError(f"{name} must be {rule}, got {shown}")
     return x
 
 

@@ -29,6 +29,8 @@ from functools import cached_property
 import numpy as np
 from scipy.special import logsumexp
 
+from topotrack._validation import ParameterError, check_array, check_integer, check_positive
+
 __all__ = ["FEATURE_KINDS", "BehaviorModel", "BehaviorModels", "fit_behavior_model"]
 
 FEATURE_KINDS = ("persistence", "summary")
@@ -185,7 +187,7 @@ def fit_behavior_model(speeds, y, train, *, features, window, frame_rate, seed=0
     ----------
     speeds : (n, n_samples) array
     y : (n,) int array
-        0 normal, 1 speeder.
+        0 normal, 1 speeder; both among the training rows.
     train : (n,) bool array
         Training rows; the others fit the temperature and give the metrics.
     features : {"persistence", "summary"}
@@ -204,16 +206,29 @@ def fit_behavior_model(speeds, y, train, *, features, window, frame_rate, seed=0
 
     if features not in FEATURE_KINDS:
         raise ValueError(f"features must be one of {FEATURE_KINDS}, got {features!r}")
-    speeds = np.asarray(speeds, dtype=float)
-    y = np.asarray(y, dtype=int)
-    train = np.asarray(train, dtype=bool)
-    if speeds.ndim != 2 or y.shape != (len(speeds),) or train.shape != y.shape:
-        raise ValueError(
-            f"speeds (n, m), y (n,) and train (n,) must match, got {speeds.shape}, {y.shape}, "
-            f"{train.shape}"
-        )
+    speeds = check_array(speeds, "speeds", ndim=2)
+    labels = check_array(y, "y", shape=(len(speeds),))
+    if not np.all((labels == 0) | (labels == 1)):
+        bad = labels[(labels != 0) & (labels != 1)][0]
+        raise ParameterError(f"y must hold the labels 0 (normal) and 1 (speeder), got {bad!r}")
+    y = labels.astype(int)
+    train = np.asarray(train)
+    if train.dtype != bool or train.shape != y.shape:
+        raise ParameterError(f"train must be a bool array of shape {y.shape} (a mask of rows), "
+                             f"got {train.dtype} of shape {train.shape}")  # fmt: skip
     if train.all() or not train.any():
         raise ValueError("train must leave both training and held-out rows")
+    if not (np.any(y[train] == 0) and np.any(y[train] == 1)):
+        raise ParameterError(
+            "y must hold both labels 0 and 1 among the training rows, got only "
+            f"{sorted(set(y[train].tolist()))}"
+        )
+    window = check_positive(window, "window")
+    frame_rate = check_positive(frame_rate, "frame_rate")
+    check_integer(seed, "seed", minimum=0)
+    r_v = check_integer(r_v, "r_v", minimum=1)
+    r_h = check_integer(r_h, "r_h", minimum=1)
+    logistic_alpha = check_positive(logistic_alpha, "logistic_alpha")
     binning = None
     if features == "persistence":
         diagrams = sublevel_diagrams(speeds, augmented=True, essential="max")

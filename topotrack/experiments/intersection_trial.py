@@ -76,6 +76,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from topotrack._validation import ParameterError, check_positive
 from topotrack.datasets import load_behavior_models
 from topotrack.experiments.scenario import (
     make_sensor,
@@ -86,6 +87,7 @@ from topotrack.experiments.scenario import (
 from topotrack.tracking.metrics import HistoryVerdict, history_verdict
 
 __all__ = [
+    "MAX_SCANS",
     "TrialRun",
     "association_right",
     "case_moments",
@@ -96,6 +98,16 @@ __all__ = [
     "stop_time",
     "track_trial",
 ]
+
+
+MAX_SCANS = 3000
+"""Most scans of one trial: ``frame_rate * (lead_time + duration_after)`` may not exceed it.
+
+The paper's trial is 60 s at 2 frames per second, 120 scans, about a second of tracking per
+tracker; 3,000 scans (50 Hz over the same minute) took 63 s for the kinematic tracker alone
+(seed 0, on a shared 2-core machine). Beyond it a trial would run for hours
+(``frame_rate=1e4`` asks for 600,000 scans), so it is refused.
+"""
 
 
 def stop_time(trial, threshold=0.1):
@@ -142,6 +154,14 @@ def simulate_trial(seed, *, sigma_angle=3e-4, clutter_rate=2.0, detection=None,
     for name, v in (("lead_time", lead_time), ("duration_after", duration_after)):
         if not (np.isfinite(v) and v > 0):
             raise ValueError(f"{name} must be a finite number > 0 seconds, got {v!r}")
+    frame_rate = check_positive(frame_rate, "frame_rate")
+    n_scans = frame_rate * (lead_time + duration_after)
+    if n_scans > MAX_SCANS:
+        raise ParameterError(
+            f"frame_rate must be at most {MAX_SCANS / (lead_time + duration_after):g} frames per "
+            f"second for {lead_time + duration_after:g} s tracked (MAX_SCANS = {MAX_SCANS} scans "
+            f"per trial), got {frame_rate!r}"
+        )
     truth_seed, rng = _child_seeds(seed)
     knobs = dict(scenario_knobs or {})
     knobs.setdefault("duration_after", duration_after)
@@ -370,7 +390,7 @@ def run_intersection_trial(
     scenario_knobs : dict, optional
         Passed to :func:`~topotrack.simulation.intersection_scenario`.
     frame_rate : float, default=2.0
-        Sensor frames per second.
+        Sensor frames per second; at most :data:`MAX_SCANS` scans per trial.
     lead_time, duration_after : float, default=25.0, 35.0
         Seconds tracked before and after the light turns green.
     update_interval : float, default=5.0

@@ -21,7 +21,7 @@ from numbers import Integral
 import numpy as np
 from scipy import stats
 
-from topotrack._validation import check_integer
+from topotrack._validation import check_integer, check_probability
 
 __all__ = [
     "mcnemar_exact",
@@ -42,13 +42,17 @@ def wilson_interval(rate, n, *, confidence=0.95):
         \\frac{\\hat p + \\frac{z^2}{2n} \\pm z \\sqrt{\\frac{\\hat p(1-\\hat p)}{n}
             + \\frac{z^2}{4n^2}}}{1 + \\frac{z^2}{n}}
 
-    with :math:`z` the two-sided normal quantile of ``confidence``.
+    with :math:`z` the two-sided normal quantile of ``confidence``; ``rate`` in [0, 1],
+    ``n`` an integer >= 1, ``confidence`` in (0, 1).
 
     Examples
     --------
     >>> np.round(wilson_interval(0.02, 300), 4)
     array([0.0092, 0.0429])
     """
+    rate = check_probability(rate, "rate")
+    n = check_integer(n, "n", minimum=1)
+    confidence = check_probability(confidence, "confidence", open_low=True, open_high=True)
     z = stats.norm.ppf(0.5 + confidence / 2)
     centre = (rate + z**2 / (2 * n)) / (1 + z**2 / n)
     half = z * np.sqrt(rate * (1 - rate) / n + z**2 / (4 * n**2)) / (1 + z**2 / n)
@@ -178,6 +182,7 @@ def mcnemar_exact(b, c):
     for name, value in (("b", b), ("c", c)):
         if isinstance(value, bool) or not isinstance(value, Integral) or value < 0:
             raise ValueError(f"{name} must be a non-negative integer count; got {value!r}")
+    b, c = int(b), int(c)
     if b + c == 0:
         return 1.0
     return float(stats.binomtest(int(b), int(b + c), 0.5, alternative="two-sided").pvalue)
@@ -217,6 +222,8 @@ def newcombe_paired_interval(a, b, c, d, *, confidence=0.95):
     for name, value in zip("abcd", counts, strict=True):
         if isinstance(value, bool) or not isinstance(value, Integral) or value < 0:
             raise ValueError(f"{name} must be a non-negative integer count; got {value!r}")
+    a, b, c, d = (int(v) for v in counts)  # Python ints: NumPy's small ones overflow in a + b
+    confidence = check_probability(confidence, "confidence", open_low=True, open_high=True)
     n = a + b + c + d
     if n == 0:
         raise ValueError("the paired table must hold at least one pair; got a=b=c=d=0")

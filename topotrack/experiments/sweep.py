@@ -17,14 +17,19 @@ that process and Dask workers can import it). The paper's trial is
 
 from __future__ import annotations
 
+import contextlib
 import csv
 import dataclasses
 import hashlib
 import importlib
 import inspect
+import itertools
 import json
 import math
 import os
+import socket
+import time
+import warnings
 from collections.abc import Mapping, Sequence
 from itertools import product
 from numbers import Integral, Real
@@ -37,6 +42,8 @@ from topotrack import paths
 
 __all__ = [
     "BACKENDS",
+    "CLAIM_STALE_SECONDS",
+    "CacheWarning",
     "DEFAULT_CACHE_DIR",
     "NONDETERMINISTIC",
     "deterministic_view",
@@ -55,7 +62,7 @@ NONDETERMINISTIC = ("runtime",)
 DEFAULT_CACHE_DIR = paths.BUILD_DIR / "montecarlo"
 """Where trial results are cached by default (inside the git-ignored ``build/``)."""
 
-_CACHE_FORMAT = 1
+_CACHE_FORMAT = 2  # 2: entries carry a checksum of their records
 
 
 def trial_seeds(seed, n_trials):
@@ -146,7 +153,10 @@ def monte_carlo(
         every keyword argument. ``None``:
         :data:`DEFAULT_CACHE_DIR`.
     use_cache : bool, default=True
-        Read and write the cache (an interrupted sweep then resumes).
+        Read and write the cache (an interrupted sweep then resumes). An entry that does
+        not parse, has no records or fails its checksum is computed again with a
+        :class:`CacheWarning`; two sweeps on one cache share the trials (each claims a
+        trial before computing it and waits for the trials the other has claimed).
     version : str, default="1"
         Part of the cache key: change it to invalidate cached results whose
         code lives outside the trial's package.
@@ -220,15 +230,46 @@ def monte_carlo(
         desc="trials",
         unit="trial",
     )
-    try:
-        jobs = [(i, trial, name, tasks[i][2], tasks[i][3]) for i in missing]
-        for i, records in _execute(jobs, backend, n_jobs, scheduler, processes, timeout):
-            results[i] = records
+    def claimed(todo, mine):
+        # claimed one by one as the backend takes them, so two sweeps share the work
+        for i in todo:
             if cache is not None:
-                cache.store(tasks[i][2], tasks[i][3], records)
-            bar.update(1)
+                if not cache.claim(tasks[i][2], tasks[i][3]):
+                    continue  # another sweep computes it: wait for its result below
+                # stored by another sweep since we looked?
+                results[i] = cache.load(tasks[i][2], tasks[i][3], warn=False)
+                if results[i] is not None:
+                    cache.release(tasks[i][2], tasks[i][3])
+                    bar.update(1)
+                    continue
+            mine.append(i)
+            yield (i, trial, name, tasks[i][2], tasks[i][3])
+
+    try:
+        while missing:
+            mine = []
+            runs = _execute(claimed(missing, mine), backend, n_jobs, scheduler, processes,
+                            timeout)  # fmt: skip
+            for i, records in runs:
+                results[i] = records
+                if cache is not None:
+                    cache.store(tasks[i][2], tasks[i][3], records)
+                bar.update(1)
+            if cache is None or any(results[i] is None for i in mine):
+                break  # every trial was ours; one the backend dropped is reported below
+            # trials another sweep on this cache claimed are waited for, not repeated
+            waiting = [i for i in missing if results[i] is None]
+            for i in waiting:
+                results[i] = cache.load(tasks[i][2], tasks[i][3], warn=False)
+                if results[i] is not None:
+                    bar.update(1)
+            missing = [i for i in waiting if results[i] is None]
+            if missing and not mine:
+                time.sleep(_POLL_SECONDS)
     finally:
         bar.close()
+        if cache is not None:
+            cache.release_all()
     incomplete = [i for i, r in enumerate(results) if r is None]
     if incomplete:  # a backend returned without raising but without every trial
         raise RuntimeError(f"{len(incomplete)} of {len(tasks)} trials returned no result")
@@ -305,9 +346,12 @@ def _run_task(index, function, name, seed, kwargs):
 
 
 def _execute(jobs, backend, n_jobs, scheduler, processes, timeout):
-    """Yield ``(index, records)`` as trials finish (any order)."""
-    if not jobs:
+    """Yield ``(index, records)`` as trials finish (any order); ``jobs`` is consumed lazily."""
+    jobs = iter(jobs)
+    first = next(jobs, None)
+    if first is None:
         return
+    jobs = itertools.chain([first], jobs)
     if backend == "serial":
         for job in jobs:
             yield _run_task(*job)
@@ -368,8 +412,32 @@ def _execute_dask(jobs, n_jobs, scheduler, processes, timeout):
 # --------------------------------------------------------------------------- the cache
 
 
+class CacheWarning(RuntimeWarning):
+    """A cached trial was unreadable, edited or incomplete, and is being computed again."""
+
+
+CLAIM_STALE_SECONDS = 6 * 3600.0
+"""A claim older than this (six hours) is taken over even if its process may be alive."""
+
+_POLL_SECONDS = 0.5
+
+
 class _Cache:
-    """One JSON file per trial, named by the SHA-256 of everything that determines it."""
+    """One JSON file per trial, named by the SHA-256 of everything that determines it.
+
+    A file holds ``{"key", "records", "checksum"}``, the checksum the SHA-256 of the records'
+    canonical JSON. :meth:`load` uses an entry only if it parses, its key is this trial's, its
+    records are a non-empty list of dicts and its checksum matches; otherwise it warns
+    (:class:`CacheWarning`) and the trial is computed again (and the file rewritten). Files
+    are written whole or not at all (a temporary file, then an atomic rename).
+
+    Two sweeps may share a folder: before computing a trial a sweep *claims* it, creating
+    ``<hash>.claim`` exclusively (``O_CREAT | O_EXCL``, atomic on a local file system) with
+    its host and process id; the other sweep then waits for the result instead of computing
+    it again. A claim is released when the result is stored or the sweep ends (any exit
+    path); one left by a killed sweep is *stale* and taken over: on the same host when its
+    process is gone, on any host after :data:`CLAIM_STALE_SECONDS`.
+    """
 
     def __init__(self, folder, name, version):
         self.folder = folder
@@ -379,26 +447,119 @@ class _Cache:
             "version": version,
             "code": _code_fingerprint(name),
         }
+        self.claimed = set()
 
     def _key(self, seed, kwargs):
         key = dict(self.base, seed=int(seed), kwargs=_canonical(dict(kwargs), "trial_kwargs"))
         text = _dumps(key)
         return key, self.folder / f"{hashlib.sha256(text.encode()).hexdigest()}.json"
 
-    def load(self, seed, kwargs):
+    def load(self, seed, kwargs, *, warn=True):
+        """The cached records of a trial, or None (absent or refused, with a warning)."""
         key, path = self._key(seed, kwargs)
         try:
-            stored = json.loads(path.read_text())
-        except (FileNotFoundError, json.JSONDecodeError):
-            return None  # absent, or cut short by an interruption: run it again
-        return stored["records"] if stored.get("key") == json.loads(_dumps(key)) else None
+            text = path.read_text()
+        except FileNotFoundError:
+            return None
+        problem = _entry_problem(text, json.loads(_dumps(key)))
+        if problem is None:
+            return json.loads(text)["records"]
+        if warn:
+            warnings.warn(f"cache entry {path} {problem}: computing the trial again",
+                          CacheWarning, stacklevel=3)  # fmt: skip
+        return None
 
     def store(self, seed, kwargs, records):
         key, path = self._key(seed, kwargs)
         self.folder.mkdir(parents=True, exist_ok=True)
         tmp = path.with_suffix(f".tmp{os.getpid()}")
-        tmp.write_text(_dumps({"key": key, "records": records}))
+        tmp.write_text(_dumps({"key": key, "records": records, "checksum": _checksum(records)}))
         os.replace(tmp, path)  # atomic: a reader sees the whole file or none
+        self.release(seed, kwargs)
+
+    def claim(self, seed, kwargs):
+        """Claim a trial for this process; False if another live sweep holds it."""
+        _, path = self._key(seed, kwargs)
+        claim = path.with_suffix(".claim")
+        self.folder.mkdir(parents=True, exist_ok=True)
+        for _ in range(2):
+            try:
+                fd = os.open(claim, os.O_CREAT | os.O_EXCL | os.O_WRONLY, 0o644)
+            except FileExistsError:
+                if not _stale(claim):
+                    return False
+                with contextlib.suppress(FileNotFoundError):
+                    claim.unlink()
+                continue
+            with os.fdopen(fd, "w") as f:
+                json.dump({"host": socket.gethostname(), "pid": os.getpid(),
+                           "time": time.time()}, f)  # fmt: skip
+            self.claimed.add(claim)
+            return True
+        return False
+
+    def release(self, seed, kwargs):
+        _, path = self._key(seed, kwargs)
+        self._unlink(path.with_suffix(".claim"))
+
+    def release_all(self):
+        for claim in list(self.claimed):
+            self._unlink(claim)
+
+    def _unlink(self, claim):
+        if claim in self.claimed:
+            self.claimed.discard(claim)
+            with contextlib.suppress(FileNotFoundError):
+                claim.unlink()
+
+
+def _checksum(records):
+    return hashlib.sha256(_dumps(records).encode()).hexdigest()
+
+
+def _entry_problem(text, key):
+    """Why a cache file's text cannot be used (a phrase), or None if it can."""
+    try:
+        stored = json.loads(text)
+    except json.JSONDecodeError:
+        return "is not valid JSON (cut short?)"
+    if not isinstance(stored, dict):
+        return f"holds a JSON {type(stored).__name__}, not an entry"
+    if stored.get("key") != key:
+        return "belongs to another trial (its key differs)"
+    records = stored.get("records")
+    if not isinstance(records, list) or not records or not all(
+        isinstance(r, dict) for r in records
+    ):
+        return f"has no records (got {records!r:.40})"
+    if stored.get("checksum") != _checksum(records):
+        return "was edited (its checksum does not match its records)"
+    return None
+
+
+def _stale(claim):
+    """Whether a claim file was left by a sweep that is gone."""
+    try:
+        info = json.loads(claim.read_text())
+        host, pid, since = info["host"], int(info["pid"]), float(info["time"])
+    except FileNotFoundError:
+        return True
+    except (ValueError, KeyError, TypeError):  # half-written: judge by its age
+        try:
+            return time.time() - claim.stat().st_mtime > 60.0
+        except FileNotFoundError:
+            return True
+    if time.time() - since > CLAIM_STALE_SECONDS:
+        return True
+    if host != socket.gethostname():
+        return False
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return True
+    except PermissionError:  # alive, another user's
+        return False
+    return False
 
 
 def _code_fingerprint(name):
