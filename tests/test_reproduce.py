@@ -187,3 +187,20 @@ def test_a_claims_file_the_run_did_not_rewrite_is_an_error(folders):
             ["01"], figure_dir=figs, build_dir=build, notebook_dir=nbs, progress_bar=False,
             echo=lambda s: None,
         )  # fmt: skip
+
+
+def test_a_hanging_cell_is_stopped_by_the_cell_timeout(folders):
+    nbs, figs, build = folders
+    _notebook(nbs, "04_hangs", "import time\nwhile True:\n    time.sleep(0.1)", [], {})
+    with pytest.raises(reproduce.NotebookFailed, match=r"ran longer than cell_timeout = 3 s"):
+        reproduce.reproduce(["04_hangs"], figure_dir=figs, build_dir=build, notebook_dir=nbs,
+                            progress_bar=False, echo=lambda s: None, cell_timeout=3)
+
+
+@pytest.mark.parametrize("timeout", [0, -1.0, float("nan"), "60"])
+def test_a_bad_cell_timeout_is_refused(folders, timeout):
+    nbs, figs, build = folders
+    _notebook(nbs, "05_fast", "x = 1", [], {})
+    with pytest.raises(ValueError, match="cell_timeout must be a finite number > 0"):
+        reproduce.reproduce(["05_fast"], figure_dir=figs, build_dir=build, notebook_dir=nbs,
+                            progress_bar=False, echo=lambda s: None, cell_timeout=timeout)

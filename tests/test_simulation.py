@@ -1,6 +1,10 @@
 """Tests of topotrack.simulation: driver laws, networks, live SUMO runs, the intersection trial."""
 
+import os
+import subprocess
+import sys
 import xml.etree.ElementTree as ET
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -340,3 +344,40 @@ def test_driver_params_bad_laws():
 def test_generate_bad_variant():
     with pytest.raises(ValueError, match="variant must be one of"):
         generate_behavior_dataset(4, 5, variant="nope")
+
+
+# ------------------------------------------------------------ scratch folders (issue 15)
+
+
+def test_a_killed_process_leaves_no_scratch_folder_behind(tmp_path):
+    from topotrack.simulation._sumo import remove_stale_folders, scratch_folder
+
+    code = ("import sys, time; from pathlib import Path\n"
+            "from topotrack.simulation._sumo import scratch_folder\n"
+            "with scratch_folder('trial', sys.argv[1]) as f:\n"
+            "    (f / 'trial.rou.xml').write_text('<routes/>'); print(f, flush=True)\n"
+            "    time.sleep(600)\n")  # fmt: skip
+    import topotrack
+
+    env = dict(os.environ, PYTHONPATH=str(Path(topotrack.__file__).parents[1]))
+    worker = subprocess.Popen([sys.executable, "-c", code, str(tmp_path)], env=env,
+                              stdout=subprocess.PIPE, text=True)  # fmt: skip
+    leaked = Path(worker.stdout.readline().strip())
+    worker.kill()  # SIGKILL: no finally block, no atexit
+    worker.wait()
+    assert leaked.exists()
+    mine = tmp_path / f"topotrack-trial-{os.getpid()}-alive"
+    mine.mkdir()  # a live process's folder is kept
+    with scratch_folder("trial", tmp_path) as fresh:  # the next run cleans up first
+        assert not leaked.exists() and mine.exists() and fresh.exists()
+    assert not fresh.exists()
+    assert remove_stale_folders(tmp_path) == 0
+
+
+def test_a_scratch_folder_is_removed_when_its_block_raises(tmp_path):
+    from topotrack.simulation._sumo import scratch_folder
+
+    with pytest.raises(RuntimeError, match="SUMO failed"), scratch_folder("net", tmp_path) as f:
+        (f / "net.xml").write_text("<net/>")
+        raise RuntimeError("SUMO failed")
+    assert list(tmp_path.iterdir()) == []

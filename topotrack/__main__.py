@@ -91,6 +91,9 @@ def _reproduce_options(p):
                    help="where figures and claims go (figures/); REPRODUCTION.md is written at "
                         "the repository root for figures/, else into this folder")
     p.add_argument("--no-progress", action="store_true", help="no per-cell progress bar")
+    p.add_argument("--cell-timeout", type=_number(0.0, 1e7), default=None, metavar="SECONDS",
+                   help="stop a notebook whose cell runs longer than this (default "
+                        "topotrack.reproduce.DEFAULT_CELL_TIMEOUT, four hours)")
 
 
 def _reproduce(args):
@@ -103,8 +106,9 @@ def _reproduce(args):
         for spec in specs:
             print(f"{spec.name}: {', '.join(spec.figures) or '(no figures)'}")
         return 0
+    timeout = reproduce.DEFAULT_CELL_TIMEOUT if args.cell_timeout is None else args.cell_timeout
     reproduce.reproduce(args.notebooks, figure_dir=args.figure_dir,
-                        progress_bar=not args.no_progress)
+                        progress_bar=not args.no_progress, cell_timeout=timeout)
     return 0
 
 

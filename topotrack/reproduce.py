@@ -22,6 +22,7 @@ the machine's absolute paths, for committing.
 from __future__ import annotations
 
 import dataclasses
+import math
 import re
 import sys
 import tempfile
@@ -31,8 +32,10 @@ from pathlib import Path
 import yaml
 
 from topotrack import paths, report
+from topotrack._validation import check_positive
 
 __all__ = [
+    "DEFAULT_CELL_TIMEOUT",
     "NotebookSpec",
     "NotebookFailed",
     "MissingFigures",
@@ -47,6 +50,15 @@ __all__ = [
 ]
 
 KERNEL = "python3"
+
+DEFAULT_CELL_TIMEOUT = 4 * 3600
+"""Seconds one cell may run before the notebook is stopped and reported (four hours).
+
+Generous on purpose: the longest cell, notebook 05's paper-scale Monte Carlo sweep, takes
+minutes from a warm cache and under an hour from a cold one on a laptop; a cell still running
+after four hours is taken to hang. ``reproduce --cell-timeout`` changes it; ``None`` (in
+Python) waits for ever.
+"""
 
 
 class NotebookFailed(RuntimeError):
@@ -116,10 +128,20 @@ def find_notebook(name, folder=None):
     return matches[0]
 
 
-def run_notebook(spec, output_path, *, parameters=None, progress_bar=True):
-    """Execute one notebook with papermill; raise :class:`NotebookFailed` on a cell error."""
+def run_notebook(spec, output_path, *, parameters=None, progress_bar=True,
+                 cell_timeout=DEFAULT_CELL_TIMEOUT):
+    """Execute one notebook with papermill; raise :class:`NotebookFailed` on a cell error.
+
+    A cell running longer than ``cell_timeout`` seconds (papermill's ``execution_timeout``;
+    None: no limit) is interrupted and reported as :class:`NotebookFailed` as well, as is a
+    kernel that dies.
+    """
     import papermill
+    from nbclient.exceptions import CellTimeoutError, DeadKernelError
     from papermill.exceptions import PapermillExecutionError
+
+    if cell_timeout is not None:
+        cell_timeout = check_positive(cell_timeout, "cell_timeout")
 
     if parameters:
         declared = papermill.inspect_notebook(str(spec.path))
@@ -140,7 +162,17 @@ def run_notebook(spec, output_path, *, parameters=None, progress_bar=True):
             cwd=str(spec.path.parent),
             progress_bar=progress_bar,
             log_output=False,
+            execution_timeout=None if cell_timeout is None else math.ceil(cell_timeout),
         )
+    except CellTimeoutError as err:
+        raise NotebookFailed(
+            f"{spec.name}: a cell ran longer than cell_timeout = {cell_timeout:g} s and was "
+            f"stopped (raise it with --cell-timeout if the cell is only slow)\n"
+            f"--- executed copy: {output_path}"
+        ) from err
+    except DeadKernelError as err:
+        raise NotebookFailed(f"{spec.name}: the kernel died ({err})\n"
+                             f"--- executed copy: {output_path}") from err  # fmt: skip
     except PapermillExecutionError as err:
         source = err.source if len(err.source) < 2000 else err.source[:2000] + " ..."
         raise NotebookFailed(
@@ -150,7 +182,8 @@ def run_notebook(spec, output_path, *, parameters=None, progress_bar=True):
 
 
 def reproduce(
-    names=None, *, figure_dir=None, build_dir=None, notebook_dir=None, progress_bar=True, echo=print
+    names=None, *, figure_dir=None, build_dir=None, notebook_dir=None, progress_bar=True,
+    echo=print, cell_timeout=DEFAULT_CELL_TIMEOUT,
 ):
     """Run notebooks at paper scale and check their figures.
 
@@ -168,6 +201,9 @@ def reproduce(
         Show papermill's per-cell progress bar.
     echo : callable, default=print
         Receives one line per notebook.
+    cell_timeout : float or None, default=DEFAULT_CELL_TIMEOUT
+        Seconds one cell may run (:data:`DEFAULT_CELL_TIMEOUT`, four hours); a cell that
+        runs longer stops the run with :class:`NotebookFailed`. None: no limit.
 
     Returns
     -------
@@ -198,7 +234,8 @@ def reproduce(
         echo(f"[{k}/{len(specs)}] {spec.name}: running at paper scale ...")
         start = time.time()
         params = dict(spec.parameters, figure_dir=str(figure_dir))
-        run_notebook(spec, build_dir / spec.path.name, parameters=params, progress_bar=progress_bar)
+        run_notebook(spec, build_dir / spec.path.name, parameters=params,
+                     progress_bar=progress_bar, cell_timeout=cell_timeout)
         written = _check_figures(spec, figure_dir, since=start)
         _check_claims_fresh(spec, figure_dir, since=start)
         seconds = time.time() - start

@@ -1,17 +1,39 @@
-"""Where SUMO lives and how to call it: binaries, ``SUMO_HOME``, the libsumo lock.
+"""Where SUMO lives and how to call it: binaries, ``SUMO_HOME``, the libsumo lock, scratch folders.
 
 libsumo runs one simulation per process and is not thread-safe, so every run in
 this package takes :data:`LIBSUMO_LOCK` for its whole duration; parallel work
 uses processes (see :func:`topotrack.simulation.generate_behavior_dataset`).
+
+SUMO reads its routes and networks from files, written to scratch folders
+(:func:`scratch_folder`) named ``topotrack-<kind>-<pid>-<random>`` in the system's
+temporary folder. They are removed on every exit path Python sees (the block ends, an
+exception, interpreter exit); a process killed outright (a joblib or Dask worker
+terminated with SIGKILL, a machine's OOM killer) leaves its folders behind, so each new
+scratch folder first removes the folders of processes that no longer exist
+(:func:`remove_stale_folders`).
 """
 
+import atexit
+import contextlib
 import os
 import re
+import shutil
 import subprocess
+import tempfile
 import threading
 from pathlib import Path
 
-__all__ = ["LIBSUMO_LOCK", "sumo_home", "sumo_binary", "sumo_version", "run_tool", "strip_header"]
+__all__ = [
+    "LIBSUMO_LOCK",
+    "remove_stale_folders",
+    "run_tool",
+    "scratch_folder",
+    "scratch_folder_for_process",
+    "strip_header",
+    "sumo_binary",
+    "sumo_home",
+    "sumo_version",
+]
 
 LIBSUMO_LOCK = threading.RLock()
 """Held while a libsumo simulation is running in this process."""
@@ -76,3 +98,63 @@ def strip_header(path: Path) -> None:
     path = Path(path)
     text = path.read_text(encoding="utf-8")
     path.write_text(_HEADER.sub("", text, count=1), encoding="utf-8")
+
+
+_SCRATCH = re.compile(r"^topotrack-[a-z]+-(\d+)-")
+
+
+def _process_exists(pid):
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:  # another user's process
+        return True
+    return True
+
+
+def remove_stale_folders(root=None):
+    """Remove the scratch folders of processes that are gone; return how many.
+
+    A folder ``topotrack-<kind>-<pid>-*`` in ``root`` (default the system's temporary
+    folder) is stale when no process ``pid`` exists: its owner was killed before it could
+    clean up. Folders of live processes are left alone, however old.
+    """
+    root = Path(tempfile.gettempdir() if root is None else root)
+    removed = 0
+    for folder in root.glob("topotrack-*-*-*"):
+        match = _SCRATCH.match(folder.name)
+        if match and folder.is_dir() and not _process_exists(int(match.group(1))):
+            shutil.rmtree(folder, ignore_errors=True)
+            removed += 1
+    return removed
+
+
+def _new_folder(kind, root):
+    remove_stale_folders(root)
+    return Path(tempfile.mkdtemp(prefix=f"topotrack-{kind}-{os.getpid()}-", dir=root))
+
+
+@contextlib.contextmanager
+def scratch_folder(kind, root=None):
+    """A fresh scratch folder for one run, removed when the block ends (even on error).
+
+    Examples
+    --------
+    >>> with scratch_folder("doc") as folder:
+    ...     _ = (folder / "routes.xml").write_text("<routes/>")
+    >>> folder.exists()
+    False
+    """
+    folder = _new_folder(kind, root)
+    try:
+        yield folder
+    finally:
+        shutil.rmtree(folder, ignore_errors=True)
+
+
+def scratch_folder_for_process(kind, root=None):
+    """A scratch folder that lives as long as this process (removed at interpreter exit)."""
+    folder = _new_folder(kind, root)
+    atexit.register(shutil.rmtree, folder, True)
+    return folder

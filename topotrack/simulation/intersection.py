@@ -8,16 +8,19 @@ right / the left-lane one turning left. Afterwards their speed behavior
 differs, which the topological behavior classifier can see.
 """
 
-import atexit
 import functools
-import shutil
-import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 
-from ._sumo import LIBSUMO_LOCK, sumo_binary, sumo_home
+from ._sumo import (
+    LIBSUMO_LOCK,
+    scratch_folder,
+    scratch_folder_for_process,
+    sumo_binary,
+    sumo_home,
+)
 from .drivers import CLASS_NAMES, draw_driver_params, vtype_xml
 from .network import INTERSECTION_TLS, build_intersection_network
 from .run import check_seed
@@ -87,8 +90,7 @@ _NET_DIR = None
 def _network(approach_length, exit_length):
     global _NET_DIR
     if _NET_DIR is None:
-        _NET_DIR = tempfile.mkdtemp(prefix="topotrack-intersection-")
-        atexit.register(shutil.rmtree, _NET_DIR, True)
+        _NET_DIR = scratch_folder_for_process("intersection")
     sub = Path(_NET_DIR) / f"{approach_length!r}_{exit_length!r}"
     sub.mkdir(exist_ok=True)
     return build_intersection_network(sub, approach_length=approach_length, exit_length=exit_length)
@@ -269,7 +271,7 @@ def intersection_scenario(
 
     sumo_home()
     net_file = _network(approach_length, exit_length)
-    with tempfile.TemporaryDirectory(prefix="topotrack-trial-") as tmp:
+    with scratch_folder("trial") as tmp:
         rou = Path(tmp) / "trial.rou.xml"
         lines = ["<routes>"]
         for i in range(2):

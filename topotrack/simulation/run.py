@@ -19,14 +19,13 @@ The recipe, end to end (every random choice drawn from one ``seed``):
    ``getPosition3D`` is recorded, and after its last sample it is removed.
 """
 
-import tempfile
 from pathlib import Path
 
 import numpy as np
 
 from topotrack._validation import check_integer
 
-from ._sumo import LIBSUMO_LOCK, sumo_binary, sumo_home, sumo_version
+from ._sumo import LIBSUMO_LOCK, scratch_folder, sumo_binary, sumo_home, sumo_version
 from .drivers import CLASS_NAMES, DRIVER_VARIANTS, draw_driver_params, vtype_xml
 from .network import build_grid_network
 
@@ -156,7 +155,7 @@ def _run_chunk(net_file, sumo_seed, vehicles, n_samples, step_length, sample_int
     emergency = np.zeros(m, dtype=np.int64)
     complete = np.zeros(m, dtype=bool)
     decel = np.array([v[0]["decel"] for v in vehicles])
-    with tempfile.TemporaryDirectory(prefix="topotrack-sumo-") as tmp:
+    with scratch_folder("sumo") as tmp:
         rou = Path(tmp) / "chunk.rou.xml"
         lines = ["<routes>"]
         for i, (params, route, t0) in enumerate(vehicles):
@@ -289,7 +288,7 @@ def generate_behavior_dataset(
     n_chunks = -(-n_paths // chunk_size)
     sumo_seeds = rng.integers(0, 2**31 - 1, size=n_chunks)
 
-    with tempfile.TemporaryDirectory(prefix="topotrack-net-") as tmp:
+    with scratch_folder("net") as tmp:
         net_file = build_grid_network(tmp, **GRID)
         succ, length = _grid_successors(net_file)
         routes = _random_routes(rng, succ, length, n_paths, ROUTE_LENGTH)
