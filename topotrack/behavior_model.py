@@ -209,7 +209,7 @@ def fit_behavior_model(speeds, y, train, *, features, window, frame_rate, seed=0
     speeds = check_array(speeds, "speeds", ndim=2)
     labels = check_array(y, "y", shape=(len(speeds),))
     if not np.all((labels == 0) | (labels == 1)):
-        bad = labels[(labels != 0) & (labels != 1)][0]
+        bad = float(labels[(labels != 0) & (labels != 1)][0])
         raise ParameterError(f"y must hold the labels 0 (normal) and 1 (speeder), got {bad!r}")
     y = labels.astype(int)
     train = np.asarray(train)

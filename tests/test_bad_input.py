@@ -1,0 +1,165 @@
+"""One test per bad-input fault of issue 15: each call now fails with one clear line naming
+the parameter, the rule and the value (on the code before the issue each of these returned a
+wrong number, NaN, or raised an unnamed or internal error).
+
+The cache, timeout and scratch-folder faults are tested beside their modules
+(test_sweep.py, test_reproduce.py, test_simulation.py); ``benchmarks/fuzz_api.py`` counts
+the outcomes of bad calls over the whole public API.
+"""
+
+from types import SimpleNamespace as NS
+
+import numpy as np
+import pytest
+
+from topotrack.behavior_model import fit_behavior_model
+from topotrack.experiments.intersection_trial import run_intersection_trial
+from topotrack.experiments.statistics import newcombe_paired_interval, wilson_interval
+from topotrack.tracking import (
+    AirborneEOSensor,
+    ConstantVelocity,
+    MultipleHypothesisTracker,
+    SpeedDetectionModel,
+    from_moments,
+    predict,
+    update,
+)
+from topotrack.tracking.metrics import evaluate_tracking
+from topotrack.tracking.srif import predict_batch, update_nonlinear_batch
+from topotrack.tracking.stopped import StoppedMode, collapse
+
+STATE = from_moments(np.zeros(2), np.eye(2))
+
+
+def test_a_non_triangular_noise_factor_is_refused():
+    # was accepted, with a log-likelihood of -2.903 where the truth is -2.616
+    L = np.array([[1.0, 0.5], [0.5, 1.0]])
+    with pytest.raises(ValueError, match=r"^noise_cholesky must be lower triangular with a "
+                                         r"nonzero diagonal, got 0.5 above the diagonal"):
+        update(STATE, np.eye(2), [1.0, 0.0], L)
+
+
+@pytest.mark.parametrize(
+    ("call", "name"),
+    [
+        (lambda: update(STATE, [[np.nan, 0.0], [0.0, 1.0]], [1.0, 0.0], np.eye(2)),
+         "measurement_matrix"),
+        (lambda: update(STATE, np.eye(2), [1.0, 0.0], np.diag([1.0, np.inf])), "noise_cholesky"),
+        (lambda: predict(STATE, [[1.0, np.nan], [0.0, 1.0]], np.eye(2)), "transition"),
+        (lambda: predict_batch(np.full((1, 2, 2), np.nan), np.zeros((1, 2)), np.eye(2),
+                               np.eye(2)), "R"),
+        (lambda: update_nonlinear_batch(np.eye(2)[None], np.zeros((1, 2)), lambda x: x,
+                                        lambda x: np.eye(2)[None].repeat(len(x), 0),
+                                        np.zeros((1, 2)), np.diag([np.nan, 1.0])),
+         "noise_cholesky"),
+        (lambda: from_moments([np.nan, 0.0], np.eye(2)), "mean"),
+    ],
+)
+def test_nan_or_inf_in_a_filter_input_is_refused(call, name):
+    # each gave all-NaN states without an error
+    with pytest.raises(ValueError, match=rf"^{name} must hold finite numbers, got (nan|inf)"):
+        call()
+
+
+@pytest.mark.parametrize(
+    ("option", "match"),
+    [
+        ({"clutter_rate": np.inf}, r"^clutter_rate must be a finite number > 0, got inf$"),
+        ({"birth_rate": np.inf}, r"^birth_rate must be a finite number > 0, got inf$"),
+        ({"max_hypotheses": 2.5}, r"^max_hypotheses must be an integer >= 1, got float 2.5$"),
+        ({"max_hypotheses": "3"}, r"^max_hypotheses must be an integer >= 1, got str '3'$"),
+        ({"negative_information": "no"},
+         r"^negative_information must be True or False, got str 'no'$"),
+    ],
+)
+def test_the_tracker_refuses_bad_parameters_when_built(option, match):
+    with pytest.raises(ValueError, match=match):
+        MultipleHypothesisTracker(sensor=AirborneEOSensor(), motion=ConstantVelocity(), **option)
+
+
+def _results(times):
+    return [NS(time=t, tracks=[NS(track_id=1, state=np.zeros(4), confirmed=True)])
+            for t in times]
+
+
+@pytest.mark.parametrize(
+    ("times", "match"),
+    [
+        ([1.0, 0.0], r"^truth_times must be strictly increasing, got 0.0 after 1.0 at index 1$"),
+        ([0.0, 0.0], r"^truth_times must be strictly increasing, got 0.0 after 0.0 at index 1$"),
+        ([0.0, np.nan], r"^truth_times must hold finite numbers, got nan at index 1$"),
+    ],
+)
+def test_evaluate_tracking_refuses_bad_truth_times(times, match):
+    with pytest.raises(ValueError, match=match):
+        evaluate_tracking(truth_times=times, truth_positions=np.zeros((1, 2, 2)),
+                          results=_results([0.0]))
+
+
+def test_evaluate_tracking_refuses_a_run_without_scans():
+    # results=[] scored IDF1 = 1.0 against a truth that was never tracked
+    with pytest.raises(ValueError, match=r"^results must hold the ScanResult of at least one"):
+        evaluate_tracking(truth_times=[0.0, 1.0], truth_positions=np.zeros((1, 2, 2)),
+                          results=[])
+    # scans without any track score what they are: nothing found
+    m = evaluate_tracking(truth_times=[0.0, 1.0], truth_positions=np.zeros((1, 2, 2)),
+                          results=[NS(time=0.0, tracks=[]), NS(time=1.0, tracks=[])])
+    assert (m.idf1, m.missed_truths, m.missed_frames) == (0.0, 1, 2)
+
+
+def test_a_negative_velocity_covariance_is_refused():
+    # returned a detection probability outside [0, 1]
+    with pytest.raises(ValueError, match=r"^velocity_covariance must be symmetric positive "
+                                         r"semidefinite, got smallest eigenvalue -1.0$"):
+        SpeedDetectionModel().expected([1.0, 0.0], -np.eye(2))
+
+
+def test_a_negative_time_step_of_the_stopped_mode_is_refused():
+    # switch(-1) returned negative switching probabilities
+    with pytest.raises(ValueError, match=r"^dt must hold values >= 0, got -1.0$"):
+        StoppedMode().switch(-1.0)
+
+
+def test_a_collapse_weight_outside_the_unit_interval_is_refused():
+    # weight=1.5 gave a covariance that is not positive semidefinite
+    with pytest.raises(ValueError, match=r"^weight must hold values in \[0, 1\], got 1.5 at"):
+        collapse(np.array([1.5]), np.zeros((1, 1)), np.eye(1)[None], np.ones((1, 1)),
+                 np.eye(1)[None])
+
+
+def test_wilson_interval_over_no_trials_is_refused():
+    # was a ZeroDivisionError
+    with pytest.raises(ValueError, match=r"^n must be an integer >= 1, got 0$"):
+        wilson_interval(0.5, 0)
+
+
+def test_the_paired_interval_refuses_a_bad_confidence_and_counts_without_overflow():
+    # confidence=2 gave NaN bounds
+    with pytest.raises(ValueError, match=r"^confidence must be a finite number in \(0, 1\), "
+                                         r"got 2$"):
+        newcombe_paired_interval(1, 2, 3, 4, confidence=2)
+    # uint8 counts overflowed in a + b + c + d (200 + 100 = 44) and gave a rate above 1
+    small = newcombe_paired_interval(*(np.uint8(v) for v in (200, 100, 3, 4)))
+    np.testing.assert_array_equal(small, newcombe_paired_interval(200, 100, 3, 4))
+
+
+def test_behavior_labels_must_be_zero_and_one():
+    # labels {1, 2} fitted a useless model without a word
+    rng = np.random.default_rng(0)
+    speeds = 10.0 + rng.normal(0, 1, (12, 20))
+    train = np.arange(12) < 8
+    with pytest.raises(ValueError, match=r"^y must hold the labels 0 \(normal\) and 1 "
+                                         r"\(speeder\), got 2.0$"):
+        fit_behavior_model(speeds, 1 + np.arange(12) % 2, train, features="summary",
+                           window=10.0, frame_rate=2.0)
+    with pytest.raises(ValueError, match=r"^y must hold both labels 0 and 1 among the "
+                                         r"training rows, got only \[0\]$"):
+        fit_behavior_model(speeds, (np.arange(12) >= 8).astype(int), train,
+                           features="summary", window=10.0, frame_rate=2.0)
+
+
+def test_a_trial_at_an_absurd_frame_rate_is_refused_at_once():
+    # frame_rate=1e4 asked for 600,000 scans and ran for ever
+    with pytest.raises(ValueError, match=r"^frame_rate must be at most 50 frames per second "
+                                         r"for 60 s tracked \(MAX_SCANS = 3000"):
+        run_intersection_trial(0, frame_rate=1e4)
