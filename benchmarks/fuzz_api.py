@@ -6,9 +6,10 @@ worktree to measure that one).
 
 How it works:
 
-1. Every public module of ``topotrack`` (not ``__main__``, not ``_private``) is imported and every name of its
-   ``__all__`` that it defines itself is taken: functions, classes (their constructor) and
-   the public methods of an instance of each class that can be built.
+1. Every public module of ``topotrack`` (not ``__main__``, not ``_private``) is imported
+   and every name of its ``__all__`` that it defines itself is taken: functions, classes
+   (their constructor) and the public methods of an instance of each class that can be
+   built.
 2. A **valid call** is made first, from example arguments chosen by parameter name
    (:data:`EXAMPLES`: ``times`` a 1-D increasing array, ``diagram`` an (n, 2) array, ``seed``
    0...) and each parameter's default. A name whose valid call fails or takes longer than
@@ -103,7 +104,18 @@ def examples():
                 "correction_time": 0.0}
                for s in (1e-4, 3e-4) for k in range(6)
                for i, t in enumerate(("kinematic", "behavior"))]  # fmt: skip
+    from types import SimpleNamespace as NS
+
+    from topotrack.tracking import from_moments
+
+    results = [NS(time=float(t), tracks=[NS(track_id=1, state=np.array([10.0 * t, 0, 10, 0]),
+                                            confirmed=True)]) for t in times]  # fmt: skip
     return {
+        "state": from_moments(np.zeros(4), P), "results": results,
+        "measurement_function": lambda x: np.asarray(x)[..., :2],
+        "jacobian": lambda x: np.broadcast_to(np.eye(2, 4), np.shape(x)[:-1] + (2, 4)),
+        "truth": np.zeros((1, times.size, 2)), "frames": [{1: np.zeros(2)}] * times.size,
+        "states": [from_moments(np.zeros(4), P)] * 2, "dts": np.full(3, 0.5),
         "times": times, "t": times, "frame_times": times[:6], "positions":
         np.column_stack([times * 10.0, times * 0.0]), "values": signal_, "signal": signal_,
         "signals": speeds, "speeds": speeds, "batch": speeds, "x": signal_, "X": speeds,

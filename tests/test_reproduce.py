@@ -204,3 +204,16 @@ def test_a_bad_cell_timeout_is_refused(folders, timeout):
     with pytest.raises(ValueError, match="cell_timeout must be a finite number > 0"):
         reproduce.reproduce(["05_fast"], figure_dir=figs, build_dir=build, notebook_dir=nbs,
                             progress_bar=False, echo=lambda s: None, cell_timeout=timeout)
+
+
+def test_cli_cell_timeout_is_passed_on_and_checked(folders, monkeypatch, capsys):
+    nbs, figs, _ = folders
+    _notebook(nbs, "06_hangs", "import time\ntime.sleep(60)", [], {})
+    monkeypatch.setattr(reproduce.paths, "NOTEBOOKS_DIR", nbs)
+    assert main(["reproduce", "--no-progress", "--figure-dir", str(figs), "--cell-timeout", "2",
+                 "06"]) == 1
+    assert "ran longer than cell_timeout = 2 s" in capsys.readouterr().err
+    with pytest.raises(SystemExit) as exit_:
+        main(["reproduce", "--cell-timeout", "0", "06"])
+    assert exit_.value.code == 2
+    assert "--cell-timeout: must be a number in (0, 1e+07), got '0'" in capsys.readouterr().err

@@ -36,6 +36,7 @@ __all__ = [
     "check_positive",
     "check_probability",
     "check_real",
+    "check_seed",
     "check_spd",
     "check_triangular",
 ]
@@ -150,6 +151,25 @@ def check_real(value, name, *, minimum=None, maximum=None, open_minimum=False,
     ):
         raise ParameterError(f"{name} must be {rule}, got {shown}")
     return x
+
+
+def check_seed(seed, name="seed"):
+    """Return ``seed`` if :func:`numpy.random.default_rng` may take it: an integer >= 0, None,
+    a ``Generator``, ``BitGenerator`` or ``SeedSequence`` (a float, bool or str is refused).
+
+    Examples
+    --------
+    >>> check_seed(7)
+    7
+    >>> check_seed(2.5)
+    Traceback (most recent call last):
+    ...
+    topotrack._validation.ParameterError: seed must be an integer >= 0, got float 2.5
+    """
+    if seed is None or isinstance(seed, (np.random.Generator, np.random.BitGenerator,
+                                         np.random.SeedSequence)):
+        return seed
+    return check_integer(seed, name, minimum=0)
 
 
 def check_positive(value, name, *, allow_inf=False):

@@ -7,7 +7,7 @@ from numbers import Integral, Real
 
 import numpy as np
 
-from topotrack._validation import check_integer
+from topotrack._validation import check_integer, check_seed
 
 __all__ = ["HeldOutSplits", "held_out_splits"]
 
@@ -128,7 +128,7 @@ def held_out_splits(y, *, train_sizes, n_repeats=10, test_size=0.3, seed=0):
         )
     if list(sizes) != sorted(set(sizes)):
         raise ValueError(f"train_sizes must be increasing and distinct; got {list(sizes)}")
-    rng = np.random.default_rng(seed)
+    rng = np.random.default_rng(check_seed(seed))
     everything = np.arange(n)
     test = _stratified_sample(everything, y, n_test, rng)
     pool = np.setdiff1d(everything, test)

@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from topotrack._validation import check_integer
+from topotrack._validation import check_integer, check_seed
 from topotrack.distances import bottleneck, wasserstein
 from topotrack.persistence import sublevel_diagram
 
@@ -58,7 +58,7 @@ def stability_curve(values, noise_levels, *, n_trials=5, seed=0, p=2):
     if not np.all(np.isfinite(levels)) or np.any(levels < 0):
         raise ValueError(f"noise_levels must be finite and >= 0, got {noise_levels!r}")
     check_integer(n_trials, "n_trials", minimum=1)
-    rng = np.random.default_rng(seed)
+    rng = np.random.default_rng(check_seed(seed))
     clean = sublevel_diagram(values)
     rows = []
     for level in levels:

@@ -28,7 +28,7 @@ from joblib import Parallel, delayed
 from sklearn.base import clone
 from tqdm.auto import tqdm
 
-from topotrack._validation import check_integer
+from topotrack._validation import check_integer, check_seed
 from topotrack.experiments.evaluation import evaluate
 from topotrack.experiments.splits import held_out_splits
 from topotrack.features import BinnedDiagram
@@ -275,7 +275,7 @@ def _study(
     binner = BinnedDiagram() if binner is None else binner
     # Fail on bad splits here, before any worker starts (held_out_splits words the error).
     held_out_splits(y, train_sizes=[train_size], n_repeats=1, test_size=test_size, seed=seed)
-    children = np.random.SeedSequence(seed).spawn(n_runs)
+    children = np.random.SeedSequence(check_seed(seed)).spawn(n_runs)
     jobs = (
         delayed(_run)(
             signals, y, pairs, child, test_size, int(train_size), models, binner, augmented,

@@ -6,6 +6,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from topotrack._validation import check_array, check_positive, check_real
+
 __all__ = ["Truth", "crossing_truth", "stop_and_go_truth"]
 
 
@@ -40,6 +42,11 @@ def crossing_truth(*, speed=10.0, angle=np.pi / 2, duration=30.0, dt=0.1, offset
     array([[0., 0.],
            [0., 0.]])
     """
+    speed = check_real(speed, "speed")
+    angle = check_real(angle, "angle")
+    duration = check_positive(duration, "duration")
+    dt = check_positive(dt, "dt")
+    offset = check_real(offset, "offset")
     times = np.arange(0.0, duration + dt / 2, dt)
     s = speed * (times - duration / 2)
     d1 = np.array([np.cos(angle), np.sin(angle)])
@@ -64,8 +71,14 @@ def stop_and_go_truth(
     >>> bool(np.allclose(truth.positions[:, :, 1].max(axis=1), [0.0, 6.0]))
     True
     """
+    speeds = check_array(speeds, "speeds", ndim=1, min_size=1, minimum=0.0, open_minimum=True)
+    gap = check_real(gap, "gap")
+    stop = check_real(stop, "stop", minimum=0.0)
+    decel = check_positive(decel, "decel")
+    approach = check_positive(approach, "approach")
+    dt = check_positive(dt, "dt")
     profiles = []
-    for v in speeds:
+    for v in speeds.tolist():
         t_brake = v / decel
         d_brake = v * t_brake / 2
         t0 = approach / v
