@@ -388,6 +388,9 @@ class MultipleHypothesisTracker:
             check_integer(self.k_best, "k_best", minimum=1)
         check_probability(self.gate_probability, "gate_probability", open_low=True,
                           open_high=True)  # fmt: skip
+        if not hasattr(self.sensor, "clutter_rate") or not hasattr(self.sensor, "measure"):
+            raise ParameterError(f"sensor must be a sensor model such as AirborneEOSensor, "
+                                 f"got {type(self.sensor).__name__} {self.sensor!r:.60}")
         rate = self.sensor.clutter_rate if self.clutter_rate is None else self.clutter_rate
         check_positive(rate, "clutter_rate")
         check_positive(self.birth_rate, "birth_rate")
