@@ -445,12 +445,15 @@ def test_large_orders_do_not_underflow():
 @given(
     diagrams(max_size=6),
     diagrams(max_size=6),
-    st.sampled_from([1e-200, 1e-100, 1e100, 1e250]),
+    st.sampled_from([2.0**-660, 2.0**-330, 2.0**330, 2.0**830]),  # about 1e-200 ... 1e250
     st.sampled_from([(1, INF), (2, INF), (2, 2), (7, 1), (INF, INF)]),
 )
 def test_distances_scale_with_the_diagrams(a, b, scale, order):
     # W_p(s a, s b) = s W_p(a, b): large values do not overflow into an infeasible problem,
-    # small ones do not underflow to 0. The property is one of real numbers: a subnormal
+    # small ones do not underflow to 0. Powers of two scale every coordinate exactly: with
+    # s = 1e-200, b = [[3, 3.00000012]] rounds differently once scaled, and the lifetime's
+    # cancellation turns that into a 7e-10 relative change (hypothesis found it), an input
+    # rounding, not the distance's. The property is one of real numbers: a subnormal
     # input (below 2.2e-308, e.g. a lifetime 5e-324) has no relative precision, and the
     # unscaled distance itself rounds (half of 5e-324 is 0), so such examples test nothing.
     tiny = np.finfo(float).tiny
