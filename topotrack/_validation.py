@@ -24,6 +24,8 @@ from __future__ import annotations
 
 import functools
 import numbers
+import os
+from pathlib import Path
 
 import numpy as np
 
@@ -33,9 +35,14 @@ __all__ = [
     "check_bool",
     "check_increasing",
     "check_integer",
+    "check_integer_array",
+    "check_labels",
+    "check_n_jobs",
+    "check_path",
     "check_positive",
     "check_probability",
     "check_real",
+    "check_records",
     "check_seed",
     "check_spd",
     "check_triangular",
@@ -424,4 +431,134 @@ def check_triangular(value, name, *, lower=False, ndim=None, size=None):
     if np.any(diagonal == 0.0):
         k = int(np.argmax(diagonal == 0.0)) % n
         raise ParameterError(f"{name} must be {rule}, got a zero at diagonal entry {k}")
+    return arr
+
+
+def check_path(value, name="path"):
+    """Return ``value`` as a :class:`~pathlib.Path` if it is a non-empty str or path-like.
+
+    Examples
+    --------
+    >>> check_path("table.csv")
+    PosixPath('table.csv')
+    >>> check_path(42)
+    Traceback (most recent call last):
+    ...
+    topotrack._validation.ParameterError: path must be a file path (str or os.PathLike), got 42
+    >>> check_path("")
+    Traceback (most recent call last):
+    ...
+    topotrack._validation.ParameterError: path must be a non-empty file path, got str ''
+    """
+    if not isinstance(value, (str, os.PathLike)):
+        raise ParameterError(f"{name} must be a file path (str or os.PathLike), got {_got(value)}")
+    if os.fspath(value) == "":
+        raise ParameterError(f"{name} must be a non-empty file path, got {_got(value)}")
+    return Path(value)
+
+
+def check_records(value, name="records", *, min_size=0):
+    """Return ``value`` as a list if it is a sequence of dicts (at least ``min_size``).
+
+    Examples
+    --------
+    >>> check_records([{"seed": 0}], "rows", min_size=1)
+    [{'seed': 0}]
+    >>> check_records([], "rows", min_size=1)
+    Traceback (most recent call last):
+    ...
+    topotrack._validation.ParameterError: rows must be a list of at least 1 dict, got list []
+    >>> check_records(None)
+    Traceback (most recent call last):
+    ...
+    topotrack._validation.ParameterError: records must be a list of dicts, got NoneType None
+    """
+    rule = "a list of dicts" if not min_size else (
+        f"a list of at least {min_size} dict{'s' * (min_size != 1)}")
+    if isinstance(value, (str, bytes, dict)) or not hasattr(value, "__iter__") or \
+            not hasattr(value, "__len__"):
+        raise ParameterError(f"{name} must be {rule}, got {_got(value)}")
+    out = list(value)
+    if len(out) < min_size:
+        raise ParameterError(f"{name} must be {rule}, got {_got(value)}")
+    for i, r in enumerate(out):
+        if not isinstance(r, dict):
+            raise ParameterError(f"{name} must be {rule}, got {_got(r)} at index {i}")
+    return out
+
+
+def check_labels(value, name="y"):
+    """Return ``value`` as an array of class labels: integers, bools, strings or finite floats.
+
+    Object arrays (a label of any type) and NaN or infinite labels are refused.
+
+    Examples
+    --------
+    >>> check_labels([0, 1, 1])
+    array([0, 1, 1])
+    >>> check_labels([0.0, float("inf")])
+    Traceback (most recent call last):
+    ...
+    topotrack._validation.ParameterError: y must hold finite numbers, got inf at index 1
+    """
+    if isinstance(value, (str, bytes)):
+        raise ParameterError(f"{name} must be an array of class labels, got {_got(value)}")
+    arr = np.asarray(value)
+    if arr.dtype.kind not in "biufU":
+        raise ParameterError(f"{name} must hold class labels (numbers or strings), got an "
+                             f"array of dtype {arr.dtype}")  # fmt: skip
+    if arr.dtype.kind == "f":
+        check_array(arr, name)
+    return arr
+
+
+def check_n_jobs(value, name="n_jobs"):
+    """Return ``value`` if joblib may take it: None or a nonzero integer (-1: every core).
+
+    Examples
+    --------
+    >>> check_n_jobs(-1)
+    -1
+    >>> check_n_jobs(2.5)
+    Traceback (most recent call last):
+    ...
+    topotrack._validation.ParameterError: n_jobs must be a nonzero integer or None, got float 2.5
+    """
+    if value is None:
+        return None
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Integral):
+        raise ParameterError(f"{name} must be a nonzero integer or None, got "
+                             f"{type(value).__name__} {value!r}")  # fmt: skip
+    if value == 0:
+        raise ParameterError(f"{name} must be a nonzero integer or None, got 0")
+    return int(value)
+
+
+def check_integer_array(value, name, *, ndim=None, minimum=None):
+    """Return ``value`` as an int64 array if it has an integer dtype (bools and floats refused).
+
+    Examples
+    --------
+    >>> check_integer_array([[3, 4], [-1, 4]], "matches", ndim=2, minimum=-1)
+    array([[ 3,  4],
+           [-1,  4]])
+    >>> check_integer_array([[3.0, 4.0]], "matches")
+    Traceback (most recent call last):
+    ...
+    topotrack._validation.ParameterError: matches must hold integers, got an array of dtype float64
+    """
+    if isinstance(value, (str, bytes)):
+        raise ParameterError(f"{name} must hold integers, got {_got(value)}")
+    try:
+        arr = np.asarray(value)
+    except ValueError as err:  # ragged nested sequences
+        raise ParameterError(f"{name} must be a rectangular array of integers, got "
+                             f"{_got(value)} ({err})") from err  # fmt: skip
+    if arr.dtype.kind not in "iu":
+        raise ParameterError(f"{name} must hold integers, got an array of dtype {arr.dtype}")
+    if ndim is not None and arr.ndim != ndim:
+        raise ParameterError(f"{name} must be {ndim}-D, got shape {arr.shape}")
+    arr = arr.astype(np.int64, copy=False)
+    if minimum is not None and arr.size and arr.min() < minimum:
+        _refuse_entry(arr, arr < minimum, name, f"values >= {minimum:g}")
     return arr

@@ -23,6 +23,15 @@ import time
 import numpy as np
 
 from topotrack import datasets
+from topotrack._validation import (
+    ParameterError,
+    check_array,
+    check_integer,
+    check_n_jobs,
+    check_positive,
+    check_real,
+    check_seed,
+)
 from topotrack.behavior_model import FEATURE_KINDS, BehaviorModels, fit_behavior_model
 from topotrack.experiments.scenario import (
     behavior_smoother,
@@ -149,11 +158,13 @@ def training_speeds(*, windows, sigma_angles, frame_rate=2.0, burn_in=10.0, seed
         ``speeds`` {window: (n, round(window * frame_rate) + 1) array},
         ``target`` (n,), ``path`` (n,) path index, ``sigma_angle`` (n,).
     """
-    windows = [float(w) for w in windows]
-    if not windows or min(windows) <= 0:
-        raise ValueError(f"windows must be positive seconds, got {windows!r}")
-    if burn_in < 0:
-        raise ValueError(f"burn_in must be >= 0 seconds, got {burn_in!r}")
+    windows = [float(w) for w in check_array(windows, "windows", ndim=1, min_size=1,
+                                             minimum=0.0, open_minimum=True)]  # fmt: skip
+    sigma_angles = check_array(sigma_angles, "sigma_angles", ndim=1, min_size=1, minimum=0.0,
+                               open_minimum=True)  # fmt: skip
+    frame_rate = check_positive(frame_rate, "frame_rate")
+    burn_in = check_real(burn_in, "burn_in", minimum=0.0)
+    check_seed(seed)
     data = datasets.load_behavior_dataset() if data is None else data
     motion = default_motion() if motion is None else motion
     stop = default_stopped_mode() if stopped_mode else None
@@ -215,8 +226,9 @@ def intersection_training_seeds(n_scenarios, *, root=None):
 
     ``root`` (default :data:`INTERSECTION_TRAINING_ROOT`) gives another disjoint family.
     """
-    root = INTERSECTION_TRAINING_ROOT if root is None else int(root)
-    children = np.random.SeedSequence(root).spawn(int(n_scenarios))
+    n_scenarios = check_integer(n_scenarios, "n_scenarios", minimum=0)
+    root = INTERSECTION_TRAINING_ROOT if root is None else check_integer(root, "root", minimum=0)
+    children = np.random.SeedSequence(root).spawn(n_scenarios)
     return [int(c.generate_state(1)[0] & 0x7FFFFFFF) for c in children]
 
 
@@ -248,12 +260,41 @@ def intersection_speeds(*, n_scenarios, windows, sigma_angles, frame_rate=2.0, l
 
     from topotrack.simulation import intersection_scenario
 
-    windows = [float(w) for w in windows]
+    n_scenarios = check_integer(n_scenarios, "n_scenarios", minimum=1)
+    windows = [float(w) for w in check_array(windows, "windows", ndim=1, min_size=1,
+                                             minimum=0.0, open_minimum=True)]  # fmt: skip
+    sigma_angles = check_array(sigma_angles, "sigma_angles", ndim=1, min_size=1, minimum=0.0,
+                               open_minimum=True)  # fmt: skip
+    frame_rate = check_positive(frame_rate, "frame_rate")
+    lead = check_real(lead, "lead", minimum=0.0)
+    after = check_real(after, "after", minimum=0.0)
+    every = check_positive(every, "every")
+    if round(every * frame_rate) < 1:
+        raise ParameterError(f"every must round to at least one frame (1 / frame_rate = "
+                             f"{1.0 / frame_rate:g} s), got {every!r}")  # fmt: skip
+    min_age = check_real(min_age, "min_age", minimum=0.0)
+    check_seed(seed)
+    check_n_jobs(n_jobs)
+    n_frames = int(round((lead + after) * frame_rate)) + 1
+    n_max = int(round(max(windows) * frame_rate)) + 1
+    if max(int(round(min_age * frame_rate)), n_max - 1) >= n_frames:
+        raise ParameterError(
+            f"min_age and windows must leave a window end within lead + after = "
+            f"{lead + after:g} s, got min_age={min_age!r}, longest window {max(windows)!r} s"
+        )
     motion = default_motion() if motion is None else motion
     stop = default_stopped_mode() if stopped_mode else None
     seeds = intersection_training_seeds(n_scenarios, root=root)
     trials = Parallel(n_jobs=n_jobs)(delayed(intersection_scenario)(s) for s in seeds)
-    n_frames = int(round((lead + after) * frame_rate)) + 1
+    span = (n_frames - 1) / frame_rate
+    if not any(tr.t_intersection - lead >= tr.times[0] and
+               tr.t_intersection - lead + span <= tr.times[-1] for tr in trials):
+        raise ParameterError(
+            f"lead and after must fit in a scenario run (lead + after = {lead + after:g} s; "
+            f"the longest of the {len(trials)} runs is "
+            f"{max(tr.times[-1] - tr.times[0] for tr in trials):g} s), got lead={lead!r}, "
+            f"after={after!r}"
+        )
     local = np.arange(n_frames) / frame_rate
     xy, target = [], []
     for trial in trials:
@@ -280,7 +321,6 @@ def intersection_speeds(*, n_scenarios, windows, sigma_angles, frame_rate=2.0, l
     smoother = behavior_smoother(motion) if smoothing else None
     # windows end every `every` s once the track is `min_age` s old and the longest window
     # fits, the same ends for every length (rows line up across lengths: end-major order)
-    n_max = int(round(max(windows) * frame_rate)) + 1
     first = max(int(round(min_age * frame_rate)), n_max - 1)
     keep_ends = list(range(first, n_frames, int(round(every * frame_rate))))
     out = {}

@@ -50,7 +50,7 @@ import numpy as np
 from sklearn.model_selection import GridSearchCV, StratifiedKFold
 from sklearn.pipeline import Pipeline
 
-from topotrack._validation import check_integer
+from topotrack._validation import check_integer, check_labels
 from topotrack.experiments.evaluation import seeded_clone
 from topotrack.features import BinnedDiagram, check_diagrams
 from topotrack.models import make_models
@@ -120,6 +120,7 @@ def lifetime_contrast(diagrams, y, *, quantiles=(0.1, 0.25, 0.5, 0.75, 0.9, 0.95
         raise ValueError(
             f"y must hold one label per diagram ({len(diagrams)}); got shape {y.shape}"
         )
+    check_labels(y)
     q = np.asarray(quantiles, dtype=float)
     if q.ndim != 1 or q.size == 0 or not np.all((q >= 0) & (q <= 1)):
         raise ValueError(f"quantiles must be a non-empty sequence in [0, 1]; got {quantiles!r}")

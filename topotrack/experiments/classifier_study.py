@@ -23,11 +23,11 @@ from __future__ import annotations
 import csv
 from dataclasses import dataclass
 from itertools import combinations
-from pathlib import Path
 
 import numpy as np
 from scipy import stats
 
+from topotrack._validation import check_path, check_records
 from topotrack.behavior import behavior_functions
 from topotrack.experiments.baselines import baseline_curves
 from topotrack.experiments.behavior_training import training_speeds
@@ -222,7 +222,8 @@ def study_table(results, *, train_size=None):
 
 def write_study_csv(rows, path):
     """Write the study table (:func:`study_table`) to ``path`` as CSV; returns the path."""
-    path = Path(path)
+    rows = check_records(rows, "rows", min_size=1)
+    path = check_path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     with path.open("w", newline="", encoding="utf-8") as fh:
         writer = csv.DictWriter(fh, fieldnames=list(rows[0]), lineterminator="\n")

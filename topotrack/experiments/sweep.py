@@ -39,6 +39,7 @@ import numpy as np
 from tqdm.auto import tqdm
 
 from topotrack import paths
+from topotrack._validation import check_path, check_records
 
 __all__ = [
     "BACKENDS",
@@ -295,7 +296,8 @@ def deterministic_view(records):
     NaN never equals NaN, so compare two views with :func:`table_digest`, or
     through JSON, not with ``==``.
     """
-    return [{k: v for k, v in r.items() if k not in NONDETERMINISTIC} for r in records]
+    return [{k: v for k, v in r.items() if k not in NONDETERMINISTIC}
+            for r in check_records(records)]
 
 
 def table_digest(records):
@@ -318,10 +320,9 @@ def write_csv(records, path):
 
     Floats are written with ``repr`` (exact round trip); NaN as ``nan``.
     """
-    if not records:
-        raise ValueError("records must not be empty; there is no table to write")
+    records = check_records(records, min_size=1)
     columns = list(dict.fromkeys(k for r in records for k in r))
-    path = Path(path)
+    path = check_path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     with path.open("w", newline="") as f:
         writer = csv.DictWriter(f, fieldnames=columns, restval="")

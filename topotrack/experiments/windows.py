@@ -28,7 +28,7 @@ from joblib import Parallel, delayed
 from sklearn.base import clone
 from tqdm.auto import tqdm
 
-from topotrack._validation import check_integer, check_seed
+from topotrack._validation import check_integer, check_labels, check_n_jobs, check_seed
 from topotrack.experiments.evaluation import evaluate
 from topotrack.experiments.splits import held_out_splits
 from topotrack.features import BinnedDiagram
@@ -65,7 +65,7 @@ def _check_signals(signals, y):
         raise ValueError("signals must be finite; got NaN or inf values")
     if y is None:
         return signals, None
-    y = np.asarray(y)
+    y = check_labels(y)
     if y.shape != (signals.shape[0],):
         raise ValueError(
             f"y must hold one label per path, shape ({signals.shape[0]},); got shape {y.shape}"
@@ -256,6 +256,7 @@ def _study(
     seed, n_jobs, progress,
 ):
     check_integer(n_runs, "n_runs", minimum=1)
+    check_n_jobs(n_jobs)
     n = y.size
     n_classes = np.unique(y).size
     n_test = _n_test(n, test_size)
