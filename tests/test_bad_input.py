@@ -163,3 +163,170 @@ def test_a_trial_at_an_absurd_frame_rate_is_refused_at_once():
     with pytest.raises(ValueError, match=r"^frame_rate must be at most 50 frames per second "
                                          r"for 60 s tracked \(MAX_SCANS = 3000"):
         run_intersection_trial(0, frame_rate=1e4)
+
+
+# ------------------------------------------------- second pass (the fuzz's leftovers)
+
+
+@pytest.mark.parametrize(
+    ("option", "match"),
+    [
+        ({"frame_rate": 0.0}, r"^frame_rate must be a finite number > 0, got 0.0$"),
+        ({"frame_rate": -1.0}, r"^frame_rate must be a finite number > 0, got -1.0$"),
+        ({"sigma_angles": []}, r"^sigma_angles must hold at least 1 value, got shape \(0,\)$"),
+        ({"n_scenarios": 0}, r"^n_scenarios must be an integer >= 1, got 0$"),
+        ({"seed": 2.5}, r"^seed must be an integer >= 0, got float 2.5$"),
+        ({"every": 0.0}, r"^every must be a finite number > 0, got 0.0$"),
+        ({"every": 0.1}, r"^every must round to at least one frame"),
+        ({"windows": [np.nan]}, r"^windows must hold finite numbers, got nan at index 0$"),
+        ({"min_age": 1e300}, r"^min_age and windows must leave a window end within lead \+ "),
+        ({"n_jobs": 2.5}, r"^n_jobs must be a nonzero integer or None, got float 2.5$"),
+    ],
+)
+def test_intersection_speeds_names_a_bad_parameter_before_running_a_scenario(option, match):
+    # frame_rate <= 0 and empty sigma_angles were IndexErrors, the others unnamed numpy errors
+    from topotrack.experiments.behavior_training import intersection_speeds
+
+    args = {"n_scenarios": 2, "windows": [10.0], "sigma_angles": [3e-4]} | option
+    with pytest.raises(ValueError, match=match):
+        intersection_speeds(**args)
+
+
+def test_intersection_training_seeds_refuses_a_negative_count():
+    # was an OverflowError from numpy ("can't convert negative value to uint32_t")
+    from topotrack.experiments.behavior_training import intersection_training_seeds
+
+    with pytest.raises(ValueError, match=r"^n_scenarios must be an integer >= 0, got -1$"):
+        intersection_training_seeds(-1)
+    assert intersection_training_seeds(0) == []
+
+
+@pytest.mark.parametrize(
+    ("y", "match"),
+    [
+        (np.array([0.0, 1.0], dtype=object),
+         r"^y must hold class labels \(numbers or strings\), got an array of dtype object$"),
+        ([0.0, np.inf], r"^y must hold finite numbers, got inf at index 1$"),
+    ],
+)
+def test_lifetime_contrast_refuses_object_and_infinite_labels(y, match):
+    # an object array was an AttributeError ('float' object has no attribute 'item'),
+    # an inf label a class of its own with NaN statistics
+    from topotrack.experiments.binning import lifetime_contrast
+
+    with pytest.raises(ValueError, match=match):
+        lifetime_contrast([[[0.0, 1.0]], [[0.0, 2.0]]], y)
+
+
+def test_window_length_curve_refuses_an_infinite_label():
+    # was an IndexError deep in the error bookkeeping
+    from topotrack.experiments.windows import window_length_curve
+
+    y = np.repeat([0.0, 1.0], 10)
+    y[-1] = np.inf
+    with pytest.raises(ValueError, match=r"^y must hold finite numbers, got inf at index 19$"):
+        window_length_curve(np.zeros((20, 10)), y, n_runs=1)
+
+
+@pytest.mark.parametrize("module", ["classifier_study", "sweep"])
+def test_the_csv_writers_refuse_no_rows_and_a_non_path(module, tmp_path):
+    # write_study_csv([]) was an IndexError; path=42 a TypeError from pathlib, path="" an
+    # IsADirectoryError
+    import importlib
+
+    mod = importlib.import_module(f"topotrack.experiments.{module}")
+    write = mod.write_study_csv if module == "classifier_study" else mod.write_csv
+    rows = [{"a": 1.0}]
+    with pytest.raises(ValueError, match=r"must be a list of at least 1 dict, got list \[\]$"):
+        write([], tmp_path / "x.csv")
+    with pytest.raises(ValueError, match=r"^path must be a file path \(str or os.PathLike\), "
+                                         r"got 42$"):
+        write(rows, 42)
+    with pytest.raises(ValueError, match=r"^path must be a non-empty file path, got str ''$"):
+        write(rows, "")
+    assert write(rows, tmp_path / "x.csv").read_text().splitlines()[0] == "a"
+
+
+@pytest.mark.parametrize("detection", [None, 3.0])
+def test_the_stopped_mode_names_a_detection_model_without_expected(detection):
+    # was an AttributeError: 'NoneType' object has no attribute 'expected'
+    with pytest.raises(ValueError, match=r"^detection must be a detection model with an "
+                                         r"expected\(velocity_mean, velocity_covariance\)"):
+        StoppedMode().detection_probability(detection)
+
+
+@pytest.mark.parametrize(
+    ("call", "match"),
+    [
+        (lambda: __import__("topotrack.behavior", fromlist=["x"]).sliding_windows(
+            [1.0, np.nan, 3.0], 2), r"^values must hold finite numbers, got nan at index 1$"),
+        (lambda: SpeedDetectionModel().pd([np.nan]),
+         r"^speed must hold finite numbers, got nan at index 0$"),
+        (lambda: SpeedDetectionModel().pd([-1.0]), r"^speed must hold values >= 0, got -1.0"),
+        (lambda: __import__("topotrack.tracking", fromlist=["x"]).wrap_angle([np.inf]),
+         r"^a must hold finite numbers, got inf at index 0$"),
+        (lambda: StoppedMode().prior([np.nan], 1.0),
+         r"^p_stop must hold finite numbers, got nan at index 0$"),
+        (lambda: StoppedMode().prior([1.5], 1.0), r"^p_stop must hold values in \[0, 1\], got 1.5"),
+    ],
+)
+def test_nan_where_no_nan_belongs_is_refused(call, match):
+    # each returned NaN (or a probability outside [0, 1]) without an error
+    with pytest.raises(ValueError, match=match):
+        call()
+
+
+def test_inf_speed_is_still_a_valid_detection_probability():
+    assert SpeedDetectionModel().pd([np.inf]).tolist() == [0.95]
+
+
+@pytest.mark.parametrize(
+    ("fields", "match"),
+    [
+        (([0.0, np.nan], np.zeros((2, 4)), np.stack([np.eye(4)] * 2)),
+         r"^times must hold finite numbers, got nan at index 1$"),
+        (([1.0, 0.0], np.zeros((2, 4)), np.stack([np.eye(4)] * 2)),
+         r"^times must be strictly increasing, got 0.0 after 1.0 at index 1$"),
+        (([0.0, 1.0], np.full((2, 4), np.inf), np.stack([np.eye(4)] * 2)),
+         r"^means must hold finite numbers, got inf at index \(0, 0\)$"),
+        (([0.0, 1.0], np.zeros((3, 4)), np.stack([np.eye(4)] * 3)),
+         r"^means must have shape \(2, n\), got shape \(3, 4\)$"),
+        (([0.0, 1.0], np.zeros((2, 4)), np.full((2, 4, 4), np.nan)),
+         r"^covariances must hold finite numbers, got nan at index \(0, 0, 0\)$"),
+    ],
+)
+def test_a_history_built_by_hand_is_checked(fields, match):
+    # History and SmoothedHistory took NaN, inf and mismatched shapes silently
+    from topotrack.tracking.smoother import History, SmoothedHistory
+
+    with pytest.raises(ValueError, match=match):
+        History(*fields)
+    if fields[0] == [0.0, 1.0]:
+        with pytest.raises(ValueError, match=match if "means must have" not in match
+                           else r"^covariances must have shape \(3, 4, 4\)"):
+            SmoothedHistory(fields[1], fields[2] if "means must have" not in match
+                            else np.stack([np.eye(4)] * 2))
+
+
+@pytest.mark.parametrize(
+    ("args", "match"),
+    [
+        (([[3, 4]] * 4, [0.0, 1.0, 2.0, 3.0], np.nan),
+         r"^t_intersection must be a finite number, got nan$"),
+        (([[3, 4]] * 4, [0.0, 1.0, 2.0, 3.0], 0.0),
+         r"^t_intersection must be in \(frame_times\[0\], frame_times\[-1\]\] = \(0.0, 3.0\], "
+         r"got 0.0$"),
+        (([[3, 4]] * 4, [0.0, 1.0, 2.0, 3.0], 1e300), r"^t_intersection must be in"),
+        (([[3.0, np.inf]] * 4, [0.0, 1.0, 2.0, 3.0], 1.5),
+         r"^matches must hold integers, got an array of dtype float64$"),
+        (([[3, 4]] * 4, [3.0, 2.0, 1.0, 0.0], 1.5),
+         r"^frame_times must be strictly increasing, got 2.0 after 3.0 at index 1$"),
+    ],
+)
+def test_correction_time_refuses_what_it_cannot_answer(args, match):
+    # each returned NaN, which reads as "never corrected"
+    from topotrack.experiments.intersection_trial import correction_time
+
+    matches, t, t_int = args
+    with pytest.raises(ValueError, match=match):
+        correction_time(np.array(matches), t, t_int)

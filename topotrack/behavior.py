@@ -29,7 +29,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from topotrack._validation import check_integer
+from topotrack._validation import check_array, check_integer
 
 __all__ = [
     "velocity",
@@ -286,7 +286,7 @@ def sliding_windows(values, length, *, step=1):
     Parameters
     ----------
     values : (n,) array-like
-        A behavior function.
+        A behavior function (finite real numbers).
     length : int
         Window length in samples, ``1 <= length <= n``.
     step : int, default=1
@@ -303,9 +303,7 @@ def sliding_windows(values, length, *, step=1):
     array([[1., 2., 3.],
            [3., 4., 5.]])
     """
-    values = np.asarray(values, dtype=float)
-    if values.ndim != 1:
-        raise ValueError(f"values must be 1-D, got shape {values.shape}")
+    values = check_array(values, "values", ndim=1)
     check_integer(length, "length", minimum=1)
     check_integer(step, "step", minimum=1)
     if length > values.size:

@@ -76,7 +76,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from topotrack._validation import ParameterError, check_positive
+from topotrack._validation import (
+    ParameterError,
+    check_increasing,
+    check_integer_array,
+    check_positive,
+    check_real,
+)
 from topotrack.datasets import load_behavior_models
 from topotrack.experiments.scenario import (
     make_sensor,
@@ -193,7 +199,17 @@ def correction_time(matches, frame_times, t_intersection, t_reference=None):
     >>> m = np.array([[3, 4], [3, 4], [4, 3], [3, 4]])
     >>> correction_time(m, [0.0, 1.0, 2.0, 3.0], 0.5)
     2.5
+
+    ``t_intersection`` must lie in ``(frame_times[0], frame_times[-1]]``: a frame before it
+    to take the reference tracks from, a frame at or after it to judge.
     """
+    t = check_increasing(frame_times, "frame_times")
+    t_intersection = check_real(t_intersection, "t_intersection")
+    if not t[0] < t_intersection <= t[-1]:
+        raise ParameterError(
+            f"t_intersection must be in (frame_times[0], frame_times[-1]] = ({float(t[0])!r}, "
+            f"{float(t[-1])!r}], got {t_intersection!r}"
+        )
     right = association_right(matches, frame_times, t_intersection, t_reference)
     return _correction_time(right, frame_times, t_intersection)
 
@@ -210,11 +226,14 @@ def association_right(matches, frame_times, t_intersection, t_reference=None):
     >>> association_right(m, [0.0, 1.0, 2.0, 3.0], 0.5).tolist()
     [True, True, False, False]
     """
-    matches = np.asarray(matches)
-    t = np.asarray(frame_times, dtype=float)
+    matches = check_integer_array(matches, "matches", ndim=2, minimum=-1)
+    t = check_increasing(frame_times, "frame_times")
     if t.shape != (matches.shape[0],):
-        raise ValueError(f"frame_times must have shape ({matches.shape[0]},), got {t.shape}")
-    t_reference = t_intersection if t_reference is None else t_reference
+        raise ValueError(f"frame_times must have shape ({matches.shape[0]},) (one time per row "
+                         f"of matches {matches.shape}), got {t.shape}")  # fmt: skip
+    t_intersection = check_real(t_intersection, "t_intersection")
+    t_reference = t_intersection if t_reference is None else check_real(t_reference,
+                                                                         "t_reference")
     if t_reference > t_intersection:
         raise ValueError(
             f"t_reference must be <= t_intersection ({t_intersection!r}), got {t_reference!r}"

@@ -35,6 +35,7 @@ from topotrack._validation import (
     check_array,
     check_bool,
     check_increasing,
+    check_integer_array,
     check_positive,
     check_real,
 )
@@ -186,12 +187,14 @@ def association_correct(matches, frame_times, t_intersection):
     >>> association_correct(m, [0.0, 1.0, 2.0], 0.5).tolist()
     [False, False]
     """
-    matches = np.asarray(matches)
-    t = np.asarray(frame_times, dtype=float)
+    matches = check_integer_array(matches, "matches", ndim=2, minimum=-1)
+    t = check_increasing(frame_times, "frame_times")
     if t.shape != (matches.shape[0],):
         raise ValueError(
-            f"frame_times must have shape ({matches.shape[0]},), got {t.shape}"
+            f"frame_times must have shape ({matches.shape[0]},) (one time per row of matches "
+            f"{matches.shape}), got {t.shape}"
         )
+    t_intersection = check_real(t_intersection, "t_intersection")
     out = np.zeros(matches.shape[1], dtype=bool)
     for v in range(matches.shape[1]):
         before = np.flatnonzero((t < t_intersection) & (matches[:, v] >= 0))

@@ -27,13 +27,18 @@ __all__ = ["AirborneEOSensor", "PlanarTerrain", "SpeedDetectionModel", "wrap_ang
 
 
 def wrap_angle(a):
-    """Wrap angles to :math:`[-\\pi, \\pi)`.
+    """Wrap angles (radians, finite) to :math:`[-\\pi, \\pi)`.
 
     Examples
     --------
     >>> float(wrap_angle(3 * np.pi / 2))
     -1.5707963267948966
     """
+    return _wrap(check_array(a, "a"))
+
+
+def _wrap(a):
+    """:func:`wrap_angle` without the check, for the measurement model's inner calls."""
     return (np.asarray(a, dtype=float) + np.pi) % (2.0 * np.pi) - np.pi
 
 
@@ -127,8 +132,8 @@ class SpeedDetectionModel:
             )
 
     def pd(self, speed):
-        """:math:`P_D(v)` for speeds ``speed`` (any shape, m/s)."""
-        v = np.asarray(speed, dtype=float)
+        """:math:`P_D(v)` for speeds ``speed`` (any shape, m/s >= 0; inf gives ``p_max``)."""
+        v = check_array(speed, "speed", allow_inf=True, minimum=0.0)
         return self.p_min + (self.p_max - self.p_min) * (1.0 - np.exp(-((v / self.v_ref) ** 2)))
 
     def expected(self, velocity_mean, velocity_covariance):
@@ -281,7 +286,7 @@ class AirborneEOSensor:
     def residual(measured, predicted):
         """Measurement minus prediction, azimuth wrapped to :math:`[-\\pi, \\pi)`."""
         r = np.asarray(measured, dtype=float) - np.asarray(predicted, dtype=float)
-        r[..., 0] = wrap_angle(r[..., 0])
+        r[..., 0] = _wrap(r[..., 0])
         return r
 
     def back_project(self, measurement, t, *, iterations=20):
@@ -322,7 +327,7 @@ class AirborneEOSensor:
         corners = self.center + np.array([[-w, -w], [w, -w], [w, w], [-w, w]])
         ang = self.measure_points(corners, t)
         az_c = float(self.measure_points(self.center, t)[0])
-        off = wrap_angle(ang[:, 0] - az_c)
+        off = _wrap(ang[:, 0] - az_c)
         return az_c, float(off.min()), float(off.max()), float(ang[:, 1].min()), float(
             ang[:, 1].max()
         )
@@ -336,6 +341,6 @@ class AirborneEOSensor:
         """A Poisson(``clutter_rate``) number of false alarms (k, 2), uniform in the box."""
         az_c, lo, hi, elo, ehi = self.footprint_box(t)
         k = int(rng.poisson(self.clutter_rate))
-        az = wrap_angle(az_c + rng.uniform(lo, hi, size=k))
+        az = _wrap(az_c + rng.uniform(lo, hi, size=k))
         el = rng.uniform(elo, ehi, size=k)
         return np.column_stack([az, el])

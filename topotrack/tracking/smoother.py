@@ -95,6 +95,8 @@ from typing import NamedTuple
 import numpy as np
 from numba import njit
 
+from topotrack._validation import ParameterError, check_array, check_increasing
+
 from . import srif
 
 __all__ = [
@@ -111,8 +113,17 @@ _RANK_TOL = 1e-9
 """Eigenvalues of a step's information below this times its largest modulus count as 0."""
 
 
-class History(NamedTuple):
+class _HistoryFields(NamedTuple):
+    times: np.ndarray
+    means: np.ndarray
+    covariances: np.ndarray
+
+
+class History(_HistoryFields):
     """A track's filtered moments over a window, oldest first.
+
+    Built by a caller, the fields are checked (finite, ``times`` strictly increasing, the
+    shapes below); this module builds its own with ``History._make`` (already checked).
 
     Attributes
     ----------
@@ -124,13 +135,25 @@ class History(NamedTuple):
         :math:`P_{k|k}`.
     """
 
-    times: np.ndarray
+    __slots__ = ()
+
+    def __new__(cls, times, means, covariances):
+        times = check_increasing(times, "times")
+        means = check_array(means, "means", shape=(times.size, None))
+        covariances = _check_covariances(covariances, means)
+        return super().__new__(cls, times, means, covariances)
+
+
+class _SmoothedFields(NamedTuple):
     means: np.ndarray
     covariances: np.ndarray
 
 
-class SmoothedHistory(NamedTuple):
+class SmoothedHistory(_SmoothedFields):
     """Smoothed moments of one or many histories.
+
+    Built by a caller, the fields are checked (finite, the shapes below); this module
+    builds its own with ``SmoothedHistory._make``.
 
     Attributes
     ----------
@@ -140,8 +163,22 @@ class SmoothedHistory(NamedTuple):
         :math:`P_{k|w-1}`.
     """
 
-    means: np.ndarray
-    covariances: np.ndarray
+    __slots__ = ()
+
+    def __new__(cls, means, covariances):
+        means = check_array(means, "means")
+        if means.ndim < 2:
+            raise ParameterError(f"means must be (..., w, n), got shape {means.shape}")
+        return super().__new__(cls, means, _check_covariances(covariances, means))
+
+
+def _check_covariances(covariances, means):
+    covariances = check_array(covariances, "covariances")
+    if covariances.shape != means.shape + means.shape[-1:]:
+        want = means.shape + means.shape[-1:]
+        raise ParameterError(f"covariances must have shape {want} (one (n, n) matrix per "
+                             f"mean), got shape {covariances.shape}")  # fmt: skip
+    return covariances
 
 
 # ----------------------------------------------------------------- input
@@ -196,7 +233,7 @@ def history_moments(node, window):
     times = np.array([nd.time for nd in chain], dtype=float)
     means = np.array([nd.mean for nd in chain], dtype=float)
     covs = srif.stacked_covariances([nd.info for nd in chain])
-    return History(times, means, covs)
+    return History._make((times, means, covs))
 
 
 def _check_moments(means, covariances, batched):
@@ -497,7 +534,7 @@ def _smooth(means, covs, motion, filter_motion, dts):
             f"the predicted covariance from estimate {k} to {k + 1} is not positive definite: "
             "the covariances and the motion model's process noise must not both be singular"
         )
-    return SmoothedHistory(xs, Ps)
+    return SmoothedHistory._make((xs, Ps))
 
 
 # ------------------------------------------------------------------ API
@@ -604,7 +641,7 @@ def smooth(times, means, covariances, motion, *, filter_motion=None):
     if filter_motion is not None:
         _check_motion(filter_motion, n, "filter_motion")
     s = _smooth(means[None], covs[None], motion, filter_motion, np.diff(times))
-    return SmoothedHistory(s.means[0], s.covariances[0])
+    return SmoothedHistory._make((s.means[0], s.covariances[0]))
 
 
 def smooth_batch(dt, means, covariances, motion, *, filter_motion=None):
@@ -699,5 +736,5 @@ def smooth_nodes(nodes, window, motion, *, filter_motion=None):
                          np.stack([histories[i].covariances for i in rows]), motion,
                          filter_motion=filter_motion)
         for j, i in enumerate(rows):
-            out[i] = (histories[i], SmoothedHistory(s.means[j], s.covariances[j]))
+            out[i] = (histories[i], SmoothedHistory._make((s.means[j], s.covariances[j])))
     return out

@@ -61,7 +61,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from topotrack._validation import check_array
+from topotrack._validation import ParameterError, check_array
 
 __all__ = ["StoppedMode", "collapse"]
 
@@ -122,6 +122,7 @@ class StoppedMode:
         is damped by :math:`e^{-v_{\min}^2 / v_0^2}` (see the module); without them it is
         :math:`\pi_{ms}`.
         """
+        p_stop = check_array(p_stop, "p_stop", minimum=0.0, maximum=1.0)
         p_ms, p_sm = self.transitions(dt, seen_speed=seen_speed, since_seen=since_seen)
         return p_stop * (1.0 - p_sm) + (1.0 - p_stop) * p_ms
 
@@ -139,7 +140,16 @@ class StoppedMode:
         return p_ms, p_sm
 
     def detection_probability(self, detection):
-        r"""A stopped car's mean :math:`P_D` under its velocity law :math:`N(0, \sigma_s^2 I)`."""
+        r"""A stopped car's mean :math:`P_D` under its velocity law :math:`N(0, \sigma_s^2 I)`.
+
+        ``detection`` is a detection model with an ``expected(velocity_mean,
+        velocity_covariance)`` method (:class:`~topotrack.tracking.SpeedDetectionModel`).
+        """
+        if not callable(getattr(detection, "expected", None)):
+            raise ParameterError(
+                f"detection must be a detection model with an expected(velocity_mean, "
+                f"velocity_covariance) method, got {type(detection).__name__} {detection!r}"
+            )
         return float(detection.expected(np.zeros(2), self.speed_sigma**2 * np.eye(2)))
 
     def predict(self, mean, cov, dt):
