@@ -330,3 +330,88 @@ def test_correction_time_refuses_what_it_cannot_answer(args, match):
     matches, t, t_int = args
     with pytest.raises(ValueError, match=match):
         correction_time(np.array(matches), t, t_int)
+
+
+@pytest.mark.parametrize(
+    ("option", "match"),
+    [
+        ({"clutter_rate": 1e300}, r"^clutter_rate must be a finite number in \[0, 100000\], "
+                                  r"got 1e\+300$"),
+        ({"sigma_angle": 1e300}, r"^sigma_angle must be a finite number in \(0, 0.1\], "
+                                 r"got 1e\+300$"),
+        ({"lead_time": "25"}, r"^lead_time must be a finite number > 0, got str '25'$"),
+        ({"duration_after": 1e300}, r"^frame_rate must be at most .* \(MAX_SCANS = 3000 scans "
+                                    r"per trial; lead_time \+ duration_after = 1e\+300 s\)"),
+    ],
+)
+def test_simulate_trial_names_a_bad_parameter_before_sumo_runs(option, match):
+    # clutter_rate=1e300 was numpy's "lam value too large", sigma_angle=1e300 a "measurement
+    # elevation must be < 0" from inside the scans, lead_time="25" a ufunc TypeError
+    from topotrack.experiments.intersection_trial import simulate_trial
+
+    with pytest.raises(ValueError, match=match):
+        simulate_trial(0, **option)
+
+
+@pytest.mark.parametrize(
+    ("trackers", "match"),
+    [
+        (None, r"^trackers must be a sequence of tracker names, got NoneType None$"),
+        ([], r"^trackers must name at least one tracker, got \(\)$"),
+        (["kinematic"], r"^trackers must name exactly 2 trackers"),
+    ],
+)
+def test_select_case_trial_checks_its_trackers(trackers, match):
+    # None was "'NoneType' object is not iterable", [] "not enough values to unpack"
+    from topotrack.experiments.intersection_trial import select_case_trial
+
+    with pytest.raises(ValueError, match=match):
+        select_case_trial([0], trackers=trackers, models=object())
+
+
+@pytest.mark.parametrize(
+    ("option", "match"),
+    [
+        ({"frame_rate": 1e300}, r"^frame_rate must be at most 1000 frames per second"),
+        ({"depart_spread": 1e300}, r"^depart_spread must be at most 3600 seconds, got 1e\+300$"),
+    ],
+)
+def test_intersection_scenario_refuses_what_sumo_cannot_run(option, match):
+    # each was a TraCIException from SUMO ("Process Error", "Invalid departure time")
+    from topotrack.simulation import intersection_scenario
+
+    with pytest.raises(ValueError, match=match):
+        intersection_scenario(0, **option)
+
+
+def test_persistence_images_refuse_an_essential_point_and_no_diagrams():
+    # inf gave NaN images; an empty X numpy's "need at least one array to concatenate"
+    from topotrack.experiments.baselines import PersistenceImages
+
+    X = [np.array([[0.0, 1.0], [0.2, 0.5]]), np.array([[0.1, 0.9]])]
+    imager = PersistenceImages(resolution=4).fit(X)
+    with pytest.raises(ValueError, match=r"^X\[1\] must hold finite points \(an image has no "
+                                         r"place for an essential point"):
+        imager.transform([X[0], np.array([[0.1, np.inf]])])
+    with pytest.raises(ValueError, match=r"^X must contain at least one diagram, got an empty"):
+        PersistenceImages().fit([])
+
+
+@pytest.mark.parametrize("size", ["8", True, 0])
+def test_the_diagram_plots_refuse_a_marker_size_that_is_not_a_positive_number(size):
+    # a str or bool size was matplotlib's "s must be float, but has type <U1"
+    from topotrack.plotting.classifiers import plot_diagrams
+    from topotrack.plotting.persistence import plot_diagram, plot_skewed
+
+    d = np.array([[0.0, 1.0]])
+    for call in (lambda: plot_diagram(d, size=size), lambda: plot_skewed(d, size=size),
+                 lambda: plot_diagrams([d], size=size)):
+        with pytest.raises(ValueError, match=r"^size must be a finite number > 0, got "):
+            call()
+
+
+def test_plot_diagrams_refuses_no_diagrams():
+    from topotrack.plotting.classifiers import plot_diagrams
+
+    with pytest.raises(ValueError, match=r"^diagrams must contain at least one diagram"):
+        plot_diagrams([])

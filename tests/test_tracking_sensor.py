@@ -131,7 +131,8 @@ def test_bad_input():
         simulate_scans(times=truth.times, positions=truth.positions[:, :-1], sensor=s, seed=0)
     with pytest.raises(ValueError, match="strictly increasing"):
         simulate_scans(times=truth.times[::-1], positions=truth.positions, sensor=s, seed=0)
-    with pytest.raises(ValueError, match="sigma_angle must be a finite number > 0"):
+    with pytest.raises(ValueError,
+                       match=r"sigma_angle must be a finite number in \(0, 0.1\], got -1.0"):
         AirborneEOSensor(sigma_angle=-1.0)
     with pytest.raises(ValueError, match="p_min <= p_max < 1"):
         SpeedDetectionModel(p_max=0.5, p_min=0.6)

@@ -24,8 +24,9 @@ from sklearn.pipeline import Pipeline
 from sklearn.preprocessing import StandardScaler
 from sklearn.utils.validation import check_is_fitted
 
-from topotrack._validation import check_integer
+from topotrack._validation import ParameterError, check_integer
 from topotrack.experiments.evaluation import evaluate
+from topotrack.features import check_diagrams
 from topotrack.models import logistic_regression
 
 __all__ = [
@@ -140,9 +141,9 @@ class PersistenceImages(TransformerMixin, BaseEstimator):
     def fit(self, X, y=None):
         """Learn the image range and Gaussian width from the training diagrams ``X``."""
         self._check_params()
-        diagrams = [np.asarray(d, dtype=np.float64).reshape(-1, 2) for d in X]
+        diagrams = _finite_diagrams(X)
         points = np.vstack(diagrams)
-        if points.size == 0 or not np.all(np.isfinite(points)):
+        if points.size == 0:
             raise ValueError("X must hold diagram points, all finite (use essential='max')")
         lifetimes = points[:, 1] - points[:, 0]
         self.im_range_ = np.array(
@@ -160,7 +161,7 @@ class PersistenceImages(TransformerMixin, BaseEstimator):
     def transform(self, X):
         """Images, flattened: ``(n_diagrams, resolution ** 2)``, divided by ``scale_``."""
         check_is_fitted(self)
-        return self._images([np.asarray(d, dtype=np.float64).reshape(-1, 2) for d in X])
+        return self._images(_finite_diagrams(X))
 
     def _images(self, diagrams):
         if self.weight == "persistence":
@@ -183,6 +184,19 @@ class PersistenceImages(TransformerMixin, BaseEstimator):
         tags = super().__sklearn_tags__()
         tags.input_tags.two_d_array = False
         return tags
+
+
+def _finite_diagrams(X):
+    """``X`` checked (:func:`~topotrack.features.check_diagrams`), every point finite."""
+    diagrams = check_diagrams(X, "X")
+    for i, d in enumerate(diagrams):
+        if not np.all(np.isfinite(d)):
+            k = int(np.argmax(~np.all(np.isfinite(d), axis=1)))
+            raise ParameterError(
+                f"X[{i}] must hold finite points (an image has no place for an essential "
+                f"point: use essential='max'), got {d[k].tolist()!r} at row {k}"
+            )
+    return diagrams
 
 
 def _lifetime(point):

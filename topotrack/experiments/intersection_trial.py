@@ -157,24 +157,25 @@ def simulate_trial(seed, *, sigma_angle=3e-4, clutter_rate=2.0, detection=None,
     from topotrack.simulation import intersection_scenario
     from topotrack.tracking import simulate_scans
 
-    for name, v in (("lead_time", lead_time), ("duration_after", duration_after)):
-        if not (np.isfinite(v) and v > 0):
-            raise ValueError(f"{name} must be a finite number > 0 seconds, got {v!r}")
+    lead_time = check_positive(lead_time, "lead_time")
+    duration_after = check_positive(duration_after, "duration_after")
     frame_rate = check_positive(frame_rate, "frame_rate")
     n_scans = frame_rate * (lead_time + duration_after)
     if n_scans > MAX_SCANS:
         raise ParameterError(
             f"frame_rate must be at most {MAX_SCANS / (lead_time + duration_after):g} frames per "
             f"second for {lead_time + duration_after:g} s tracked (MAX_SCANS = {MAX_SCANS} scans "
-            f"per trial), got {frame_rate!r}"
+            f"per trial; lead_time + duration_after = {lead_time + duration_after:g} s), "
+            f"got {frame_rate!r}"
         )
+    # the sensor first: its parameters are checked before SUMO runs (it draws nothing)
+    sensor = make_sensor(sigma_angle=sigma_angle, frame_rate=frame_rate,
+                         clutter_rate=clutter_rate, detection=detection)
     truth_seed, rng = _child_seeds(seed)
     knobs = dict(scenario_knobs or {})
     knobs.setdefault("duration_after", duration_after)
     trial = intersection_scenario(truth_seed, **knobs)
     keep = trial.times >= trial.t_intersection - lead_time - 1e-9
-    sensor = make_sensor(sigma_angle=sigma_angle, frame_rate=frame_rate,
-                         clutter_rate=clutter_rate, detection=detection)
     scans = simulate_scans(times=trial.times[keep], positions=trial.positions[:, keep],
                            sensor=sensor, seed=rng)
     return trial, keep, scans, sensor
@@ -443,11 +444,7 @@ def run_intersection_trial(
         ``duration_after``, ``update_interval``, ``window`` (NaN for
         kinematic), ``features``, ``scenario_knobs`` (a repr string).
     """
-    if isinstance(trackers, str):
-        raise ValueError(f"trackers must be a sequence of names, got the string {trackers!r}")
-    trackers = tuple(trackers)
-    if not trackers:
-        raise ValueError("trackers must name at least one tracker, got ()")
+    trackers = _check_trackers(trackers)
     parsed = [parse_tracker(t) for t in trackers]
     trial, keep, scans, sensor = simulate_trial(
         seed, sigma_angle=sigma_angle, clutter_rate=clutter_rate, detection=detection,
@@ -484,6 +481,25 @@ def run_intersection_trial(
     return records
 
 
+def _check_trackers(trackers, *, exactly=None):
+    """``trackers`` as a tuple of tracker names (each one :func:`parse_tracker` reads)."""
+    if isinstance(trackers, str):
+        raise ValueError(f"trackers must be a sequence of names, got the string {trackers!r}")
+    try:
+        trackers = tuple(trackers)
+    except TypeError as err:
+        raise ParameterError(f"trackers must be a sequence of tracker names, got "
+                             f"{type(trackers).__name__} {trackers!r}") from err  # fmt: skip
+    if not trackers:
+        raise ValueError("trackers must name at least one tracker, got ()")
+    if exactly is not None and len(trackers) != exactly:
+        raise ParameterError(f"trackers must name exactly {exactly} trackers (without, then with "
+                             f"the behavior term), got {trackers!r}")  # fmt: skip
+    for t in trackers:
+        parse_tracker(t)
+    return trackers
+
+
 def select_case_trial(seeds, *, sigma_angle=3e-4, trackers=("kinematic", "behavior"),
                       models=None, **trial_options):
     """The case study's trial: the first seed where both trackers swap and only one recovers.
@@ -497,6 +513,7 @@ def select_case_trial(seeds, *, sigma_angle=3e-4, trackers=("kinematic", "behavi
     Returns ``(seed, trial, keep, scans, runs)`` with ``runs`` a dict tracker ->
     :class:`TrialRun`; raises ``ValueError`` if no seed qualifies.
     """
+    trackers = _check_trackers(trackers, exactly=2)
     if models is None:
         models = load_behavior_models()
     passes = {k: trial_options.pop(k) for k in ("clutter_rate", "detection", "frame_rate",

@@ -13,6 +13,8 @@ import re
 import matplotlib.patches as mpatches
 import numpy as np
 
+from topotrack._validation import check_positive
+from topotrack.features import check_diagrams
 from topotrack.plotting import COLORS, axis_label, new_axes
 from topotrack.plotting.persistence import plot_bin_image, plot_diagram
 
@@ -114,7 +116,8 @@ def plot_diagrams(diagrams, *, ax=None, color=None, label=None, units="", size=8
     -------
     Axes
     """
-    points = np.vstack([np.asarray(d, dtype=float).reshape(-1, 2) for d in diagrams])
+    check_positive(size, "size")
+    points = np.vstack(check_diagrams(diagrams, "diagrams"))
     ax = plot_diagram(
         points[np.all(np.isfinite(points), axis=1)], ax=ax, color=color, label=label, size=size,
         lim=lim, units=units, alpha=0.4,

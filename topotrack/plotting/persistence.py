@@ -9,6 +9,7 @@ import matplotlib.ticker as mticker
 import numpy as np
 from matplotlib.colors import LogNorm
 
+from topotrack._validation import check_positive
 from topotrack.plotting import COLORS, axis_label, new_axes
 
 __all__ = [
@@ -114,6 +115,7 @@ def plot_diagram(
     -------
     Axes
     """
+    check_positive(size, "size")
     ax = new_axes(ax)
     d = np.asarray(diagram, dtype=float).reshape(-1, 2)
     lo, hi = lim if lim is not None else _finite_range(d)
@@ -258,6 +260,7 @@ def plot_skewed(diagram, *, ax=None, label=None, color=None, marker="o", size=30
     """
     from topotrack.features import skew
 
+    check_positive(size, "size")
     ax = new_axes(ax)
     s = skew(diagram)
     s = s[np.isfinite(s[:, 1])]

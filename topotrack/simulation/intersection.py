@@ -192,12 +192,12 @@ def intersection_scenario(
         Non-negative seed: classes, driver parameters, lanes, turns,
         departures, dwell and SUMO's seed.
     frame_rate : float, default=10.0
-        Truth frames per second; the SUMO step is ``1 / frame_rate`` and must
-        not exceed any driver's ``tau`` (0.6 s at least).
+        Truth frames per second, at most 1000; the SUMO step is ``1 / frame_rate`` (SUMO's
+        shortest is 1 ms) and must not exceed any driver's ``tau`` (0.6 s at least).
     approach_length, exit_length : float, default=300.0, 1000.0
         Arm lengths, metres.
     depart_spread : float, default=8.0
-        Departures are drawn in [0, depart_spread] seconds.
+        Departures are drawn in [0, depart_spread] seconds, at most 3600 (an hour).
     red_dwell : (float, float), default=(2.0, 8.0)
         Range of the extra red time after both have stopped, seconds.
     turn_probability : float, default=0.3
@@ -227,8 +227,13 @@ def intersection_scenario(
     exit_length = _check_positive("exit_length", exit_length)
     duration_after = _check_positive("duration_after", duration_after)
     roads_radius = _check_positive("roads_radius", roads_radius)
+    if frame_rate > 1000.0:
+        raise ValueError(f"frame_rate must be at most 1000 frames per second (SUMO's shortest "
+                         f"step is 1 ms), got {frame_rate!r}")  # fmt: skip
     if depart_spread != 0:
         depart_spread = _check_positive("depart_spread", depart_spread)
+        if depart_spread > 3600.0:
+            raise ValueError(f"depart_spread must be at most 3600 seconds, got {depart_spread!r}")
     try:
         lo, hi = (float(v) for v in red_dwell)
     except (TypeError, ValueError) as err:

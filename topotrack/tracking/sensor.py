@@ -26,6 +26,14 @@ from topotrack._validation import ParameterError, check_array, check_real, check
 __all__ = ["AirborneEOSensor", "PlanarTerrain", "SpeedDetectionModel", "wrap_angle"]
 
 
+MAX_SIGMA_ANGLE = 0.1
+"""The largest angle noise (radians, 5.7 degrees) a sensor may be given: beyond it the noisy
+line of sight can leave the ground."""
+
+MAX_CLUTTER_RATE = 1e5
+"""The most false alarms per frame a sensor may be given (a frame of more is no frame)."""
+
+
 def wrap_angle(a):
     """Wrap angles (radians, finite) to :math:`[-\\pi, \\pi)`.
 
@@ -172,7 +180,8 @@ class AirborneEOSensor:
     Parameters
     ----------
     sigma_angle : float, default=2e-4
-        :math:`\sigma`, radians (the Monte Carlo variable of the paper).
+        :math:`\sigma`, radians (the Monte Carlo variable of the paper), in
+        (0, :data:`MAX_SIGMA_ANGLE`].
     frame_rate : float, default=5.0
         Frames per second.
     orbit_radius : float, default=4000.0
@@ -184,7 +193,7 @@ class AirborneEOSensor:
     footprint_half_width : float, default=300.0
         Metres.
     clutter_rate : float, default=10.0
-        Mean false alarms per frame.
+        Mean false alarms per frame, in [0, :data:`MAX_CLUTTER_RATE`].
     detection : SpeedDetectionModel, optional
     terrain : PlanarTerrain-like, optional
 
@@ -214,7 +223,8 @@ class AirborneEOSensor:
         detection=None,
         terrain=None,
     ):
-        self.sigma_angle = _positive("sigma_angle", sigma_angle)
+        self.sigma_angle = check_real(sigma_angle, "sigma_angle", minimum=0.0,
+                                      maximum=MAX_SIGMA_ANGLE, open_minimum=True)  # fmt: skip
         self.frame_rate = _positive("frame_rate", frame_rate)
         self.orbit_radius = _positive("orbit_radius", orbit_radius, allow_zero=True)
         self.altitude = _positive("altitude", altitude)
@@ -225,7 +235,8 @@ class AirborneEOSensor:
             raise ValueError(f"center must be two finite numbers, got {center!r}")
         self.center = center
         self.footprint_half_width = _positive("footprint_half_width", footprint_half_width)
-        self.clutter_rate = _positive("clutter_rate", clutter_rate, allow_zero=True)
+        self.clutter_rate = check_real(clutter_rate, "clutter_rate", minimum=0.0,
+                                       maximum=MAX_CLUTTER_RATE)  # fmt: skip
         self.detection = SpeedDetectionModel() if detection is None else detection
         self.terrain = PlanarTerrain() if terrain is None else terrain
 
