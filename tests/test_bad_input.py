@@ -181,6 +181,8 @@ def test_a_trial_at_an_absurd_frame_rate_is_refused_at_once():
         ({"windows": [np.nan]}, r"^windows must hold finite numbers, got nan at index 0$"),
         ({"min_age": 1e300}, r"^min_age and windows must leave a window end within lead \+ "),
         ({"n_jobs": 2.5}, r"^n_jobs must be a nonzero integer or None, got float 2.5$"),
+        ({"frame_rate": 1e300}, r"^frame_rate must be at most 2000 frames per second for lead "
+                                r"\+ after = 50 s \(100000 frames per vehicle\), got 1e\+300$"),
     ],
 )
 def test_intersection_speeds_names_a_bad_parameter_before_running_a_scenario(option, match):

@@ -276,6 +276,11 @@ def intersection_speeds(*, n_scenarios, windows, sigma_angles, frame_rate=2.0, l
     check_seed(seed)
     check_n_jobs(n_jobs)
     n_frames = int(round((lead + after) * frame_rate)) + 1
+    if n_frames > 100_000:
+        raise ParameterError(
+            f"frame_rate must be at most {100_000 / (lead + after):g} frames per second for "
+            f"lead + after = {lead + after:g} s (100000 frames per vehicle), got {frame_rate!r}"
+        )
     n_max = int(round(max(windows) * frame_rate)) + 1
     if max(int(round(min_age * frame_rate)), n_max - 1) >= n_frames:
         raise ParameterError(
