@@ -76,7 +76,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from topotrack._validation import ParameterError, check_positive
+from topotrack._validation import (
+    ParameterError,
+    check_increasing,
+    check_integer_array,
+    check_positive,
+    check_real,
+)
 from topotrack.datasets import load_behavior_models
 from topotrack.experiments.scenario import (
     make_sensor,
@@ -151,24 +157,25 @@ def simulate_trial(seed, *, sigma_angle=3e-4, clutter_rate=2.0, detection=None,
     from topotrack.simulation import intersection_scenario
     from topotrack.tracking import simulate_scans
 
-    for name, v in (("lead_time", lead_time), ("duration_after", duration_after)):
-        if not (np.isfinite(v) and v > 0):
-            raise ValueError(f"{name} must be a finite number > 0 seconds, got {v!r}")
+    lead_time = check_positive(lead_time, "lead_time")
+    duration_after = check_positive(duration_after, "duration_after")
     frame_rate = check_positive(frame_rate, "frame_rate")
     n_scans = frame_rate * (lead_time + duration_after)
     if n_scans > MAX_SCANS:
         raise ParameterError(
             f"frame_rate must be at most {MAX_SCANS / (lead_time + duration_after):g} frames per "
             f"second for {lead_time + duration_after:g} s tracked (MAX_SCANS = {MAX_SCANS} scans "
-            f"per trial), got {frame_rate!r}"
+            f"per trial; lead_time + duration_after = {lead_time + duration_after:g} s), "
+            f"got {frame_rate!r}"
         )
+    # the sensor first: its parameters are checked before SUMO runs (it draws nothing)
+    sensor = make_sensor(sigma_angle=sigma_angle, frame_rate=frame_rate,
+                         clutter_rate=clutter_rate, detection=detection)
     truth_seed, rng = _child_seeds(seed)
     knobs = dict(scenario_knobs or {})
     knobs.setdefault("duration_after", duration_after)
     trial = intersection_scenario(truth_seed, **knobs)
     keep = trial.times >= trial.t_intersection - lead_time - 1e-9
-    sensor = make_sensor(sigma_angle=sigma_angle, frame_rate=frame_rate,
-                         clutter_rate=clutter_rate, detection=detection)
     scans = simulate_scans(times=trial.times[keep], positions=trial.positions[:, keep],
                            sensor=sensor, seed=rng)
     return trial, keep, scans, sensor
@@ -193,7 +200,17 @@ def correction_time(matches, frame_times, t_intersection, t_reference=None):
     >>> m = np.array([[3, 4], [3, 4], [4, 3], [3, 4]])
     >>> correction_time(m, [0.0, 1.0, 2.0, 3.0], 0.5)
     2.5
+
+    ``t_intersection`` must lie in ``(frame_times[0], frame_times[-1]]``: a frame before it
+    to take the reference tracks from, a frame at or after it to judge.
     """
+    t = check_increasing(frame_times, "frame_times")
+    t_intersection = check_real(t_intersection, "t_intersection")
+    if not t[0] < t_intersection <= t[-1]:
+        raise ParameterError(
+            f"t_intersection must be in (frame_times[0], frame_times[-1]] = ({float(t[0])!r}, "
+            f"{float(t[-1])!r}], got {t_intersection!r}"
+        )
     right = association_right(matches, frame_times, t_intersection, t_reference)
     return _correction_time(right, frame_times, t_intersection)
 
@@ -210,11 +227,14 @@ def association_right(matches, frame_times, t_intersection, t_reference=None):
     >>> association_right(m, [0.0, 1.0, 2.0, 3.0], 0.5).tolist()
     [True, True, False, False]
     """
-    matches = np.asarray(matches)
-    t = np.asarray(frame_times, dtype=float)
+    matches = check_integer_array(matches, "matches", ndim=2, minimum=-1)
+    t = check_increasing(frame_times, "frame_times")
     if t.shape != (matches.shape[0],):
-        raise ValueError(f"frame_times must have shape ({matches.shape[0]},), got {t.shape}")
-    t_reference = t_intersection if t_reference is None else t_reference
+        raise ValueError(f"frame_times must have shape ({matches.shape[0]},) (one time per row "
+                         f"of matches {matches.shape}), got {t.shape}")  # fmt: skip
+    t_intersection = check_real(t_intersection, "t_intersection")
+    t_reference = t_intersection if t_reference is None else check_real(t_reference,
+                                                                         "t_reference")
     if t_reference > t_intersection:
         raise ValueError(
             f"t_reference must be <= t_intersection ({t_intersection!r}), got {t_reference!r}"
@@ -424,11 +444,7 @@ def run_intersection_trial(
         ``duration_after``, ``update_interval``, ``window`` (NaN for
         kinematic), ``features``, ``scenario_knobs`` (a repr string).
     """
-    if isinstance(trackers, str):
-        raise ValueError(f"trackers must be a sequence of names, got the string {trackers!r}")
-    trackers = tuple(trackers)
-    if not trackers:
-        raise ValueError("trackers must name at least one tracker, got ()")
+    trackers = _check_trackers(trackers)
     parsed = [parse_tracker(t) for t in trackers]
     trial, keep, scans, sensor = simulate_trial(
         seed, sigma_angle=sigma_angle, clutter_rate=clutter_rate, detection=detection,
@@ -465,6 +481,25 @@ def run_intersection_trial(
     return records
 
 
+def _check_trackers(trackers, *, exactly=None):
+    """``trackers`` as a tuple of tracker names (each one :func:`parse_tracker` reads)."""
+    if isinstance(trackers, str):
+        raise ValueError(f"trackers must be a sequence of names, got the string {trackers!r}")
+    try:
+        trackers = tuple(trackers)
+    except TypeError as err:
+        raise ParameterError(f"trackers must be a sequence of tracker names, got "
+                             f"{type(trackers).__name__} {trackers!r}") from err  # fmt: skip
+    if not trackers:
+        raise ValueError("trackers must name at least one tracker, got ()")
+    if exactly is not None and len(trackers) != exactly:
+        raise ParameterError(f"trackers must name exactly {exactly} trackers (without, then with "
+                             f"the behavior term), got {trackers!r}")  # fmt: skip
+    for t in trackers:
+        parse_tracker(t)
+    return trackers
+
+
 def select_case_trial(seeds, *, sigma_angle=3e-4, trackers=("kinematic", "behavior"),
                       models=None, **trial_options):
     """The case study's trial: the first seed where both trackers swap and only one recovers.
@@ -478,6 +513,7 @@ def select_case_trial(seeds, *, sigma_angle=3e-4, trackers=("kinematic", "behavi
     Returns ``(seed, trial, keep, scans, runs)`` with ``runs`` a dict tracker ->
     :class:`TrialRun`; raises ``ValueError`` if no seed qualifies.
     """
+    trackers = _check_trackers(trackers, exactly=2)
     if models is None:
         models = load_behavior_models()
     passes = {k: trial_options.pop(k) for k in ("clutter_rate", "detection", "frame_rate",

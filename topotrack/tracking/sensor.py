@@ -26,14 +26,27 @@ from topotrack._validation import ParameterError, check_array, check_real, check
 __all__ = ["AirborneEOSensor", "PlanarTerrain", "SpeedDetectionModel", "wrap_angle"]
 
 
+MAX_SIGMA_ANGLE = 0.1
+"""The largest angle noise (radians, 5.7 degrees) a sensor may be given: beyond it the noisy
+line of sight can leave the ground."""
+
+MAX_CLUTTER_RATE = 1e5
+"""The most false alarms per frame a sensor may be given (a frame of more is no frame)."""
+
+
 def wrap_angle(a):
-    """Wrap angles to :math:`[-\\pi, \\pi)`.
+    """Wrap angles (radians, finite) to :math:`[-\\pi, \\pi)`.
 
     Examples
     --------
     >>> float(wrap_angle(3 * np.pi / 2))
     -1.5707963267948966
     """
+    return _wrap(check_array(a, "a"))
+
+
+def _wrap(a):
+    """:func:`wrap_angle` without the check, for the measurement model's inner calls."""
     return (np.asarray(a, dtype=float) + np.pi) % (2.0 * np.pi) - np.pi
 
 
@@ -127,8 +140,8 @@ class SpeedDetectionModel:
             )
 
     def pd(self, speed):
-        """:math:`P_D(v)` for speeds ``speed`` (any shape, m/s)."""
-        v = np.asarray(speed, dtype=float)
+        """:math:`P_D(v)` for speeds ``speed`` (any shape, m/s >= 0; inf gives ``p_max``)."""
+        v = check_array(speed, "speed", allow_inf=True, minimum=0.0)
         return self.p_min + (self.p_max - self.p_min) * (1.0 - np.exp(-((v / self.v_ref) ** 2)))
 
     def expected(self, velocity_mean, velocity_covariance):
@@ -167,7 +180,8 @@ class AirborneEOSensor:
     Parameters
     ----------
     sigma_angle : float, default=2e-4
-        :math:`\sigma`, radians (the Monte Carlo variable of the paper).
+        :math:`\sigma`, radians (the Monte Carlo variable of the paper), in
+        (0, :data:`MAX_SIGMA_ANGLE`].
     frame_rate : float, default=5.0
         Frames per second.
     orbit_radius : float, default=4000.0
@@ -179,7 +193,7 @@ class AirborneEOSensor:
     footprint_half_width : float, default=300.0
         Metres.
     clutter_rate : float, default=10.0
-        Mean false alarms per frame.
+        Mean false alarms per frame, in [0, :data:`MAX_CLUTTER_RATE`].
     detection : SpeedDetectionModel, optional
     terrain : PlanarTerrain-like, optional
 
@@ -209,7 +223,8 @@ class AirborneEOSensor:
         detection=None,
         terrain=None,
     ):
-        self.sigma_angle = _positive("sigma_angle", sigma_angle)
+        self.sigma_angle = check_real(sigma_angle, "sigma_angle", minimum=0.0,
+                                      maximum=MAX_SIGMA_ANGLE, open_minimum=True)  # fmt: skip
         self.frame_rate = _positive("frame_rate", frame_rate)
         self.orbit_radius = _positive("orbit_radius", orbit_radius, allow_zero=True)
         self.altitude = _positive("altitude", altitude)
@@ -220,7 +235,8 @@ class AirborneEOSensor:
             raise ValueError(f"center must be two finite numbers, got {center!r}")
         self.center = center
         self.footprint_half_width = _positive("footprint_half_width", footprint_half_width)
-        self.clutter_rate = _positive("clutter_rate", clutter_rate, allow_zero=True)
+        self.clutter_rate = check_real(clutter_rate, "clutter_rate", minimum=0.0,
+                                       maximum=MAX_CLUTTER_RATE)  # fmt: skip
         self.detection = SpeedDetectionModel() if detection is None else detection
         self.terrain = PlanarTerrain() if terrain is None else terrain
 
@@ -281,7 +297,7 @@ class AirborneEOSensor:
     def residual(measured, predicted):
         """Measurement minus prediction, azimuth wrapped to :math:`[-\\pi, \\pi)`."""
         r = np.asarray(measured, dtype=float) - np.asarray(predicted, dtype=float)
-        r[..., 0] = wrap_angle(r[..., 0])
+        r[..., 0] = _wrap(r[..., 0])
         return r
 
     def back_project(self, measurement, t, *, iterations=20):
@@ -322,7 +338,7 @@ class AirborneEOSensor:
         corners = self.center + np.array([[-w, -w], [w, -w], [w, w], [-w, w]])
         ang = self.measure_points(corners, t)
         az_c = float(self.measure_points(self.center, t)[0])
-        off = wrap_angle(ang[:, 0] - az_c)
+        off = _wrap(ang[:, 0] - az_c)
         return az_c, float(off.min()), float(off.max()), float(ang[:, 1].min()), float(
             ang[:, 1].max()
         )
@@ -336,6 +352,6 @@ class AirborneEOSensor:
         """A Poisson(``clutter_rate``) number of false alarms (k, 2), uniform in the box."""
         az_c, lo, hi, elo, ehi = self.footprint_box(t)
         k = int(rng.poisson(self.clutter_rate))
-        az = wrap_angle(az_c + rng.uniform(lo, hi, size=k))
+        az = _wrap(az_c + rng.uniform(lo, hi, size=k))
         el = rng.uniform(elo, ehi, size=k)
         return np.column_stack([az, el])
