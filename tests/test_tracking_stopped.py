@@ -101,6 +101,10 @@ def test_collapse_matches_a_sampled_mixture_batched():
     np.testing.assert_allclose(m[1], x.mean(axis=0), atol=0.03)
     np.testing.assert_allclose(P[1], np.cov(x.T), atol=0.03 * np.abs(P[1]).max())
     np.testing.assert_array_equal(P, np.swapaxes(P, 1, 2))
+    # the filter's unchecked call computes the same numbers
+    m2, P2 = collapse(w, ma, Pa, mb, Pb, check=False)
+    np.testing.assert_array_equal(m2, m)
+    np.testing.assert_array_equal(P2, P)
 
 
 @pytest.mark.parametrize("bad", [np.inf, "1", None])

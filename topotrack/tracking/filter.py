@@ -258,10 +258,10 @@ class TwoModeFilter:
             mixed = np.flatnonzero(mu0 > 0) if modes is not None else np.empty(0, int)
             if mixed.size:  # the moving mode's mixed start replaces the merged posterior
                 xmix, Pmix = collapse(w_move[mixed], xs0[mixed], Ps0[mixed], xm0[mixed],
-                                      Pm0[mixed])
+                                      Pm0[mixed], check=False)
                 R, z = np.array(R, dtype=float), np.array(z, dtype=float)
                 R[mixed], z[mixed] = information_from_moments(xmix, Pmix)
-            xs, Ps = stop.predict(*collapse(w_stop, xs0, Ps0, xm0, Pm0), dts)
+            xs, Ps = stop.predict(*collapse(w_stop, xs0, Ps0, xm0, Pm0, check=False), dts)
         Rb = np.empty((len(R), 4, 4))
         zb = np.empty((len(R), 4))
         for step in np.unique(dts):
@@ -356,7 +356,7 @@ class TwoModeFilter:
             p_upd[two] = w = np.exp(lw_s - ll[two])
             Pq = covariances(Rq)
             modes[2][two], modes[3][two] = xq, Pq
-            xm2, Pm2 = collapse(w, xq, Pq, xp[two], Pp[two])
+            xm2, Pm2 = collapse(w, xq, Pq, xp[two], Pp[two], check=False)
             Rp[two], zp[two] = information_from_moments(xm2, Pm2)
             xp[two] = xm2
         return Estimate(R=Rp, z=zp, mean=xp, cov=None, log_likelihood=ll, p_stop=p_upd,
@@ -378,7 +378,7 @@ class TwoModeFilter:
             ln_miss = np.logaddexp(lw_s, lw_m)
             p_miss = np.exp(lw_s - ln_miss)
             modes = (xm, Pm, xs, Ps)
-            xm, Pm = collapse(p_miss, xs, Ps, xm, Pm)
+            xm, Pm = collapse(p_miss, xs, Ps, xm, Pm, check=False)
             Rm, zm = information_from_moments(xm, Pm)
         return Estimate(R=Rm, z=zm, mean=xm, cov=Pm, log_likelihood=ln_miss, p_stop=p_miss,
                         modes=modes)

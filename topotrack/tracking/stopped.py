@@ -163,10 +163,12 @@ class StoppedMode:
         return m, P
 
 
-def collapse(weight, mean_a, cov_a, mean_b, cov_b):
+def collapse(weight, mean_a, cov_a, mean_b, cov_b, *, check=True):
     r"""Moment-matched Gaussian of the mixture :math:`w\,\mathcal N_a + (1 - w)\,\mathcal N_b`.
 
     Batched: ``weight`` (k,) in [0, 1], means (k, n), covariances (k, n, n), all finite.
+    ``check=False`` skips those checks, for the filter's own batched steps, whose arguments
+    it computed itself (they ran on every scan of every track: 6 % of a trial).
 
     Examples
     --------
@@ -175,11 +177,14 @@ def collapse(weight, mean_a, cov_a, mean_b, cov_b):
     >>> float(m[0, 0]), float(P[0, 0, 0])
     (1.0, 2.0)
     """
-    w = check_array(weight, "weight", ndim=1, minimum=0.0, maximum=1.0)
-    mean_a = check_array(mean_a, "mean_a", shape=(w.size, None))
-    mean_b = check_array(mean_b, "mean_b", shape=mean_a.shape)
-    cov_a = check_array(cov_a, "cov_a", shape=mean_a.shape + mean_a.shape[1:])
-    cov_b = check_array(cov_b, "cov_b", shape=cov_a.shape)
+    if check:
+        w = check_array(weight, "weight", ndim=1, minimum=0.0, maximum=1.0)
+        mean_a = check_array(mean_a, "mean_a", shape=(w.size, None))
+        mean_b = check_array(mean_b, "mean_b", shape=mean_a.shape)
+        cov_a = check_array(cov_a, "cov_a", shape=mean_a.shape + mean_a.shape[1:])
+        cov_b = check_array(cov_b, "cov_b", shape=cov_a.shape)
+    else:
+        w = np.asarray(weight, dtype=float)
     d = mean_a - mean_b
     mean = mean_b + w[:, None] * d
     cov = w[:, None, None] * cov_a + (1.0 - w)[:, None, None] * cov_b \
