@@ -231,6 +231,24 @@ def check_bool(value, name):
     return bool(value)
 
 
+def _typed_array(value, name, kinds, what):
+    """``np.asarray(value)`` if it is a rectangular array whose dtype kind is in ``kinds``.
+
+    ``what`` names the entries in the error ("real numbers", "integers"); strings, ragged
+    sequences and other dtypes (bool, object, str, complex) are refused, never cast.
+    """
+    if isinstance(value, (str, bytes)):
+        raise ParameterError(f"{name} must hold {what}, got {_got(value)}")
+    try:
+        arr = np.asarray(value)
+    except ValueError as err:  # ragged nested sequences
+        raise ParameterError(f"{name} must be a rectangular array of {what}, got "
+                             f"{_got(value)} ({err})") from err  # fmt: skip
+    if arr.dtype.kind not in kinds:
+        raise ParameterError(f"{name} must hold {what}, got an array of dtype {arr.dtype}")
+    return arr
+
+
 def check_array(value, name, *, ndim=None, shape=None, allow_nan=False, allow_inf=False,
                 minimum=None, maximum=None, open_minimum=False, open_maximum=False,
                 min_size=0):
@@ -271,15 +289,7 @@ def check_array(value, name, *, ndim=None, shape=None, allow_nan=False, allow_in
     ...
     topotrack._validation.ParameterError: F must have shape (2, 2), got shape (2, 3)
     """
-    if isinstance(value, (str, bytes)):
-        raise ParameterError(f"{name} must hold real numbers, got {_got(value)}")
-    try:
-        arr = np.asarray(value)
-    except ValueError as err:  # ragged nested sequences
-        raise ParameterError(f"{name} must be a rectangular array of real numbers, got "
-                             f"{_got(value)} ({err})") from err  # fmt: skip
-    if arr.dtype.kind not in "iuf":
-        raise ParameterError(f"{name} must hold real numbers, got an array of dtype {arr.dtype}")
+    arr = _typed_array(value, name, "iuf", "real numbers")
     arr = arr.astype(float, copy=False)
     if shape is not None:
         ndim = len(shape)
@@ -547,15 +557,7 @@ def check_integer_array(value, name, *, ndim=None, minimum=None):
     ...
     topotrack._validation.ParameterError: matches must hold integers, got an array of dtype float64
     """
-    if isinstance(value, (str, bytes)):
-        raise ParameterError(f"{name} must hold integers, got {_got(value)}")
-    try:
-        arr = np.asarray(value)
-    except ValueError as err:  # ragged nested sequences
-        raise ParameterError(f"{name} must be a rectangular array of integers, got "
-                             f"{_got(value)} ({err})") from err  # fmt: skip
-    if arr.dtype.kind not in "iu":
-        raise ParameterError(f"{name} must hold integers, got an array of dtype {arr.dtype}")
+    arr = _typed_array(value, name, "iu", "integers")
     if ndim is not None and arr.ndim != ndim:
         raise ParameterError(f"{name} must be {ndim}-D, got shape {arr.shape}")
     arr = arr.astype(np.int64, copy=False)

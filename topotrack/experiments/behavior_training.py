@@ -133,6 +133,16 @@ def training_filter(xy, v_true, sensor, motion, rng, initial_speed_sigma=10.0,
     return (out, covs) if return_covariances else out
 
 
+def _check_sampling(windows, sigma_angles, frame_rate):
+    """``windows`` (list of float s), ``sigma_angles`` (array, rad) and ``frame_rate`` (Hz),
+    checked: non-empty, each > 0."""
+    windows = [float(w) for w in check_array(windows, "windows", ndim=1, min_size=1,
+                                             minimum=0.0, open_minimum=True)]  # fmt: skip
+    sigma_angles = check_array(sigma_angles, "sigma_angles", ndim=1, min_size=1, minimum=0.0,
+                               open_minimum=True)  # fmt: skip
+    return windows, sigma_angles, check_positive(frame_rate, "frame_rate")
+
+
 def training_speeds(*, windows, sigma_angles, frame_rate=2.0, burn_in=10.0, seed=0,
                     motion=None, detection=None, data=None, stopped_mode=True, smoothing=False):
     """Estimated-speed windows of the SUMO paths as the tracker sees them.
@@ -158,11 +168,7 @@ def training_speeds(*, windows, sigma_angles, frame_rate=2.0, burn_in=10.0, seed
         ``speeds`` {window: (n, round(window * frame_rate) + 1) array},
         ``target`` (n,), ``path`` (n,) path index, ``sigma_angle`` (n,).
     """
-    windows = [float(w) for w in check_array(windows, "windows", ndim=1, min_size=1,
-                                             minimum=0.0, open_minimum=True)]  # fmt: skip
-    sigma_angles = check_array(sigma_angles, "sigma_angles", ndim=1, min_size=1, minimum=0.0,
-                               open_minimum=True)  # fmt: skip
-    frame_rate = check_positive(frame_rate, "frame_rate")
+    windows, sigma_angles, frame_rate = _check_sampling(windows, sigma_angles, frame_rate)
     burn_in = check_real(burn_in, "burn_in", minimum=0.0)
     check_seed(seed)
     data = datasets.load_behavior_dataset() if data is None else data
@@ -261,11 +267,7 @@ def intersection_speeds(*, n_scenarios, windows, sigma_angles, frame_rate=2.0, l
     from topotrack.simulation import intersection_scenario
 
     n_scenarios = check_integer(n_scenarios, "n_scenarios", minimum=1)
-    windows = [float(w) for w in check_array(windows, "windows", ndim=1, min_size=1,
-                                             minimum=0.0, open_minimum=True)]  # fmt: skip
-    sigma_angles = check_array(sigma_angles, "sigma_angles", ndim=1, min_size=1, minimum=0.0,
-                               open_minimum=True)  # fmt: skip
-    frame_rate = check_positive(frame_rate, "frame_rate")
+    windows, sigma_angles, frame_rate = _check_sampling(windows, sigma_angles, frame_rate)
     lead = check_real(lead, "lead", minimum=0.0)
     after = check_real(after, "after", minimum=0.0)
     every = check_positive(every, "every")

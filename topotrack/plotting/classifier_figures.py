@@ -24,6 +24,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from topotrack.experiments import best_errors
+from topotrack.experiments.classifier_study import STUDY_FEATURES
 from topotrack.plotting import COLORS, axis_label
 from topotrack.plotting.classifiers import (
     MODEL_LABELS,
@@ -52,8 +53,9 @@ __all__ = [
     "study_figure",
 ]
 
-BINNED_FEATURES = ("speed", "acceleration", "turning", "combined")
-"""The binned-diagram feature sets, in the order of the figures."""
+BINNED_FEATURES = STUDY_FEATURES
+"""The binned-diagram feature sets, in the order of the figures (the study's own,
+:data:`~topotrack.experiments.classifier_study.STUDY_FEATURES`)."""
 
 BASELINE_FEATURES = ("speed_max", "speed_stats", "acceleration_stats", "turning_stats",
                      "combined_stats", "speed_image", "acceleration_image", "turning_image",
