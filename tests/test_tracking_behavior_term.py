@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from topotrack.tracking.behavior_term import BehaviorState, BehaviorTerm, window_speeds
-from topotrack.tracking.mht import TrackNode
+from topotrack.tracking.hypotheses import TrackNode
 
 RATE = 2.0
 

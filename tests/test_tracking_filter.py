@@ -18,6 +18,7 @@ from topotrack.tracking import (
     TwoModeFilter,
 )
 from topotrack.tracking.filter import (
+    TrackStates,
     birth_information,
     covariances,
     information_from_moments,
@@ -62,6 +63,14 @@ def _tracks(seed=0, k=6):
     confirmed = np.array([True, True, False, True, True, False][:k])
     p_stop = np.array([0.9, 0.5, 0.0, 0.1, 0.02, 0.0][:k])
     return R, z, mean, cov, dt, confirmed, p_stop
+
+
+def _predict(f, R, z, dt, *, confirmed, mean=None, cov=None, p_stop=None, modes=None,
+             seen_speed=None, since_seen=None):
+    """The filter's prediction of the stacked tracks (its TrackStates batch)."""
+    states = TrackStates(R=R, z=z, confirmed=confirmed, mean=mean, cov=cov, p_stop=p_stop,
+                         seen_speed=seen_speed, modes=modes)
+    return f.predict(states, dt, since_seen=since_seen)
 
 
 def _measure(sensor, states, seed):
@@ -150,7 +159,7 @@ def test_birth_information_rejects_a_measurement_above_the_horizon():
 def test_predict_matches_srif_predict_track_by_track():
     f = _filter()
     R, z, mean, cov, dt, confirmed, _ = _tracks(2)
-    p = f.predict(R, z, dt, confirmed=confirmed)
+    p = _predict(f, R, z, dt, confirmed=confirmed)
     xbar, Pbar = _cv_predict(f.motion, R, z, dt)
     np.testing.assert_allclose(p.mean, xbar, rtol=1e-10, atol=1e-10)
     np.testing.assert_allclose(p.cov, Pbar, rtol=1e-10, atol=1e-10)
@@ -168,13 +177,15 @@ def test_predict_matches_srif_predict_track_by_track():
 def test_predict_with_a_stopped_mode():
     f = _filter(stopped=True)
     R, z, mean, cov, dt, confirmed, p_stop = _tracks(3)
-    p = f.predict(R, z, dt, confirmed=confirmed, mean=mean, cov=cov, p_stop=p_stop)
+    p = _predict(f, R, z, dt, confirmed=confirmed, mean=mean, cov=cov, p_stop=p_stop)
     xbar, Pbar = _cv_predict(f.motion, R, z, dt)
     det = f.sensor.detection
     # with two modes every moving-mode P_D is the mean over the velocity law
     pd = [det.expected(m[2:], P[2:, 2:]) for m, P in zip(xbar, Pbar, strict=True)]
     np.testing.assert_allclose(np.exp(p.ln_pd), pd, rtol=1e-12)
-    Rs, zs, xs, Ps, mu, ln_mu, ln_mv, pd_s = p.stopped
+    st = p.stopped
+    Rs, zs, xs, Ps, mu, ln_mu, ln_mv, pd_s = (st.R, st.z, st.mean, st.cov, st.prior,
+                                              st.ln_prior, st.ln_moving, st.p_detect)
     # the stopped mode keeps the position, grows it by position_noise * dt, resets the speed
     np.testing.assert_allclose(xs[:, :2], mean[:, :2])
     np.testing.assert_array_equal(xs[:, 2:], 0.0)
@@ -207,7 +218,7 @@ def test_predict_with_mode_conditioned_states_is_the_imm_mixing_by_hand():
                                                                  strict=True)]
     xm, Pm = np.stack([m for m, _ in merged]), np.stack([P for _, P in merged])
     Rm, zm = information_from_moments(xm, Pm)
-    p = f.predict(Rm, zm, dt, confirmed=confirmed, mean=xm, cov=Pm, p_stop=p_stop, modes=modes)
+    p = _predict(f, Rm, zm, dt, confirmed=confirmed, mean=xm, cov=Pm, p_stop=p_stop, modes=modes)
     stop = f.stopped_mode
     for i in range(len(dt)):
         mu0 = p_stop[i] if confirmed[i] else 0.0
@@ -221,13 +232,13 @@ def test_predict_with_mode_conditioned_states_is_the_imm_mixing_by_hand():
         # the stopped mode: from stopped w.p. mu0 (1 - go) / mu, then frozen
         ws = mu0 * (1 - go) / mu if mu > 0 else 0.0
         s0, S0 = _mix(ws, mean_s[i], cov_s[i], mean[i], cov[i])
-        np.testing.assert_allclose(p.stopped[2][i], np.r_[s0[:2], 0.0, 0.0], atol=1e-9)
-        np.testing.assert_allclose(p.stopped[3][i][:2, :2],
+        np.testing.assert_allclose(p.stopped.mean[i], np.r_[s0[:2], 0.0, 0.0], atol=1e-9)
+        np.testing.assert_allclose(p.stopped.cov[i][:2, :2],
                                    S0[:2, :2] + stop.position_noise * dt[i] * np.eye(2),
                                    rtol=1e-9, atol=1e-12)
-        assert p.stopped[4][i] == pytest.approx(mu, abs=1e-15)
+        assert p.stopped.prior[i] == pytest.approx(mu, abs=1e-15)
     # without the mode-conditioned states both modes start from the merged posterior
-    q = f.predict(Rm, zm, dt, confirmed=confirmed, mean=xm, cov=Pm, p_stop=p_stop)
+    q = _predict(f, Rm, zm, dt, confirmed=confirmed, mean=xm, cov=Pm, p_stop=p_stop)
     np.testing.assert_allclose(q.mean, _cv_predict(f.motion, Rm, zm, dt)[0], atol=1e-9)
     assert not np.allclose(q.mean[confirmed], p.mean[confirmed])
 
@@ -241,32 +252,32 @@ def test_update_and_miss_return_the_mode_conditioned_posteriors():
     for i in tracks:
         xs, Ps, mu, _, _ = _hand_modes(f, p, mean, cov, dt, p_stop, i)
         mm, Pmm, _ = _one_update(f, p.mean[i], p.cov[i], Z[i])
-        np.testing.assert_allclose(est.modes[0][i], mm, rtol=1e-8, atol=1e-8)
-        np.testing.assert_allclose(est.modes[1][i], Pmm, rtol=1e-7, atol=1e-9)
+        np.testing.assert_allclose(est.modes.moving_mean[i], mm, rtol=1e-8, atol=1e-8)
+        np.testing.assert_allclose(est.modes.moving_cov[i], Pmm, rtol=1e-7, atol=1e-9)
         if mu > 0:  # the stopped mode's own update; tentative tracks keep the moving one
             ms, Pss, _ = _one_update(f, xs, Ps, Z[i])
         else:
             ms, Pss = mm, Pmm
-        np.testing.assert_allclose(est.modes[2][i], ms, rtol=1e-8, atol=1e-8)
-        np.testing.assert_allclose(est.modes[3][i], Pss, rtol=1e-7, atol=1e-9)
+        np.testing.assert_allclose(est.modes.stopped_mean[i], ms, rtol=1e-8, atol=1e-8)
+        np.testing.assert_allclose(est.modes.stopped_cov[i], Pss, rtol=1e-7, atol=1e-9)
         # and the merged estimate is their mixture
-        m, P = _mix(est.p_stop[i], est.modes[2][i], est.modes[3][i], mm, Pmm)
+        m, P = _mix(est.p_stop[i], est.modes.stopped_mean[i], est.modes.stopped_cov[i], mm, Pmm)
         np.testing.assert_allclose(est.mean[i], m, rtol=1e-8, atol=1e-8)
-        np.testing.assert_allclose(miss.modes[0][i], p.mean[i])
-        np.testing.assert_allclose(miss.modes[2][i], xs, atol=1e-12)
+        np.testing.assert_allclose(miss.modes.moving_mean[i], p.mean[i])
+        np.testing.assert_allclose(miss.modes.stopped_mean[i], xs, atol=1e-12)
 
 
 def test_predict_needs_the_moments_with_a_stopped_mode():
     f = _filter(stopped=True)
     R, z, mean, cov, dt, confirmed, p_stop = _tracks(3)
     with pytest.raises(ValueError, match="mean, cov and p_stop are needed with a stopped mode"):
-        f.predict(R, z, dt, confirmed=confirmed, mean=mean, cov=cov)
+        _predict(f, R, z, dt, confirmed=confirmed, mean=mean, cov=cov)
 
 
 def test_predict_rejects_a_negative_step():
     R, z, _, _, dt, confirmed, _ = _tracks(3)
     with pytest.raises(ValueError, match="dt must be a finite number >= 0, got -0.5"):
-        _filter().predict(R, z, np.full(len(dt), -0.5), confirmed=confirmed)
+        _predict(_filter(), R, z, np.full(len(dt), -0.5), confirmed=confirmed)
 
 
 # -- gate ---------------------------------------------------------------------------------------
@@ -295,7 +306,7 @@ def _between(d2):
 def test_gate_is_the_brute_force_mahalanobis_test():
     f = _filter()
     R, z, _, _, dt, confirmed, _ = _tracks(4)
-    p = f.predict(R, z, dt, confirmed=confirmed)
+    p = _predict(f, R, z, dt, confirmed=confirmed)
     Z = _measure(f.sensor, p.mean + [3.0, -2.0, 0.0, 0.0], seed=4)
     d2 = _brute_d2(f.sensor, p.mean, p.cov, Z)
     thr = _between(d2)
@@ -307,7 +318,7 @@ def test_gate_is_the_brute_force_mahalanobis_test():
 def test_gate_with_a_stopped_mode_counts_it_for_confirmed_tracks_only():
     f = _filter(stopped=True)
     R, z, mean, cov, dt, confirmed, p_stop = _tracks(5)
-    p = f.predict(R, z, dt, confirmed=confirmed, mean=mean, cov=cov, p_stop=p_stop)
+    p = _predict(f, R, z, dt, confirmed=confirmed, mean=mean, cov=cov, p_stop=p_stop)
     xs, Ps = f.stopped_mode.predict(mean, cov, dt)
     Z = _measure(f.sensor, np.concatenate([p.mean, xs]), seed=5)
     d_moving = _brute_d2(f.sensor, p.mean, p.cov, Z)
@@ -327,7 +338,7 @@ def test_gate_with_a_stopped_mode_counts_it_for_confirmed_tracks_only():
 def test_update_matches_srif_update_nonlinear_per_pair():
     f = _filter()
     R, z, _, _, dt, confirmed, _ = _tracks(6)
-    p = f.predict(R, z, dt, confirmed=confirmed)
+    p = _predict(f, R, z, dt, confirmed=confirmed)
     tracks = np.array([0, 1, 1, 3, 5, 2])  # track 1 in two pairs
     Z = _measure(f.sensor, p.mean[tracks] + [1.0, 2.0, 0.0, 0.0], seed=6)
     est = f.update(p, tracks, Z, T)
@@ -345,7 +356,7 @@ def test_one_iteration_update_is_filterpy_extended_kalman_filter():
     f = _filter(max_iterations=1)
     s = f.sensor
     R, z, _, _, dt, confirmed, _ = _tracks(7)
-    p = f.predict(R, z, dt, confirmed=confirmed)
+    p = _predict(f, R, z, dt, confirmed=confirmed)
     tracks = np.arange(len(R))
     Z = _measure(s, p.mean + [-2.0, 1.5, 0.0, 0.0], seed=7)
     est = f.update(p, tracks, Z, T)
@@ -370,7 +381,7 @@ def _stopped_prediction(seed):
     mean[:, 2:] *= 0.1  # 0 to 1.2 m/s
     cov = cov * 0.2
     R, z = information_from_moments(mean, cov)
-    p = f.predict(R, z, dt, confirmed=confirmed, mean=mean, cov=cov, p_stop=p_stop)
+    p = _predict(f, R, z, dt, confirmed=confirmed, mean=mean, cov=cov, p_stop=p_stop)
     return f, p, mean, cov, dt, confirmed, p_stop
 
 
@@ -421,7 +432,7 @@ def test_update_with_a_stopped_mode_is_the_two_mode_mixture():
 def test_miss_without_negative_information_keeps_the_prediction():
     f = _filter()
     R, z, _, _, dt, confirmed, _ = _tracks(10)
-    p = f.predict(R, z, dt, confirmed=confirmed)
+    p = _predict(f, R, z, dt, confirmed=confirmed)
     est = f.miss(p)
     np.testing.assert_array_equal(est.mean, p.mean)
     np.testing.assert_array_equal(est.cov, p.cov)
@@ -433,7 +444,7 @@ def test_miss_without_negative_information_keeps_the_prediction():
 def test_miss_with_negative_information_is_miss_posterior():
     f = _filter(negative_information=True)
     R, z, _, _, dt, confirmed, _ = _tracks(11)
-    p = f.predict(R, z, dt, confirmed=confirmed)
+    p = _predict(f, R, z, dt, confirmed=confirmed)
     est = f.miss(p)
     Rm, zm, xm, Pm = miss_posterior(p.mean, p.cov, f.sensor.detection)
     np.testing.assert_array_equal(est.mean, xm)
@@ -460,7 +471,7 @@ def test_miss_with_a_stopped_mode_is_the_two_mode_mixture(negative_information):
         np.testing.assert_allclose(est.cov[i], P, rtol=1e-12, atol=1e-12)
         np.testing.assert_allclose(covariances(est.R[i : i + 1])[0], P, rtol=1e-9, atol=1e-12)
     # a missed confirmed track becomes more likely stopped (a stopped car is rarely seen)
-    assert np.all(est.p_stop[confirmed] > p.stopped[4][confirmed])
+    assert np.all(est.p_stop[confirmed] > p.stopped.prior[confirmed])
 
 
 def test_miss_posterior_matches_weighted_samples_with_correlated_position():
@@ -502,13 +513,13 @@ def test_batched_step_equals_one_track_at_a_time(stopped):
     f = _filter(stopped=stopped, negative_information=True)
     R, z, mean, cov, dt, confirmed, p_stop = _tracks(14)
     extra = {"mean": mean, "cov": cov, "p_stop": p_stop} if stopped else {}
-    p = f.predict(R, z, dt, confirmed=confirmed, **extra)
+    p = _predict(f, R, z, dt, confirmed=confirmed, **extra)
     tracks = np.array([0, 1, 2, 2, 3, 4, 5])
     Z = _measure(f.sensor, p.mean[tracks], seed=14)
     up, miss = f.update(p, tracks, Z, T), f.miss(p)
     for n, i in enumerate(tracks):
         one = {key: v[i : i + 1] for key, v in extra.items()}
-        q = f.predict(R[i : i + 1], z[i : i + 1], dt[i : i + 1], confirmed=confirmed[i : i + 1],
+        q = _predict(f, R[i : i + 1], z[i : i + 1], dt[i : i + 1], confirmed=confirmed[i : i + 1],
                       **one)  # fmt: skip
         u1 = f.update(q, [0], Z[n : n + 1], T)
         m1 = f.miss(q)
@@ -524,6 +535,6 @@ def test_batched_step_equals_one_track_at_a_time(stopped):
 def test_update_rejects_non_finite_measurements():
     f = _filter()
     R, z, _, _, dt, confirmed, _ = _tracks(15)
-    p = f.predict(R, z, dt, confirmed=confirmed)
+    p = _predict(f, R, z, dt, confirmed=confirmed)
     with pytest.raises(ValueError, match="measurements must hold finite numbers, got nan"):
         f.update(p, [0], np.array([[np.nan, -0.6]]), T)

@@ -202,7 +202,7 @@ def test_merging_leaves_no_equivalent_hypotheses():
         for b in range(a + 1, len(hyps)):
             ta, tb = hyps[a].tracks, hyps[b].tracks
             same_ids = [n.track_id for n in ta] == [n.track_id for n in tb]
-            assert not (same_ids and mht._equivalent(ta, tb))
+            assert not (same_ids and mht.management.equivalent(ta, tb, mht.terms))
     for r in res:
         assert sum(p for p, _ in r.hypotheses) == pytest.approx(1.0)
     with pytest.raises(ValueError, match="merge_threshold must be a finite number >= 0"):

@@ -40,7 +40,8 @@ from topotrack.experiments.scenario import (
     make_sensor,
 )
 from topotrack.tracking.behavior_term import track_speeds
-from topotrack.tracking.filter import TwoModeFilter, birth_information, covariances
+from topotrack.tracking.filter import TrackStates, TwoModeFilter, birth_information, covariances
+from topotrack.tracking.stopped import ModeStates
 
 __all__ = [
     "DEFAULT_TRAINING",
@@ -88,10 +89,17 @@ def training_filter(xy, v_true, sensor, motion, rng, initial_speed_sigma=10.0,
     (with ``stopped_mode`` each path carries the moving and the stopped mode, as a
     confirmed track of the MHT does), so the classifiers learn from the estimates
     the tracker makes. With ``return_covariances`` also the covariances (N, K, 4, 4).
+
+    The measurements are the sensor's (``sensor.simulate``: its noise, drawn from ``rng``);
+    updates take them wrapped (``sensor.canonical``), as the tracker's scans hold them, but a
+    path's first estimate is back-projected from the angles as drawn (whose azimuth may lie
+    beyond the :math:`\\pm\\pi` cut, which this scene's azimuth of about :math:`\\pi` at time 0
+    reaches). Both give the same ground point to the last bits; the shipped models were
+    fitted so, and their SGD fits are that sensitive: starting from the wrapped angles moved
+    the persistence models' coefficients by 12-40 % (in norm), and so every trial.
     """
     N, K, _ = xy.shape
     dt = np.full(N, 1.0 / sensor.frame_rate)
-    L = sensor.noise_cholesky
     filt = TwoModeFilter(sensor=sensor, motion=motion, stopped_mode=stopped_mode,
                          max_iterations=max_iterations, tolerance=1e-9)
     confirmed = np.ones(N, dtype=bool)
@@ -102,31 +110,31 @@ def training_filter(xy, v_true, sensor, motion, rng, initial_speed_sigma=10.0,
     covs = np.empty((N, K, 4, 4)) if return_covariances else None
     for k in range(K):
         t = k * dt[0]
-        z = sensor.measure_points(xy[:, k], t) + rng.standard_normal((N, 2)) @ L.T
+        z = sensor.simulate(xy[:, k], t, rng)  # the sensor's own noise
         detected = rng.random(N) < sensor.detection.pd(v_true[:, k])
-        if k == 0:
+        if k == 0:  # started from the angles as drawn (see the docstring)
             R, zz, out[:, 0] = birth_information(sensor, z, t, initial_speed_sigma)
             cov = covariances(R)
             if covs is not None:
                 covs[:, 0] = cov
             continue
-        pred = filt.predict(R, zz, dt, confirmed=confirmed, mean=out[:, k - 1], cov=cov,
-                            p_stop=p_stop, seen_speed=seen_speed, since_seen=t - seen_time,
-                            modes=modes)
+        states = TrackStates(R=R, z=zz, confirmed=confirmed, mean=out[:, k - 1], cov=cov,
+                             p_stop=p_stop, seen_speed=seen_speed, modes=modes)
+        pred = filt.predict(states, dt, since_seen=t - seen_time)
         est = filt.miss(pred)
         R, zz, out[:, k], cov, p_stop = (est.R.copy(), est.z.copy(), est.mean.copy(),
                                           est.cov.copy(), est.p_stop.copy())
-        modes = None if est.modes is None else tuple(m.copy() for m in est.modes)
+        modes = None if est.modes is None else ModeStates(*(m.copy() for m in est.modes))
         sel = np.flatnonzero(detected)
         if sel.size:
-            upd = filt.update(pred, sel, sensor.residual(z[sel], 0.0 * z[sel]), t)
+            upd = filt.update(pred, sel, sensor.canonical(z[sel]), t)
             R[sel], zz[sel], out[sel, k], p_stop[sel] = upd.R, upd.z, upd.mean, upd.p_stop
             cov[sel] = covariances(upd.R)
             moving = upd.mean
             if modes is not None:
                 for m, m_sel in zip(modes, upd.modes, strict=True):
                     m[sel] = m_sel
-                moving = upd.modes[0]
+                moving = upd.modes.moving_mean
             seen_time[sel], seen_speed[sel] = t, np.hypot(moving[:, 2], moving[:, 3])
         if covs is not None:
             covs[:, k] = cov

@@ -7,40 +7,60 @@ Data flow: ground truth -> :func:`simulate_scans` (seeded angle scans) ->
 :mod:`topotrack.tracking.metrics`.
 """
 
+from .association import Association
 from .behavior_term import BehaviorState, BehaviorTerm, SpeedWindowModel
+from .contracts import DetectionModel, MeasurementModel, ModeModel, MotionModel, TerrainModel
 from .damped import DampedVelocity
-from .filter import TwoModeFilter
+from .detection import ConstantDetection, SpeedDetectionModel
+from .filter import TrackStates, TwoModeFilter
+from .hypotheses import Hypothesis, ScanResult, TrackNode, TrackReport
+from .labels import OutputLabels
+from .management import TrackManagement
 from .measurements import CLUTTER, Scan, simulate_scans
 from .metrics import TrackingMetrics, evaluate_tracking
-from .mht import Hypothesis, MultipleHypothesisTracker, ScanResult, TrackNode, TrackReport
+from .mht import MultipleHypothesisTracker
 from .motion import ConstantVelocity
 from .murty import k_best_assignments
+from .planar import CartesianSensor, RangeBearingSensor
 from .scoring import MultiRateTerm, ScoreTerm, TypeTerm
-from .sensor import AirborneEOSensor, PlanarTerrain, SpeedDetectionModel, wrap_angle
+from .sensor import AirborneEOSensor, PlanarTerrain, wrap_angle
 from .srif import InformationState, from_moments, predict, update, update_nonlinear
-from .stopped import StoppedMode
+from .stopped import ModeStates, StoppedMode
 from .synthetic import Truth, crossing_truth, stop_and_go_truth
 
 __all__ = [
     "CLUTTER",
     "AirborneEOSensor",
+    "Association",
     "BehaviorState",
     "BehaviorTerm",
+    "CartesianSensor",
+    "ConstantDetection",
     "ConstantVelocity",
     "DampedVelocity",
+    "DetectionModel",
     "Hypothesis",
     "InformationState",
+    "MeasurementModel",
+    "ModeModel",
+    "ModeStates",
+    "MotionModel",
     "MultiRateTerm",
     "MultipleHypothesisTracker",
+    "OutputLabels",
     "PlanarTerrain",
+    "RangeBearingSensor",
     "Scan",
     "ScanResult",
     "ScoreTerm",
     "SpeedDetectionModel",
     "SpeedWindowModel",
     "StoppedMode",
+    "TerrainModel",
+    "TrackManagement",
     "TrackNode",
     "TrackReport",
+    "TrackStates",
     "TrackingMetrics",
     "TwoModeFilter",
     "Truth",

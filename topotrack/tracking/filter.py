@@ -4,8 +4,9 @@ Every track state is an information pair :math:`(R, z)` (:mod:`~topotrack.tracki
 with its mean and, with a stopped mode, :math:`\mu = P(\text{stopped})`. One step of
 :math:`k` tracks over :math:`\Delta t_i` seconds is
 
-1. :meth:`TwoModeFilter.predict`: with a stopped mode, first the IMM mixing of the two
-   modes' own posteriors (:attr:`Estimate.modes`) into each mode's start; then the moving
+1. :meth:`TwoModeFilter.predict` of a :class:`TrackStates` batch: with a stopped mode, first
+   the IMM mixing of the two modes' own posteriors (:attr:`Estimate.modes`, a
+   :class:`~topotrack.tracking.stopped.ModeStates`) into each mode's start; then the moving
    mode by the motion model (the square-root
    time update, factored once per distinct :math:`\Delta t`), its detection probability
    :math:`P_D` (at the predicted speed for a confirmed single-mode track, else the mean of
@@ -13,7 +14,7 @@ with its mean and, with a stopped mode, :math:`\mu = P(\text{stopped})`. One ste
    its prior :math:`\mu^-` and its mean :math:`P_D`
    (:class:`~topotrack.tracking.stopped.StoppedMode`); tentative tracks stay moving;
 2. :meth:`TwoModeFilter.gate`: which measurements each track's modes gate;
-3. :meth:`TwoModeFilter.update`: the Gauss-Newton angle update of each (track, measurement)
+3. :meth:`TwoModeFilter.update`: the Gauss-Newton update of each (track, measurement)
    pair in both modes as one stacked problem, the log-likelihood
    :math:`\ln \sum_{\text{mode}} w\, P_D\, \mathcal N(\nu; 0, S)`, each mode's posterior
    (kept for the next mixing) and their moment-matched merge, the track's one estimate
@@ -22,9 +23,13 @@ with its mean and, with a stopped mode, :math:`\mu = P(\text{stopped})`. One ste
    (with ``negative_information`` the moving mode's state is updated on the miss too:
    :func:`miss_posterior`).
 
+The measurement model is any :class:`~topotrack.tracking.contracts.MeasurementModel`
+(measurement function, Jacobian, residual, noise factor, detection model), the motion any
+:class:`~topotrack.tracking.contracts.MotionModel`, the second mode any
+:class:`~topotrack.tracking.contracts.ModeModel`; the filter checks them when it is built.
 :class:`~topotrack.tracking.mht.MultipleHypothesisTracker` calls it for every distinct
-track node of a scan, and the behavior models' training
-(:mod:`topotrack.experiments.behavior_training`) for every training path with the
+track node of a scan (:mod:`~topotrack.tracking.expansion`), and the behavior models'
+training (:mod:`topotrack.experiments.behavior_training`) for every training path with the
 association known, so the classifiers learn from the estimates the tracker makes.
 :func:`birth_information` starts a track from one measurement, for both.
 """
@@ -32,16 +37,22 @@ association known, so the classifiers learn from the estimates the tracker makes
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 
+from topotrack._validation import ParameterError, check_bool, check_integer, check_real
+
 from . import _kernels
+from .contracts import MeasurementModel, ModeModel, MotionModel, check_part
 from .srif import predict_batch_factored, predict_factors, update_nonlinear_batch
-from .stopped import collapse
+from .stopped import ModeStates, collapse
 
 __all__ = [
     "Estimate",
     "Prediction",
+    "StoppedPrediction",
+    "TrackStates",
     "TwoModeFilter",
     "birth_information",
     "covariances",
@@ -63,10 +74,11 @@ def information_from_moments(mean, cov):
 
 
 def birth_information(sensor, Z, t, initial_speed_sigma):
-    """``(R, z, x0)`` of new tracks started by angle measurements ``Z`` (m, 2) at time ``t``.
+    """``(R, z, x0)`` of new tracks started by measurements ``Z`` (m, d) at time ``t``.
 
-    The position is the measurement back-projected to the ground with the
-    information of one angle measurement; the velocity is zero with
+    The position is the measurement back-projected to the ground (``sensor.back_project``)
+    with the information of one measurement, :math:`J^T (L L^T)^{-1} J` with :math:`J` the
+    position columns of the sensor's Jacobian there; the velocity is zero with
     ``initial_speed_sigma`` (m/s) per axis.
     """
     xy = sensor.back_project(Z, t)
@@ -118,6 +130,63 @@ def miss_posterior(mean, cov, detection):
     return R, z, new_mean, new_cov
 
 
+class TrackStates(NamedTuple):
+    """The posteriors of ``k`` tracks, stacked: what :meth:`TwoModeFilter.predict` starts from.
+
+    Attributes
+    ----------
+    R, z : (k, 4, 4), (k, 4) arrays
+        Information pairs (:mod:`~topotrack.tracking.srif`).
+    confirmed : (k,) bool array
+        Confirmed tracks (only they may be stopped).
+    mean, cov : (k, 4), (k, 4, 4) arrays or None
+        The posteriors' moments; needed with a stopped mode only.
+    p_stop : (k,) array or None
+        :math:`P(\\text{stopped})`; needed with a stopped mode only.
+    seen_speed : (k,) array or None
+        Each track's (moving-mode) speed estimate at its last detection, m/s: a car last
+        seen fast cannot be standing yet (:meth:`~topotrack.tracking.stopped.StoppedMode.prior`).
+    modes : ModeStates or None
+        The mode-conditioned posteriors (:attr:`Estimate.modes`); without them both modes
+        start from ``mean, cov`` (a track's first step).
+    """
+
+    R: np.ndarray
+    z: np.ndarray
+    confirmed: np.ndarray
+    mean: np.ndarray | None = None
+    cov: np.ndarray | None = None
+    p_stop: np.ndarray | None = None
+    seen_speed: np.ndarray | None = None
+    modes: ModeStates | None = None
+
+
+@dataclass(frozen=True, eq=False)
+class StoppedPrediction:
+    """The stopped mode's side of a :class:`Prediction` of ``k`` tracks.
+
+    Attributes
+    ----------
+    R, z, mean, cov : (k, 4, 4), (k, 4), (k, 4), (k, 4, 4) arrays
+        Its prediction, as information pairs and moments.
+    prior : (k,) array
+        :math:`\\mu^-`, the prior probability of the stopped mode (0 for tentative tracks).
+    ln_prior, ln_moving : (k,) arrays
+        :math:`\\ln \\mu^-` and :math:`\\ln(1 - \\mu^-)`.
+    p_detect : float
+        The stopped mode's mean :math:`P_D`.
+    """
+
+    R: np.ndarray
+    z: np.ndarray
+    mean: np.ndarray
+    cov: np.ndarray
+    prior: np.ndarray
+    ln_prior: np.ndarray
+    ln_moving: np.ndarray
+    p_detect: float
+
+
 @dataclass(frozen=True, eq=False)
 class Prediction:
     """Predicted states of ``k`` tracks (:meth:`TwoModeFilter.predict`).
@@ -131,10 +200,8 @@ class Prediction:
     ln_pd, ln_miss : (k,) arrays
         :math:`\\ln P_D` and :math:`\\ln(1 - P_D)` of the moving mode.
     confirmed : (k,) bool array
-    stopped : tuple or None
-        With a stopped mode, ``(R, z, mean, cov, prior, ln_prior, ln_moving, p_detect)``:
-        its information pairs and moments, :math:`\\mu^-` (0 for tentative tracks) and
-        its logarithms :math:`\\ln \\mu^-`, :math:`\\ln(1 - \\mu^-)`, and its :math:`P_D`.
+    stopped : StoppedPrediction or None
+        The stopped mode's prediction (with a stopped mode).
     """
 
     R: np.ndarray
@@ -144,7 +211,7 @@ class Prediction:
     ln_pd: np.ndarray
     ln_miss: np.ndarray
     confirmed: np.ndarray
-    stopped: tuple | None = None
+    stopped: StoppedPrediction | None = None
 
     def __len__(self):
         return len(self.R)
@@ -164,11 +231,10 @@ class Estimate:
         probability, residual density and mode mixing included.
     p_stop : (k,) array
         :math:`P(\\text{stopped})` after the step (0 without a stopped mode).
-    modes : tuple of 4 arrays or None
-        With a stopped mode, the mode-conditioned posteriors ``(mean_moving, cov_moving,
-        mean_stopped, cov_stopped)``, (k, 4) and (k, 4, 4) each, which the next
-        :meth:`TwoModeFilter.predict` mixes (IMM); ``R, z, mean`` are their moment-matched
-        merge. ``None`` without a stopped mode.
+    modes : ModeStates or None
+        With a stopped mode, the mode-conditioned posteriors, (k, 4) and (k, 4, 4) each,
+        which the next :meth:`TwoModeFilter.predict` mixes (IMM); ``R, z, mean`` are their
+        moment-matched merge. ``None`` without a stopped mode.
     """
 
     R: np.ndarray
@@ -177,7 +243,7 @@ class Estimate:
     cov: np.ndarray | None
     log_likelihood: np.ndarray
     p_stop: np.ndarray
-    modes: tuple | None = None
+    modes: ModeStates | None = None
 
 
 class TwoModeFilter:
@@ -185,29 +251,46 @@ class TwoModeFilter:
 
     Parameters
     ----------
-    sensor : AirborneEOSensor
-        Measurement model, its Jacobian, residual, noise factor and detection model.
-    motion : ConstantVelocity or DampedVelocity
-        The moving mode's motion model (``transition(dt)``, ``covariance(dt)``).
-    stopped_mode : StoppedMode, optional
-        The second mode; ``None`` for one mode.
+    sensor : MeasurementModel
+        Measurement function, Jacobian, residual, noise factor and detection model
+        (:class:`~topotrack.tracking.contracts.MeasurementModel`).
+    motion : MotionModel
+        The moving mode's motion model (``transition(dt)``, ``covariance(dt)``), e.g.
+        :class:`~topotrack.tracking.ConstantVelocity` or
+        :class:`~topotrack.tracking.DampedVelocity`.
+    stopped_mode : ModeModel, optional
+        The second mode (:class:`~topotrack.tracking.StoppedMode`); ``None`` for one mode.
     negative_information : bool, default=False
-        Update the moving mode's state on a miss (:func:`miss_posterior`).
+        Update the moving mode's state on a miss (:func:`miss_posterior`); needs a
+        detection model whose :math:`P_D` falls with speed (``p_max``, ``p_min``,
+        ``v_ref``: :class:`~topotrack.tracking.SpeedDetectionModel`).
     max_iterations : int, default=5
-        Gauss-Newton iterations of an angle update.
+        Gauss-Newton iterations of a measurement update.
     tolerance : float, default=1e-6
         Gauss-Newton stops once a step is below ``tolerance * (1 + |x|)``.
     """
 
     def __init__(self, *, sensor, motion, stopped_mode=None, negative_information=False,
                  max_iterations=5, tolerance=1e-6):
-        self.sensor = sensor
-        self.motion = motion
-        self.stopped_mode = stopped_mode
-        self.negative_information = bool(negative_information)
-        self.max_iterations = max_iterations
-        self.tolerance = tolerance
+        self.sensor = check_part(sensor, MeasurementModel, "sensor")
+        self.motion = check_part(motion, MotionModel, "motion")
+        self.stopped_mode = None if stopped_mode is None else check_part(
+            stopped_mode, ModeModel, "stopped_mode")
+        self.negative_information = check_bool(negative_information, "negative_information")
+        if self.negative_information and not all(
+                hasattr(sensor.detection, a) for a in ("p_max", "p_min", "v_ref")):
+            raise ParameterError(
+                "negative_information needs a detection model whose P_D falls with speed "
+                "(p_max, p_min, v_ref: a SpeedDetectionModel), got sensor.detection = "
+                f"{sensor.detection!r}: with a constant P_D a miss says nothing of the state"
+            )
+        self.max_iterations = check_integer(max_iterations, "max_iterations", minimum=1)
+        self.tolerance = check_real(tolerance, "tolerance", minimum=0.0, open_minimum=True)
         self._factors = {}  # dt -> the motion step's factors (scans come at few intervals)
+
+    def __repr__(self):
+        return (f"TwoModeFilter(sensor={self.sensor!r}, motion={self.motion!r}, stopped_mode="
+                f"{self.stopped_mode!r}, max_iterations={self.max_iterations})")
 
     def _motion_factors(self, dt):
         factors = self._factors.get(dt)
@@ -217,38 +300,33 @@ class TwoModeFilter:
             )
         return factors
 
-    def predict(self, R, z, dt, *, confirmed, mean=None, cov=None, p_stop=None, seen_speed=None,
-                since_seen=None, modes=None):
+    def predict(self, states, dt, *, since_seen=None):
         """Predict ``k`` tracks ``dt`` seconds ahead; returns a :class:`Prediction`.
 
         Parameters
         ----------
-        R, z : (k, 4, 4), (k, 4) arrays
-            Posterior information pairs.
+        states : TrackStates
+            The posteriors (with a stopped mode their moments and ``p_stop`` too).
         dt : (k,) array
-            Seconds since each track's last step.
-        confirmed : (k,) bool array
-            Confirmed tracks (only they may be stopped).
-        mean, cov, p_stop : (k, 4), (k, 4, 4), (k,) arrays
-            The posteriors' moments and :math:`P(\\text{stopped})`; needed with a
-            stopped mode only.
-        seen_speed, since_seen : (k,) arrays, optional
-            Each track's speed estimate at its last detection (m/s) and the seconds from
-            that detection to the predicted time: a car last seen fast cannot be standing
-            yet (:meth:`~topotrack.tracking.stopped.StoppedMode.prior`).
-        modes : tuple of 4 arrays, optional
-            The mode-conditioned posteriors (:attr:`Estimate.modes`); without them both
-            modes start from ``mean, cov`` (a track's first step).
+            Seconds from each posterior to the predicted time.
+        since_seen : (k,) array, optional
+            Seconds from each track's last detection to the predicted time; with
+            ``states.seen_speed`` it bounds how soon a car last seen fast can stand
+            (:meth:`~topotrack.tracking.stopped.StoppedMode.prior`).
         """
+        R, z = states.R, states.z
         dts = np.asarray(dt, dtype=float)
-        confirmed = np.asarray(confirmed, dtype=bool)
+        confirmed = np.asarray(states.confirmed, dtype=bool)
         stop = self.stopped_mode
         if stop is not None:
-            if mean is None or cov is None or p_stop is None:
-                raise ValueError("mean, cov and p_stop are needed with a stopped mode, got None")
+            mean, cov, modes = states.mean, states.cov, states.modes
+            if mean is None or cov is None or states.p_stop is None:
+                raise ValueError("states.mean, cov and p_stop are needed with a stopped mode, "
+                                 "got None")
             xm0, Pm0, xs0, Ps0 = (mean, cov, mean, cov) if modes is None else modes
-            p_ms, p_sm = stop.transitions(dts, seen_speed=seen_speed, since_seen=since_seen)
-            mu0 = np.where(confirmed, np.asarray(p_stop, dtype=float), 0.0)
+            p_ms, p_sm = stop.transitions(dts, seen_speed=states.seen_speed,
+                                          since_seen=since_seen)
+            mu0 = np.where(confirmed, np.asarray(states.p_stop, dtype=float), 0.0)
             mu = np.where(confirmed, mu0 * (1.0 - p_sm) + (1.0 - mu0) * p_ms, 0.0)
             # IMM mixing: each mode starts from the mixture of the mode-conditioned
             # posteriors weighted by P(previous mode | this mode)
@@ -281,12 +359,14 @@ class TwoModeFilter:
             Rs, zs = information_from_moments(xs, Ps)
             with np.errstate(divide="ignore"):
                 ln_mu, ln_mv = np.log(mu), np.log1p(-mu)
-            stopped = (Rs, zs, xs, Ps, mu, ln_mu, ln_mv, stop.detection_probability(detection))
+            stopped = StoppedPrediction(R=Rs, z=zs, mean=xs, cov=Ps, prior=mu, ln_prior=ln_mu,
+                                        ln_moving=ln_mv,
+                                        p_detect=stop.detection_probability(detection))
         return Prediction(R=Rb, z=zb, mean=xbar, cov=P, ln_pd=np.log(pd), ln_miss=np.log1p(-pd),
                           confirmed=confirmed, stopped=stopped)
 
     def gate(self, prediction, Z, t, threshold):
-        """(k, m) bool: the measurements ``Z`` (m, 2) within ``threshold`` of either mode.
+        """(k, m) bool: the measurements ``Z`` (m, d) within ``threshold`` of either mode.
 
         The test is :math:`\\nu^T S^{-1} \\nu \\le` ``threshold``, with the stopped mode's
         gate counting for confirmed tracks only.
@@ -294,7 +374,7 @@ class TwoModeFilter:
         p, k = prediction, len(prediction)
         if p.stopped is None:
             return self._gated(p.mean, p.cov, Z, t, threshold)
-        xs, Ps = p.stopped[2], p.stopped[3]
+        xs, Ps = p.stopped.mean, p.stopped.cov
         both = self._gated(np.concatenate([p.mean, xs]), np.concatenate([p.cov, Ps]), Z, t,
                            threshold)  # both modes' gates in one stacked call
         return both[:k] | (both[k:] & p.confirmed[:, None])
@@ -322,7 +402,7 @@ class TwoModeFilter:
         return Rp, zp, xp, ll
 
     def update(self, prediction, tracks, Z, t):
-        """Update tracks ``tracks`` (n,) of ``prediction`` with measurements ``Z`` (n, 2).
+        """Update tracks ``tracks`` (n,) of ``prediction`` with measurements ``Z`` (n, d).
 
         A track may appear in several pairs (one per gated measurement). Returns an
         :class:`Estimate` per pair.
@@ -331,14 +411,13 @@ class TwoModeFilter:
         k = np.asarray(tracks, dtype=int)
         p_upd = np.zeros(len(k))
         stopped = p.stopped
-        two = np.flatnonzero(stopped[4][k] > 0) if stopped is not None else np.empty(0, int)
+        two = np.flatnonzero(stopped.prior[k] > 0) if stopped is not None else np.empty(0, int)
         # the moving-mode updates of all pairs and the stopped-mode updates of the
         # pairs whose track may be stopped, as one stacked Gauss-Newton problem
         ks = k[two]
         if len(two):
-            Rs, zs = stopped[0], stopped[1]
-            Rp, zp, xp, ll = self._update(np.concatenate([p.R[k], Rs[ks]]),
-                                          np.concatenate([p.z[k], zs[ks]]),
+            Rp, zp, xp, ll = self._update(np.concatenate([p.R[k], stopped.R[ks]]),
+                                          np.concatenate([p.z[k], stopped.z[ks]]),
                                           np.concatenate([Z, Z[two]]), t)
         else:
             Rp, zp, xp, ll = self._update(p.R[k], p.z[k], Z, t)
@@ -348,14 +427,14 @@ class TwoModeFilter:
         modes = None
         if stopped is not None:  # the moving mode's posterior; the stopped one where it may be
             Pp = covariances(Rp)
-            modes = (xp.copy(), Pp, xp.copy(), Pp.copy())
+            modes = ModeStates(xp.copy(), Pp, xp.copy(), Pp.copy())
         if len(two):  # pairs of tracks that may be stopped: merge both modes
-            ln_mu, ln_mv, pd_s = stopped[5], stopped[6], stopped[7]
-            lw_s, lw_m = ln_mu[ks] + np.log(pd_s) + lq, ln_mv[ks] + ll[two]
+            lw_s = stopped.ln_prior[ks] + np.log(stopped.p_detect) + lq
+            lw_m = stopped.ln_moving[ks] + ll[two]
             ll[two] = np.logaddexp(lw_s, lw_m)
             p_upd[two] = w = np.exp(lw_s - ll[two])
             Pq = covariances(Rq)
-            modes[2][two], modes[3][two] = xq, Pq
+            modes.stopped_mean[two], modes.stopped_cov[two] = xq, Pq
             xm2, Pm2 = collapse(w, xq, Pq, xp[two], Pp[two], check=False)
             Rp[two], zp[two] = information_from_moments(xm2, Pm2)
             xp[two] = xm2
@@ -373,12 +452,12 @@ class TwoModeFilter:
         p_miss = np.zeros(len(p))
         modes = None
         if p.stopped is not None:
-            _, _, xs, Ps, _, ln_mu, ln_mv, pd_s = p.stopped
-            lw_s, lw_m = ln_mu + np.log1p(-pd_s), ln_mv + ln_miss
+            st = p.stopped
+            lw_s, lw_m = st.ln_prior + np.log1p(-st.p_detect), st.ln_moving + ln_miss
             ln_miss = np.logaddexp(lw_s, lw_m)
             p_miss = np.exp(lw_s - ln_miss)
-            modes = (xm, Pm, xs, Ps)
-            xm, Pm = collapse(p_miss, xs, Ps, xm, Pm, check=False)
+            modes = ModeStates(xm, Pm, st.mean, st.cov)
+            xm, Pm = collapse(p_miss, st.mean, st.cov, xm, Pm, check=False)
             Rm, zm = information_from_moments(xm, Pm)
         return Estimate(R=Rm, z=zm, mean=xm, cov=Pm, log_likelihood=ln_miss, p_stop=p_miss,
                         modes=modes)

@@ -1,10 +1,14 @@
-"""Scans of angle measurements generated from ground truth."""
+"""Scans: one frame of measurements each, and the scan simulator for any measurement model."""
 
 from __future__ import annotations
 
 from dataclasses import dataclass
 
 import numpy as np
+
+from topotrack._validation import check_seed
+
+from .contracts import MeasurementModel, check_part
 
 __all__ = ["CLUTTER", "Scan", "simulate_scans"]
 
@@ -20,13 +24,18 @@ class Scan:
     ----------
     time : float
         Seconds.
-    measurements : (m, 2) float array
-        Azimuth and elevation, radians.
+    measurements : (m, d) float array
+        One row per measurement, in the sensor's measurement space (``d`` its
+        ``ndim_measurement``): azimuth and elevation in radians for
+        :class:`~topotrack.tracking.AirborneEOSensor`, east and north in metres for
+        :class:`~topotrack.tracking.CartesianSensor`, bearing (rad) and range (m) for
+        :class:`~topotrack.tracking.RangeBearingSensor`.
     origins : (m,) int array
         Truth index of the vehicle that made each measurement, or ``CLUTTER``
         (-1). For evaluation only: the tracker never reads it.
     volume : float
-        Area (rad^2) of the sensor footprint in measurement space.
+        Size of the sensor's clutter region in measurement space (rad^2, m^2, rad m):
+        the false-alarm density is the clutter rate over it.
     features : (m,) int array or None
         Target-type feature (classifier output) of each measurement.
     """
@@ -69,9 +78,11 @@ def simulate_scans(
     Frames are at :math:`t_0 + k / f` (``sensor.frame_rate`` :math:`f`) up to the
     last truth time; truth positions are linearly interpolated to them and
     speeds come from central differences. Vehicle :math:`i` is detected with
-    probability :math:`P_D(v_i)` (``sensor.detection``) and measured as
-    :math:`h(p_i) + \mathcal N(0, \sigma^2 I)`; then a Poisson number of false
-    alarms is added (``sensor.sample_clutter``) and the scan is shuffled.
+    probability :math:`P_D(v_i)` (``sensor.detection``) and measured with the sensor's
+    noise (``sensor.simulate``, e.g. :math:`h(p_i) + \mathcal N(0, \sigma^2 I)`, angles
+    wrapped by ``sensor.canonical``); then a
+    Poisson number of false alarms is added (``sensor.sample_clutter``) and the scan is
+    shuffled. Any :class:`~topotrack.tracking.contracts.MeasurementModel` works.
 
     Parameters
     ----------
@@ -80,8 +91,10 @@ def simulate_scans(
     positions : (n_targets, T, 2 or 3) array
         East, north (and up) in metres; a third column is the ground height the
         sensor sees, otherwise the sensor's terrain gives it.
-    sensor : AirborneEOSensor
+    sensor : MeasurementModel
+        E.g. :class:`~topotrack.tracking.AirborneEOSensor`.
     seed : int or numpy.random.Generator
+        An integer >= 0 or a generator (:func:`topotrack._validation.check_seed`).
     target_types : (n_targets,) int array, optional
         True type of each vehicle; with ``type_confusion`` each detection gets a
         feature drawn from row ``type_confusion[type]``.
@@ -105,7 +118,9 @@ def simulate_scans(
     (5, 0.5)
     """
     times, positions = _check_truth(times, positions)
-    rng = seed if isinstance(seed, np.random.Generator) else np.random.default_rng(seed)
+    check_part(sensor, MeasurementModel, "sensor")
+    rng = seed if isinstance(seed, np.random.Generator) else np.random.default_rng(
+        check_seed(seed))
     n_targets = positions.shape[0]
     with_types = type_confusion is not None
     if with_types:
@@ -128,7 +143,6 @@ def simulate_scans(
     n_frames = int(np.floor((times[-1] - times[0]) * sensor.frame_rate + 1e-9)) + 1
     frame_times = times[0] + np.arange(n_frames) / sensor.frame_rate
     velocities = np.gradient(positions[:, :, :2], times, axis=1)
-    L = sensor.noise_cholesky
     scans = []
     for t in frame_times:
         p = np.stack(
@@ -142,10 +156,7 @@ def simulate_scans(
         )
         pd = sensor.detection.pd(np.hypot(v[:, 0], v[:, 1]))
         detected = np.flatnonzero(rng.random(n_targets) < pd)
-        heights = p[detected, 2] if positions.shape[2] == 3 else None
-        z = sensor.measure_points(p[detected, :2], t, heights)
-        z = z + rng.standard_normal(z.shape) @ L.T
-        z[:, 0] = (z[:, 0] + np.pi) % (2 * np.pi) - np.pi
+        z = sensor.canonical(sensor.simulate(p[detected], float(t), rng))
         clutter = sensor.sample_clutter(t, rng)
         meas = np.vstack([z, clutter])
         origins = np.concatenate([detected, np.full(len(clutter), CLUTTER)]).astype(int)

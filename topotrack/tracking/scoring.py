@@ -14,7 +14,11 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["MultiRateTerm", "ScoreTerm", "TypeTerm"]
+from topotrack._validation import ParameterError
+
+from .hypotheses import TrackNode
+
+__all__ = ["MultiRateTerm", "ScoreTerm", "TypeTerm", "check_terms", "score_children"]
 
 
 def _same(a, b):
@@ -77,6 +81,51 @@ class ScoreTerm:
             else self.update(state, scan=scan, index=index, node=node)
             for state, index, node in calls
         ]
+
+
+def check_terms(terms):
+    """``terms`` as a tuple of :class:`ScoreTerm` s (anything else is refused by name)."""
+    if isinstance(terms, (str, bytes)) or not hasattr(terms, "__iter__"):
+        raise ParameterError(f"terms must be a sequence of ScoreTerm, got "
+                             f"{type(terms).__name__} {terms!r:.60}")  # fmt: skip
+    terms = tuple(terms)
+    for i, term in enumerate(terms):
+        if not isinstance(term, ScoreTerm):
+            raise ParameterError(f"terms must be a sequence of ScoreTerm (a subclass of "
+                                 f"topotrack.tracking.ScoreTerm), got {type(term).__name__} "
+                                 f"{term!r:.60} at index {i}")  # fmt: skip
+    return terms
+
+
+def score_children(terms, children, *, t, scan):
+    """Each child's score change from the kinematics and every term, and its term states.
+
+    ``children`` are :class:`~topotrack.tracking.expansion.Child` ren of one scan at time
+    ``t``. Each term scores all of them in one call (:meth:`ScoreTerm.score_children`,
+    which sees each new node's kinematics and history); the changes are summed in the
+    terms' order after the kinematic one. Returns ``(deltas, states)``: per child, the
+    total change (float) and the tuple of its term states (the parent's without terms).
+    """
+    deltas = [kid.delta for kid in children]
+    states = [kid.parent.term_states for kid in children]
+    if terms:
+        bases = [TrackNode(nd.track_id, t, kid.info, kid.mean, nd.score, nd.birth_score,
+                           nd.max_score, kid.row, nd.term_states, nd.confirmed, nd, kid.p_stop)
+                 for kid in children for nd in (kid.parent,)]  # fmt: skip
+        per_term = [
+            term.score_children(
+                [(kid.parent.term_states[i], kid.row, base)
+                 for kid, base in zip(children, bases, strict=True)],
+                scan=scan,
+            )
+            for i, term in enumerate(terms)
+        ]
+        states = []
+        for c, scored in enumerate(zip(*per_term, strict=True)):
+            for d, _ in scored:  # in the terms' order, as the score adds them
+                deltas[c] += d
+            states.append(tuple(st for _, st in scored))
+    return deltas, states
 
 
 class TypeTerm(ScoreTerm):

@@ -21,7 +21,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from topotrack._validation import ParameterError, check_array, check_real, check_spd
+from topotrack._validation import ParameterError, check_array, check_real
+
+from .contracts import DetectionModel, TerrainModel, check_part
+from .detection import SpeedDetectionModel
 
 __all__ = ["AirborneEOSensor", "PlanarTerrain", "SpeedDetectionModel", "wrap_angle"]
 
@@ -58,14 +61,16 @@ class PlanarTerrain:
     r"""Ground height :math:`g(x, y) = g_0 + a x + b y` (metres).
 
     The default is flat ground at height 0. Any object with the same two
-    methods (``height``, ``gradient``) can stand in for terrain elevation data.
+    methods (``height``, ``gradient``: the
+    :class:`~topotrack.tracking.contracts.TerrainModel` contract) can stand in for terrain
+    elevation data.
 
     Parameters
     ----------
     height0 : float, default=0.0
-        :math:`g_0`.
+        :math:`g_0`, finite.
     slope : (2,) float, default=(0, 0)
-        :math:`(a, b)`.
+        :math:`(a, b)`, finite.
 
     Examples
     --------
@@ -74,11 +79,11 @@ class PlanarTerrain:
     """
 
     def __init__(self, *, height0=0.0, slope=(0.0, 0.0)):
-        self.height0 = float(height0)
-        slope = np.asarray(slope, dtype=float)
-        if slope.shape != (2,) or not np.all(np.isfinite(slope)):
-            raise ValueError(f"slope must be two finite numbers, got {slope!r}")
-        self.slope = slope
+        self.height0 = check_real(height0, "height0")
+        self.slope = check_array(slope, "slope", shape=(2,))
+
+    def __repr__(self):
+        return f"PlanarTerrain(height0={self.height0:g}, slope={tuple(self.slope.tolist())})"
 
     def height(self, x, y):
         """:math:`g(x, y)`, broadcasting."""
@@ -88,82 +93,6 @@ class PlanarTerrain:
         """:math:`(\\partial g/\\partial x, \\partial g/\\partial y)`, each broadcast like x."""
         shape = np.broadcast(np.asarray(x), np.asarray(y)).shape
         return np.full(shape, self.slope[0]), np.full(shape, self.slope[1])
-
-
-class SpeedDetectionModel:
-    r"""Probability of detection as a function of ground speed.
-
-    Motion detection fails on slow and stopped vehicles (paper, "Tracker
-    Numerical Examples"); the paper does not give the function, so we use
-
-    .. math::
-
-        P_D(v) = P_{\min} + (P_{\max} - P_{\min})\left(1 - e^{-v^2/v_0^2}\right),
-
-    near :math:`P_{\min}` at standstill and near :math:`P_{\max}` above
-    :math:`2 v_0`. A tracker knows the velocity only as a Gaussian
-    :math:`\mathcal N(\mu, \Sigma)`; :meth:`expected` returns the exact mean of
-    :math:`P_D` under it,
-
-    .. math::
-
-        \mathbb E[e^{-|v|^2/v_0^2}] = \det(I + 2\Sigma/v_0^2)^{-1/2}
-        \exp\!\left(-\mu^T (v_0^2 I + 2\Sigma)^{-1} \mu\right),
-
-    which tends to :math:`P_D(|\mu|)` as :math:`\Sigma \to 0`.
-
-    Parameters
-    ----------
-    p_max : float, default=0.95
-    p_min : float, default=0.02
-        Strictly positive so a missed detection of a stopped car costs little
-        but an update never has :math:`\ln 0`.
-    v_ref : float, default=2.0
-        :math:`v_0`, metres per second.
-
-    Examples
-    --------
-    >>> m = SpeedDetectionModel(p_max=0.9, p_min=0.1, v_ref=2.0)
-    >>> float(m.pd(0.0)), round(float(m.pd(10.0)), 6)
-    (0.1, 0.9)
-    >>> float(m.expected([0.0, 0.0], np.zeros((2, 2))))
-    0.1
-    """
-
-    def __init__(self, *, p_max=0.95, p_min=0.02, v_ref=2.0):
-        self.p_max = _positive("p_max", p_max)
-        self.p_min = _positive("p_min", p_min)
-        self.v_ref = _positive("v_ref", v_ref)
-        if not self.p_min <= self.p_max < 1.0:
-            raise ValueError(
-                f"need 0 < p_min <= p_max < 1, got p_min={p_min!r}, p_max={p_max!r}"
-            )
-
-    def pd(self, speed):
-        """:math:`P_D(v)` for speeds ``speed`` (any shape, m/s >= 0; inf gives ``p_max``)."""
-        v = check_array(speed, "speed", allow_inf=True, minimum=0.0)
-        return self.p_min + (self.p_max - self.p_min) * (1.0 - np.exp(-((v / self.v_ref) ** 2)))
-
-    def expected(self, velocity_mean, velocity_covariance):
-        r""":math:`\mathbb E[P_D(|v|)]`, :math:`v \sim \mathcal N(\mu, \Sigma)`, batched.
-
-        ``velocity_mean`` (..., 2) and ``velocity_covariance`` (..., 2, 2), finite, the
-        covariances symmetric positive semidefinite (anything else would make the
-        expectation a number outside [0, 1]).
-        """
-        mu = check_array(velocity_mean, "velocity_mean")
-        S = check_spd(velocity_covariance, "velocity_covariance", semidefinite=True, size=2)
-        if mu.shape[-1:] != (2,) or mu.shape[:-1] != S.shape[:-2]:
-            raise ParameterError(
-                f"velocity_mean must have shape {S.shape[:-2] + (2,)} for a velocity_covariance "
-                f"of shape {S.shape}, got shape {mu.shape}"
-            )
-        v2 = self.v_ref**2
-        det = np.linalg.det(np.eye(2) + 2.0 * S / v2)
-        sol = np.linalg.solve(v2 * np.eye(2) + 2.0 * S, mu[..., None])[..., 0]
-        quad = np.sum(mu * sol, axis=-1)
-        e = np.exp(-quad) / np.sqrt(det)
-        return self.p_min + (self.p_max - self.p_min) * (1.0 - e)
 
 
 class AirborneEOSensor:
@@ -176,6 +105,7 @@ class AirborneEOSensor:
     angular box that bounds the ground footprint (the square of half-width
     ``footprint_half_width`` around the centre); its area in rad^2 is
     :meth:`volume`, so the false-alarm density is ``clutter_rate / volume``.
+    It satisfies the :class:`~topotrack.tracking.contracts.MeasurementModel` contract.
 
     Parameters
     ----------
@@ -189,13 +119,16 @@ class AirborneEOSensor:
     orbit_period : float, default=600.0
         Seconds per orbit.
     orbit_phase : float, default=0.0
+        :math:`\phi`, radians, finite.
     center : (2,) float, default=(0, 0)
     footprint_half_width : float, default=300.0
         Metres.
     clutter_rate : float, default=10.0
         Mean false alarms per frame, in [0, :data:`MAX_CLUTTER_RATE`].
-    detection : SpeedDetectionModel, optional
-    terrain : PlanarTerrain-like, optional
+    detection : DetectionModel, optional
+        Default :class:`~topotrack.tracking.detection.SpeedDetectionModel` ().
+    terrain : TerrainModel, optional
+        Default :class:`PlanarTerrain` () (flat ground at height 0).
 
     Examples
     --------
@@ -229,16 +162,20 @@ class AirborneEOSensor:
         self.orbit_radius = _positive("orbit_radius", orbit_radius, allow_zero=True)
         self.altitude = _positive("altitude", altitude)
         self.orbit_period = _positive("orbit_period", orbit_period)
-        self.orbit_phase = float(orbit_phase)
-        center = np.asarray(center, dtype=float)
-        if center.shape != (2,) or not np.all(np.isfinite(center)):
-            raise ValueError(f"center must be two finite numbers, got {center!r}")
-        self.center = center
+        self.orbit_phase = check_real(orbit_phase, "orbit_phase")
+        self.center = check_array(center, "center", shape=(2,))
         self.footprint_half_width = _positive("footprint_half_width", footprint_half_width)
         self.clutter_rate = check_real(clutter_rate, "clutter_rate", minimum=0.0,
                                        maximum=MAX_CLUTTER_RATE)  # fmt: skip
-        self.detection = SpeedDetectionModel() if detection is None else detection
-        self.terrain = PlanarTerrain() if terrain is None else terrain
+        self.detection = SpeedDetectionModel() if detection is None else check_part(
+            detection, DetectionModel, "detection")
+        self.terrain = PlanarTerrain() if terrain is None else check_part(
+            terrain, TerrainModel, "terrain")
+
+    def __repr__(self):
+        return (f"AirborneEOSensor(sigma_angle={self.sigma_angle:g}, frame_rate="
+                f"{self.frame_rate:g}, orbit_radius={self.orbit_radius:g}, altitude="
+                f"{self.altitude:g}, clutter_rate={self.clutter_rate:g})")
 
     @property
     def noise_cholesky(self):
@@ -246,7 +183,10 @@ class AirborneEOSensor:
         return self.sigma_angle * np.eye(2)
 
     def platform_position(self, t):
-        """:math:`s(t)`, shape (3,)."""
+        """:math:`s(t)`, shape (3,), at a finite time ``t`` (seconds)."""
+        return self._platform(check_real(t, "t"))
+
+    def _platform(self, t):
         a = 2.0 * np.pi * float(t) / self.orbit_period + self.orbit_phase
         return np.array(
             [
@@ -258,9 +198,21 @@ class AirborneEOSensor:
 
     def _deltas(self, xy, t, heights=None):
         xy = np.asarray(xy, dtype=float)
-        s = self.platform_position(t)
+        s = self._platform(t)
         g = self.terrain.height(xy[..., 0], xy[..., 1]) if heights is None else heights
         return xy[..., 0] - s[0], xy[..., 1] - s[1], g - s[2]
+
+    def _check_below(self, dx, dy, dz, name):
+        """Refuse points straight below (or above) the platform or level with it."""
+        bad = (np.hypot(dx, dy) == 0) | ~(dz < 0)
+        if np.any(bad):
+            i = tuple(int(k) for k in np.unravel_index(int(np.argmax(bad)), np.shape(bad)))
+            raise ParameterError(
+                f"{name} must be ground points below the platform's altitude and not straight "
+                f"below it (azimuth and elevation are defined there), got the point at index "
+                f"{i[0] if len(i) == 1 else i}, {float(np.atleast_1d(dz)[i]):.3g} m below "
+                f"the platform at {float(np.atleast_1d(np.hypot(dx, dy))[i]):.3g} m"
+            )
 
     def measure_points(self, xy, t, heights=None):
         """Noise-free (az, el) of ground points ``xy`` (..., 2) at ``t``, optional ``heights``."""
@@ -268,8 +220,11 @@ class AirborneEOSensor:
         return np.stack([np.arctan2(dy, dx), np.arctan2(dz, np.hypot(dx, dy))], axis=-1)
 
     def measure(self, states, t):
-        """:math:`h(x)` for states (..., 4) at time ``t``: (..., 2)."""
-        return self.measure_points(np.asarray(states)[..., :2], t)
+        """:math:`h(x)` for finite states (..., 4) at a finite time ``t``: (..., 2)."""
+        states = check_array(states, "states")
+        if states.shape[-1:] != (4,):
+            raise ParameterError(f"states must have shape (..., 4), got shape {states.shape}")
+        return self.measure_points(states[..., :2], check_real(t, "t"))
 
     def jacobian(self, states, t):
         r""":math:`\partial h / \partial x` for states (..., 4): (..., 2, 4).
@@ -278,8 +233,18 @@ class AirborneEOSensor:
         terrain slope :math:`(g_x, g_y)`:
         :math:`\partial\,\mathrm{az}/\partial p = (-d_y, d_x)/\rho^2`,
         :math:`\partial\,\mathrm{el}/\partial p = (-d_z d_x/(\rho r^2) + g_x \rho/r^2,
-        -d_z d_y/(\rho r^2) + g_y \rho/r^2)`; velocity columns are zero.
+        -d_z d_y/(\rho r^2) + g_y \rho/r^2)`; velocity columns are zero. Defined for
+        finite states below the platform's altitude and not straight below it.
         """
+        states = check_array(states, "states")
+        if states.shape[-1:] != (4,):
+            raise ParameterError(f"states must have shape (..., 4), got shape {states.shape}")
+        t = check_real(t, "t")
+        self._check_below(*self._deltas(states[..., :2], t), "states")
+        return self._jacobian(states, t)
+
+    def _jacobian(self, states, t):
+        """:meth:`jacobian` without the checks, for the filter's own batched steps."""
         states = np.asarray(states, dtype=float)
         dx, dy, dz = self._deltas(states[..., :2], t)
         gx, gy = self.terrain.gradient(states[..., 0], states[..., 1])
@@ -294,11 +259,36 @@ class AirborneEOSensor:
         return J
 
     @staticmethod
-    def residual(measured, predicted):
-        """Measurement minus prediction, azimuth wrapped to :math:`[-\\pi, \\pi)`."""
-        r = np.asarray(measured, dtype=float) - np.asarray(predicted, dtype=float)
-        r[..., 0] = _wrap(r[..., 0])
-        return r
+    def canonical(measurements):
+        """The same measurements (..., 2) with the azimuth wrapped to :math:`[-\\pi, \\pi)`."""
+        z = np.array(measurements, dtype=float)
+        z[..., 0] = _wrap(z[..., 0])
+        return z
+
+    def residual(self, measured, predicted):
+        """Measurement minus prediction, azimuth wrapped (:meth:`canonical`)."""
+        return self.canonical(np.asarray(measured, dtype=float)
+                              - np.asarray(predicted, dtype=float))
+
+    def simulate(self, points, t, rng):
+        r"""Noisy measurements :math:`h_t(p) + v`, :math:`v \sim N(0, \sigma^2 I)`, of points.
+
+        ``points`` (k, 2) are east and north in metres (the terrain gives the height), or
+        (k, 3) with the height the sensor sees in the third column; ``rng`` a NumPy
+        generator (the draws: ``rng.standard_normal((k, 2))``). The azimuth is as the noise
+        left it (near the :math:`\pm\pi` cut it may leave :math:`[-\pi, \pi)`);
+        :meth:`canonical` wraps it, as :func:`~topotrack.tracking.simulate_scans` does.
+        Returns (k, 2).
+        """
+        p = check_array(points, "points", ndim=2)
+        if p.shape[1] not in (2, 3):
+            raise ParameterError(f"points must have shape (k, 2) or (k, 3), got shape {p.shape}")
+        if not isinstance(rng, np.random.Generator):
+            raise ParameterError(f"rng must be a numpy.random.Generator, got "
+                                 f"{type(rng).__name__} {rng!r:.60}")  # fmt: skip
+        t = check_real(t, "t")
+        z = self.measure_points(p[:, :2], t, p[:, 2] if p.shape[1] == 3 else None)
+        return z + rng.standard_normal(z.shape) @ self.noise_cholesky.T
 
     def back_project(self, measurement, t, *, iterations=20):
         r"""Ground points :math:`(p_x, p_y)` seen at angles ``measurement`` (..., 2) at ``t``.
@@ -309,11 +299,13 @@ class AirborneEOSensor:
         :math:`f(\lambda) = s_z + \lambda u_z - g(s_x + \lambda u_x, s_y + \lambda u_y)`
         (exact in one step on planar terrain). Returns shape (..., 2).
         """
-        zm = np.asarray(measurement, dtype=float)
+        zm = check_array(measurement, "measurement")
+        if zm.shape[-1:] != (2,):
+            raise ParameterError(f"measurement must have shape (..., 2), got shape {zm.shape}")
         a, e = zm[..., 0], zm[..., 1]
         if np.any(e >= 0):
             raise ValueError(f"measurement elevation must be < 0 (looking down), got {zm!r}")
-        s = self.platform_position(t)
+        s = self._platform(check_real(t, "t"))
         u = np.stack([np.cos(e) * np.cos(a), np.cos(e) * np.sin(a), np.sin(e)], axis=-1)
         g0 = float(self.terrain.height(self.center[0], self.center[1]))
         lam = (g0 - s[2]) / u[..., 2]
@@ -326,6 +318,10 @@ class AirborneEOSensor:
             if np.all(np.abs(step) < 1e-9 * (1.0 + np.abs(lam))):
                 break
         p = s + lam[..., None] * u
+        if not np.all(np.isfinite(p)):
+            raise ParameterError(
+                f"measurement must be lines of sight that meet the terrain, got {zm!r:.80}"
+            )
         return p[..., :2]
 
     def footprint_box(self, t):

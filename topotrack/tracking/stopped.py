@@ -59,11 +59,38 @@ choice.
 
 from __future__ import annotations
 
+from typing import NamedTuple
+
 import numpy as np
 
 from topotrack._validation import ParameterError, check_array
 
-__all__ = ["StoppedMode", "collapse"]
+__all__ = ["ModeStates", "StoppedMode", "collapse"]
+
+
+class ModeStates(NamedTuple):
+    """The two modes' own posteriors of tracks (the IMM's state), which the next prediction mixes.
+
+    Batched, (k, 4) means and (k, 4, 4) covariances (:attr:`Estimate.modes
+    <topotrack.tracking.filter.Estimate>`), or one track's, (4,) and (4, 4)
+    (:attr:`TrackNode.modes <topotrack.tracking.hypotheses.TrackNode>`).
+
+    Attributes
+    ----------
+    moving_mean, moving_cov : arrays
+        The moving mode's posterior.
+    stopped_mean, stopped_cov : arrays
+        The stopped mode's posterior.
+    """
+
+    moving_mean: np.ndarray
+    moving_cov: np.ndarray
+    stopped_mean: np.ndarray
+    stopped_cov: np.ndarray
+
+    def take(self, index):
+        """The posteriors of tracks ``index`` (an int for one track, an index array for many)."""
+        return ModeStates(*(m[index] for m in self))
 
 
 class StoppedMode:
@@ -152,9 +179,18 @@ class StoppedMode:
             )
         return float(detection.expected(np.zeros(2), self.speed_sigma**2 * np.eye(2)))
 
+    def __repr__(self):
+        return (f"StoppedMode(stop_time={self.stop_time:g}, go_time={self.go_time:g}, "
+                f"speed_sigma={self.speed_sigma:g}, position_noise={self.position_noise:g}, "
+                f"max_deceleration={self.max_deceleration:g}, stop_speed={self.stop_speed:g})")
+
     def predict(self, mean, cov, dt):
-        """Stopped-mode prediction of states ``mean`` (k, 4), ``cov`` (k, 4, 4) over ``dt`` (k,)."""
-        dt = np.broadcast_to(np.asarray(dt, dtype=float), (len(mean),))
+        """Stopped-mode prediction of states ``mean`` (k, 4), ``cov`` (k, 4, 4) over ``dt`` (k,).
+
+        ``dt`` (seconds, finite, >= 0) is one number or one per state.
+        """
+        dt = check_array(dt, "dt", minimum=0.0)
+        dt = np.broadcast_to(dt, (len(mean),))
         m = np.array(mean, dtype=float)
         m[:, 2:] = 0.0
         P = np.zeros_like(np.asarray(cov, dtype=float))
