@@ -1,5 +1,7 @@
 """Tests of topotrack.tracking.behavior_term: speed windows and the behavior LLR term."""
 
+import dataclasses
+
 import numpy as np
 import pytest
 
@@ -7,6 +9,16 @@ from topotrack.tracking.behavior_term import BehaviorState, BehaviorTerm, window
 from topotrack.tracking.hypotheses import TrackNode
 
 RATE = 2.0
+
+
+@pytest.fixture(scope="module")
+def model(models):
+    """The shipped 10 s persistence model, as if trained on filtered windows.
+
+    The chains below carry no covariances, so the term's math is tested on the filtered
+    reading; the shipped (smoothed) reading is tested at the end of this file.
+    """
+    return dataclasses.replace(models.get(features="persistence", window=10.0), reading=None)
 
 
 def chain(speeds, *, t0=0.0, heading=(1.0, 0.0), term_state=None):
@@ -47,7 +59,7 @@ def test_window_longer_than_history_is_an_error():
 def test_model_that_does_not_match_the_term(model):
     with pytest.raises(ValueError, match="model does not match: window must equal"):
         BehaviorTerm(model=model, window=20.0)
-    with pytest.raises(TypeError, match="model must have window, n_samples and tempered_log"):
+    with pytest.raises(TypeError, match="model must have window, frame_rate, n_samples and"):
         BehaviorTerm(model="persistence_w10", window=10.0)
     with pytest.raises(ValueError, match="update_interval must be a finite number > 0"):
         BehaviorTerm(model=model, window=10.0, update_interval=0.0)
@@ -142,6 +154,7 @@ class ToyModel:
     """A model of the small protocol: speeder if the window's mean speed is above 10 m/s."""
 
     window = 10.0
+    frame_rate = RATE
     n_samples = 21
 
     def tempered_log_likelihood(self, speeds):
@@ -183,7 +196,9 @@ def test_the_behavior_window_reads_the_smoothers_speeds():
                          term_states=(None,), confirmed=True, parent=node)
     smoother = WindowSmoother(motion=ConstantVelocity(noise_intensity=5.0),
                               filter_motion=DampedVelocity())
-    got = smoother.node_speeds([node], 10.0, 21)[0]
+    times, speeds = smoother.node_speeds([node], 10.0)[0]
+    got = speeds[-21:]
+    np.testing.assert_array_equal(times[-21:], np.arange(4, 25) / RATE)
     h = history_moments(node, 10.0)
     s = smooth(h.times, h.means, h.covariances, ConstantVelocity(noise_intensity=5.0),
                filter_motion=DampedVelocity())
@@ -191,14 +206,80 @@ def test_the_behavior_window_reads_the_smoothers_speeds():
     filtered = window_speeds(*node.history(10.0), window=10.0, n_samples=21)
     assert np.max(np.abs(got - filtered)) > 0.1  # smoothing changed them
 
-    class Recorder:
-        window, n_samples = 10.0, 21
-
-        def tempered_log_likelihood(self, speeds):
-            self.seen = np.array(speeds)
-            return np.zeros((len(speeds), 2))
-
-    model = Recorder()
+    model = Recorder(reading=smoother.reading)
     term = BehaviorTerm(model=model, update_interval=5.0, window=10.0, smoother=smoother)
     term.miss(BehaviorState(0.0, np.array([0.5, 0.5]), False), scan=None, node=node)
     np.testing.assert_allclose(model.seen[0], got, rtol=1e-12)
+    # the same reading built from the model's description and the tracker's motion
+    term = BehaviorTerm(model=model, filter_motion=DampedVelocity())
+    term.miss(BehaviorState(0.0, np.array([0.5, 0.5]), False), scan=None, node=node)
+    np.testing.assert_allclose(model.seen[0], got, rtol=1e-12)
+
+
+class Recorder:
+    """A model of the protocol that records the windows it is shown."""
+
+    window = 10.0
+
+    def __init__(self, *, frame_rate=RATE, reading=None):
+        self.frame_rate = frame_rate
+        self.n_samples = int(round(self.window * frame_rate)) + 1
+        self.reading = reading
+
+    def tempered_log_likelihood(self, speeds):
+        self.seen = np.array(speeds)
+        return np.zeros((len(speeds), 2))
+
+
+def test_the_term_reads_windows_as_the_model_was_trained(models):
+    # the shipped models carry their reading (smoothed); a term built without the tracker's
+    # motion model cannot build it, and one given another reading is refused
+    from topotrack.behavior_model import SMOOTHED_READING
+    from topotrack.tracking import ConstantVelocity, DampedVelocity
+    from topotrack.tracking.behavior_term import WindowSmoother
+
+    shipped = models.get(features="persistence", window=10.0)
+    assert shipped.reading == SMOOTHED_READING
+    with pytest.raises(ValueError, match="filter_motion must be the tracker's motion model"):
+        BehaviorTerm(model=shipped)
+    other = WindowSmoother(motion=ConstantVelocity(noise_intensity=1.0),
+                           filter_motion=DampedVelocity())
+    with pytest.raises(ValueError, match="smoother must read windows as the model was trained"):
+        BehaviorTerm(model=shipped, smoother=other)
+    with pytest.raises(ValueError, match="smoother must be None: the model was trained on"):
+        BehaviorTerm(model=Recorder(), smoother=other)
+    term = BehaviorTerm(model=shipped, filter_motion=DampedVelocity())
+    assert term.smoother.reading == SMOOTHED_READING and term.window == 10.0
+
+
+def test_a_model_trained_at_2_hz_on_a_5_hz_track_scores_its_own_window():
+    # 30 s of a track at 5 Hz whose speed ramps: the 2 Hz model must see 21 speeds of the
+    # last 10 s at its own sample times (not the last 21 estimates, 4 s), by hand
+    node, x = None, 0.0
+    times = np.arange(151) / 5.0
+    for t in times:
+        v = 5.0 + 0.5 * t
+        x += v / 5.0
+        node = TrackNode(track_id=0, time=float(t), info=None, mean=np.array([x, 0.0, v, 0.0]),
+                         score=0.0, birth_score=0.0, max_score=0.0, measurement=0,
+                         term_states=(None,), confirmed=True, parent=node)
+    model = Recorder(frame_rate=2.0)
+    term = BehaviorTerm(model=model, update_interval=5.0)
+    term.miss(BehaviorState(0.0, np.array([0.5, 0.5]), False), scan=None, node=node)
+    grid = 30.0 - 0.5 * np.arange(20, -1, -1)
+    np.testing.assert_allclose(model.seen[0], 5.0 + 0.5 * grid, rtol=1e-12)
+    # a 1 Hz track is sparser than the 2 Hz model's samples: refused, not invented
+    node = None
+    for t in np.arange(31.0):
+        node = TrackNode(track_id=0, time=float(t), info=None, mean=np.array([t, 0.0, 1.0, 0.0]),
+                         score=0.0, birth_score=0.0, max_score=0.0, measurement=0,
+                         term_states=(None,), confirmed=True, parent=node)
+    with pytest.raises(ValueError, match="more sparsely than the 0.5 s between the samples"):
+        term.miss(BehaviorState(0.0, np.array([0.5, 0.5]), False), scan=None, node=node)
+
+
+def test_a_model_whose_sample_count_disagrees_with_its_rate_is_refused():
+    bad = Recorder()
+    bad.n_samples = 11
+    with pytest.raises(ValueError, match=r"model.n_samples must be round\(window \* frame_rate"):
+        BehaviorTerm(model=bad)

@@ -32,11 +32,23 @@ from scipy.special import logsumexp
 
 from topotrack._validation import ParameterError, check_array, check_integer, check_positive
 
-__all__ = ["FEATURE_KINDS", "BehaviorModel", "BehaviorModels", "fit_behavior_model"]
+__all__ = [
+    "FEATURE_KINDS",
+    "SMOOTHED_READING",
+    "BehaviorModel",
+    "BehaviorModels",
+    "fit_behavior_model",
+]
 
 FEATURE_KINDS = ("persistence", "summary", "samples")
 """Feature kinds of a behavior model: binned augmented diagrams, (mean, max) speed, or the
 window's speed samples themselves (the plain baseline of the ablation)."""
+
+SMOOTHED_READING = {"smoother": "rts", "motion": "ConstantVelocity", "noise_intensity": 5.0}
+"""How the shipped models' windows are read: the track's filtered estimates re-filtered under
+constant velocity (5 m^2/s^3) and Rauch-Tung-Striebel smoothed over the window
+(:class:`~topotrack.tracking.behavior_term.WindowSmoother`). A model carries its reading
+(:attr:`BehaviorModel.reading`); the tracker's behavior term reads windows the same way."""
 
 
 def _summary_features(speeds):
@@ -88,6 +100,9 @@ class BehaviorModel:
         ``"persistence"``.
     metrics : dict
         Held-out accuracy and log-losses (raw and tempered).
+    reading : dict or None
+        How the training windows' speeds were read from the tracker's estimates: ``None``,
+        the filtered estimates; or a smoothing, e.g. :data:`SMOOTHED_READING`.
     """
 
     features: str
@@ -99,6 +114,12 @@ class BehaviorModel:
     temperature: float
     binning: dict | None = None
     metrics: dict = field(default_factory=dict)
+    reading: dict | None = None
+
+    def __repr__(self):
+        return (f"BehaviorModel({self.key!r}, {self.window:g} s at {self.frame_rate:g} Hz, "
+                f"{len(self.coef)} coefficients, temperature {self.temperature:.3f}, reading "
+                f"{'filtered' if self.reading is None else self.reading['smoother']})")
 
     @property
     def key(self):
@@ -185,7 +206,7 @@ def _fit_temperature(ll, y):
 
 
 def fit_behavior_model(speeds, y, train, *, features, window, frame_rate, seed=0, r_v=10,
-                       r_h=10, logistic_alpha=1e-3):
+                       r_h=10, logistic_alpha=1e-3, reading=None):
     """Fit one :class:`BehaviorModel` on speed windows; temper it on the held-out ones.
 
     Parameters
@@ -204,6 +225,9 @@ def fit_behavior_model(speeds, y, train, *, features, window, frame_rate, seed=0
         diagrams at :class:`~topotrack.features.BinnedDiagram`'s default quantiles.
     logistic_alpha : float, default=1e-3
         As in :func:`~topotrack.models.logistic_regression`.
+    reading : dict, optional
+        How the windows' speeds were read (:attr:`BehaviorModel.reading`), stored with the
+        model: ``None`` for the filtered estimates, else e.g. :data:`SMOOTHED_READING`.
     """
     from topotrack.features import BinnedDiagram
     from topotrack.models import logistic_regression
@@ -265,7 +289,7 @@ def fit_behavior_model(speeds, y, train, *, features, window, frame_rate, seed=0
                "n_held_out": int(held.sum())}  # fmt: skip
     return BehaviorModel(features=features, window=float(window), frame_rate=float(frame_rate),
                          n_samples=n_samples, coef=coef, intercept=intercept, temperature=tau,
-                         binning=binning, metrics=metrics)  # fmt: skip
+                         binning=binning, metrics=metrics, reading=reading)  # fmt: skip
 
 
 class BehaviorModels:
@@ -303,6 +327,7 @@ class BehaviorModels:
                 "features": m.features, "window": m.window, "frame_rate": m.frame_rate,
                 "n_samples": m.n_samples, "intercept": m.intercept,
                 "temperature": m.temperature, "binning": m.binning, "metrics": m.metrics,
+                "reading": m.reading,
             }  # fmt: skip
         arrays["meta"] = np.array(json.dumps(meta, sort_keys=True))
         return arrays
@@ -319,6 +344,8 @@ class BehaviorModels:
                     coef=np.asarray(arrays[f"{key}.coef"], dtype=float),
                     intercept=float(d["intercept"]), temperature=float(d["temperature"]),
                     binning=d["binning"], metrics=d["metrics"],
+                    reading=d["reading"] if "reading" in d else (
+                        SMOOTHED_READING if meta["params"].get("smoothing") else None),
                 )  # fmt: skip
                 for key, d in sorted(meta["models"].items())
             ]

@@ -32,7 +32,12 @@ from topotrack._validation import (
     check_real,
     check_seed,
 )
-from topotrack.behavior_model import FEATURE_KINDS, BehaviorModels, fit_behavior_model
+from topotrack.behavior_model import (
+    FEATURE_KINDS,
+    SMOOTHED_READING,
+    BehaviorModels,
+    fit_behavior_model,
+)
 from topotrack.experiments.scenario import (
     behavior_smoother,
     default_motion,
@@ -489,7 +494,8 @@ def fit_behavior_models(*, progress=False, data=None, n_jobs=1, **params):
             m = fit_behavior_model(tr["speeds"][float(w)], tr["target"], train,
                                    features=features, window=w, frame_rate=p["frame_rate"],
                                    seed=p["seed"], r_v=p["r_v"], r_h=p["r_h"],
-                                   logistic_alpha=p["logistic_alpha"])  # fmt: skip
+                                   logistic_alpha=p["logistic_alpha"],
+                                   reading=SMOOTHED_READING if p["smoothing"] else None)
             models.append(m)
             if progress:
                 print(f"{m.key}: held-out accuracy {m.metrics['held_out_accuracy']:.3f}, "

@@ -24,16 +24,17 @@ from __future__ import annotations
 
 import re
 
+from topotrack.behavior_model import SMOOTHED_READING
 from topotrack.datasets import load_behavior_models
 from topotrack.tracking import (
     AirborneEOSensor,
-    ConstantVelocity,
+    BehaviorTerm,
     DampedVelocity,
-    MultipleHypothesisTracker,
     StoppedMode,
+    build_tracker,
     srif,
 )
-from topotrack.tracking.behavior_term import BehaviorTerm, WindowSmoother
+from topotrack.tracking.behavior_term import WindowSmoother
 
 __all__ = [
     "DEFAULT_WINDOW",
@@ -127,43 +128,52 @@ def behavior_smoother(motion=None):
     The track is filtered with ``motion`` (default :func:`default_motion`, whose damping
     pulls an unseen car's speed to zero); the window is filtered again under
     :class:`~topotrack.tracking.ConstantVelocity` with ``noise_intensity=5`` m^2/s^3 and
-    smoothed (:class:`~topotrack.tracking.behavior_term.WindowSmoother`). Measured by
+    smoothed (:class:`~topotrack.tracking.behavior_term.WindowSmoother`; the reading
+    :data:`~topotrack.behavior_model.SMOOTHED_READING` that the shipped models carry). Measured by
     ``python benchmarks/behavior_speeds.py`` (see :mod:`topotrack.tracking.smoother`): the
     windows' speed error at 300 microradians falls from RMS 3.1 m/s, bias -2.1 m/s
     (filtered) to RMS 1.1 m/s, bias +0.04 m/s.
     """
-    return WindowSmoother(motion=ConstantVelocity(noise_intensity=5.0),
-                          filter_motion=default_motion() if motion is None else motion)
+    return WindowSmoother.from_reading(
+        SMOOTHED_READING, filter_motion=default_motion() if motion is None else motion)
 
 
 def make_behavior_term(features="persistence", window=DEFAULT_WINDOW, *, update_interval=5.0,
-                       model_path=None, models=None):
+                       model_path=None, models=None, motion=None):
     """The behavior score term on the shipped model for ``features`` and ``window`` seconds.
 
     ``models`` (a loaded :class:`~topotrack.behavior_model.BehaviorModels`) saves reloading;
-    otherwise the file at ``model_path`` (default ``data/``) is loaded and checked.
+    otherwise the file at ``model_path`` (default ``data/``) is loaded and checked. The term
+    reads windows as the model was trained (:class:`~topotrack.tracking.BehaviorTerm`); a
+    smoothed reading re-filters under ``motion`` (default :func:`default_motion`), the
+    tracker's.
     """
     if models is None:
         models = load_behavior_models(model_path)
-    smoother = behavior_smoother() if models.params.get("smoothing") else None
     return BehaviorTerm(model=models.get(features=features, window=window),
-                        update_interval=update_interval, window=window, smoother=smoother)
+                        update_interval=update_interval,
+                        filter_motion=default_motion() if motion is None else motion)
 
 
 def make_tracker(sensor, *, tracker="kinematic", max_hypotheses=10, update_interval=5.0,
                  model_path=None, models=None, motion=None, mht_options=None):
-    """The :class:`~topotrack.tracking.MultipleHypothesisTracker` of a tracker variant."""
+    """The paper's tracker variant ``tracker`` on ``sensor``, built by
+    :func:`~topotrack.tracking.build_tracker`.
+
+    The trials' parts: :func:`default_motion`, :func:`default_stopped_mode`,
+    :data:`DELETION_DROP`, and for ``"behavior..."`` the shipped model named by
+    :func:`parse_tracker`; ``mht_options`` overrides any keyword of the tracker.
+    """
     kind, features, window = parse_tracker(tracker)
-    terms = ()
+    motion = default_motion() if motion is None else motion
+    behavior = None
     if kind == "behavior":
-        terms = (make_behavior_term(features, window, update_interval=update_interval,
-                                    model_path=model_path, models=models),)
+        behavior = make_behavior_term(features, window, update_interval=update_interval,
+                                      model_path=model_path, models=models, motion=motion)
     options = {"deletion_drop": DELETION_DROP, "stopped_mode": default_stopped_mode(),
                **dict(mht_options or {})}
-    return MultipleHypothesisTracker(
-        sensor=sensor, motion=default_motion() if motion is None else motion, terms=terms,
-        max_hypotheses=max_hypotheses, **options,
-    )
+    return build_tracker(sensor, motion=motion, behavior=behavior,
+                         max_hypotheses=max_hypotheses, **options)
 
 
 def tracker_components(mht):

@@ -1,14 +1,16 @@
-"""The tracker core: SRIF, motion and sensor models, Murty k-best assignment, score terms, MHT.
+"""The tracker: measurement, motion and mode models, the SRIF, score terms, and the MHT's parts.
 
-Data flow: ground truth -> :func:`simulate_scans` (seeded angle scans) ->
-:class:`MultipleHypothesisTracker` (the two-mode SRIF step of
-:mod:`~topotrack.tracking.filter`, LLR scores with pluggable terms such as
-:class:`~topotrack.tracking.behavior_term.BehaviorTerm`, Reid's recursion) ->
+Data flow: ground truth -> :func:`simulate_scans` (seeded scans of any measurement model) ->
+:class:`MultipleHypothesisTracker` (composed by :func:`build_tracker` from a sensor, a motion,
+optionally a stopped mode and the behavior term; its parts: the two-mode SRIF step of
+:mod:`~topotrack.tracking.filter`, score terms, track management, association, output
+labels, each behind a contract of :mod:`~topotrack.tracking.contracts`) ->
 :mod:`topotrack.tracking.metrics`.
 """
 
 from .association import Association
-from .behavior_term import BehaviorState, BehaviorTerm, SpeedWindowModel
+from .behavior_term import BehaviorState, BehaviorTerm, SpeedWindowModel, WindowSmoother
+from .builder import build_tracker
 from .contracts import DetectionModel, MeasurementModel, ModeModel, MotionModel, TerrainModel
 from .damped import DampedVelocity
 from .detection import ConstantDetection, SpeedDetectionModel
@@ -65,6 +67,8 @@ __all__ = [
     "TwoModeFilter",
     "Truth",
     "TypeTerm",
+    "WindowSmoother",
+    "build_tracker",
     "crossing_truth",
     "evaluate_tracking",
     "from_moments",

@@ -22,6 +22,18 @@ The model is anything with the small protocol :class:`SpeedWindowModel`: the shi
 :class:`~topotrack.behavior_model.BehaviorModel` (persistence or mean / max features,
 fitted by :mod:`topotrack.experiments.behavior_training`), or a toy one in a test.
 
+**The model is checked against the track it reads.** A model was trained on windows of
+``window`` seconds sampled at ``frame_rate`` (``n_samples`` speeds) and read in one way
+(``reading``: the filtered estimates, or smoothed as :class:`WindowSmoother` does, described
+by :data:`~topotrack.behavior_model.SMOOTHED_READING`). The term always shows it windows of
+that kind: it reads them the model's way (a smoothed model needs the tracker's motion model,
+``filter_motion``, to re-filter the track's estimates, and a different smoother is refused),
+and when the tracker's scans come at another rate than the model's it resamples the track's
+window at the model's sample times (linear interpolation of the speeds; a tracker scanning
+more slowly than the model was trained is refused, since its windows lack the samples).
+A model trained at 2 Hz on a 5 Hz sensor thereby still scores 10 s windows (before, it took
+the last 21 estimates: 4 s).
+
 Windows that overlap (``window > update_interval``) share samples, so their evidence
 is not independent; with ``overlap_discount`` (default) the term multiplies the
 log-likelihoods by :math:`\min(1, \Delta_u / w)`, counting each second of speed about
@@ -34,9 +46,22 @@ from typing import NamedTuple, Protocol, runtime_checkable
 
 import numpy as np
 
+from topotrack._validation import (
+    ParameterError,
+    check_array,
+    check_bool,
+    check_integer,
+    check_real,
+)
+from topotrack.behavior_model import SMOOTHED_READING
+
+from .contracts import MotionModel, check_part
+from .damped import DampedVelocity
+from .motion import ConstantVelocity
 from .scoring import ScoreTerm
 
 __all__ = [
+    "SMOOTHED_READING",
     "BehaviorState",
     "BehaviorTerm",
     "SpeedWindowModel",
@@ -44,6 +69,9 @@ __all__ = [
     "track_speeds",
     "window_speeds",
 ]
+
+_MOTIONS = {"ConstantVelocity": ConstantVelocity, "DampedVelocity": DampedVelocity}
+_SPACING_TOL = 1e-6  # seconds: two sample spacings this close are the same
 
 
 @runtime_checkable
@@ -54,11 +82,18 @@ class SpeedWindowModel(Protocol):
     ----------
     window : float
         Seconds of speed per window.
+    frame_rate : float
+        Samples per second of the windows the model was trained on.
     n_samples : int
         Speed samples per window (``round(window * frame_rate) + 1``).
+
+    A model may also have ``reading``: how its training windows were read, ``None`` (the
+    filtered estimates; the default when absent) or a description such as
+    :data:`~topotrack.behavior_model.SMOOTHED_READING` (:meth:`WindowSmoother.from_reading`).
     """
 
     window: float
+    frame_rate: float
     n_samples: int
 
     def tempered_log_likelihood(self, speeds):
@@ -104,27 +139,59 @@ class WindowSmoother:
     ----------
     motion : ConstantVelocity or DampedVelocity
         The model the window is smoothed under.
-    filter_motion : ConstantVelocity or DampedVelocity, optional
+    filter_motion : MotionModel, optional
         The model the track was filtered with (None: ``motion``).
+
+    Examples
+    --------
+    >>> from topotrack.tracking import DampedVelocity
+    >>> w = WindowSmoother.from_reading(SMOOTHED_READING, filter_motion=DampedVelocity())
+    >>> w.reading == SMOOTHED_READING, type(w.motion).__name__, w.motion.noise_intensity
+    (True, 'ConstantVelocity', 5.0)
     """
 
     def __init__(self, *, motion, filter_motion=None):
+        if type(motion).__name__ not in _MOTIONS:
+            raise ParameterError(f"motion must be a ConstantVelocity or DampedVelocity (the "
+                                 f"models a window reading can name), got "
+                                 f"{type(motion).__name__} {motion!r:.60}")  # fmt: skip
         self.motion = motion
-        self.filter_motion = filter_motion
+        self.filter_motion = None if filter_motion is None else check_part(
+            filter_motion, MotionModel, "filter_motion")
 
-    def node_speeds(self, nodes, window, n_samples):
-        """Smoothed speeds (k, ``n_samples``) of the last ``window`` s of each track node."""
+    def __repr__(self):
+        return f"WindowSmoother(motion={self.motion!r}, filter_motion={self.filter_motion!r})"
+
+    @property
+    def reading(self):
+        """The description of this reading that a model stores (see :meth:`from_reading`)."""
+        numbers = {k: float(getattr(self.motion, k)) for k in ("noise_intensity", "time_constant")
+                   if hasattr(self.motion, k)}
+        return {"smoother": "rts", "motion": type(self.motion).__name__, **numbers}
+
+    @classmethod
+    def from_reading(cls, reading, *, filter_motion):
+        """The smoother a model's ``reading`` describes, for tracks filtered by ``filter_motion``.
+
+        ``reading`` is ``{"smoother": "rts", "motion": "ConstantVelocity" or
+        "DampedVelocity", and the motion's numbers}``, e.g.
+        :data:`~topotrack.behavior_model.SMOOTHED_READING`.
+        """
+        if not isinstance(reading, dict) or reading.get("smoother") != "rts" \
+                or reading.get("motion") not in _MOTIONS:
+            raise ParameterError(f"reading must describe an RTS smoothing under "
+                                 f"{' or '.join(_MOTIONS)} (like SMOOTHED_READING), got "
+                                 f"{reading!r:.80}")  # fmt: skip
+        numbers = {k: v for k, v in reading.items() if k not in ("smoother", "motion")}
+        return cls(motion=_MOTIONS[reading["motion"]](**numbers), filter_motion=filter_motion)
+
+    def node_speeds(self, nodes, window):
+        """Per track node, ``(times, smoothed speeds)`` of its last ``window`` seconds."""
         from .smoother import smooth_nodes
 
-        out = []
-        for history, smoothed in smooth_nodes(nodes, window, self.motion,
-                                              filter_motion=self.filter_motion):
-            if history.times.size < n_samples:
-                raise ValueError(
-                    f"the track history has {history.times.size} estimates in {window!r} s, "
-                    f"fewer than the {n_samples} samples of the model's window")
-            out.append(track_speeds(smoothed.means[-n_samples:]))
-        return np.stack(out)
+        return [(history.times, track_speeds(smoothed.means))
+                for history, smoothed in smooth_nodes(nodes, window, self.motion,
+                                                      filter_motion=self.filter_motion)]
 
     def window_speeds(self, dt, means, covariances):
         """Smoothed speeds (m, w) of filtered windows ``means`` (m, w, 4) at step ``dt``."""
@@ -159,10 +226,10 @@ def window_speeds(times, states, *, window, n_samples):
         :meth:`~topotrack.tracking.TrackNode.history` returns them).
     states : (w, 4) array
     window : float
-        Seconds; the history must span at least this.
+        Seconds, > 0; the history must span at least this.
     n_samples : int
         Samples a window holds at the model's frame rate
-        (``round(window * frame_rate) + 1``); the last ones are used.
+        (``round(window * frame_rate) + 1``, at least 2); the last ones are used.
 
     Raises
     ------
@@ -181,9 +248,10 @@ def window_speeds(times, states, *, window, n_samples):
     ...
     ValueError: window (3.0 s) must not be longer than the track history, which spans 2.0 s
     """
-    times = np.asarray(times, dtype=float)
-    states = np.asarray(states, dtype=float)
-    if times.ndim != 1 or states.shape != (times.size, 4):
+    window, n_samples = _check_window(window, n_samples)
+    times = check_array(times, "times", ndim=1)
+    states = check_array(states, "states")
+    if states.shape != (times.size, 4):
         raise ValueError(
             f"times (w,) and states (w, 4) must match, got {times.shape} and {states.shape}"
         )
@@ -200,6 +268,11 @@ def window_speeds(times, states, *, window, n_samples):
             "match the model's"
         )
     return track_speeds(states[-n_samples:])
+
+
+def _check_window(window, n_samples):
+    window = check_real(window, "window", minimum=0.0, open_minimum=True)
+    return window, check_integer(n_samples, "n_samples", minimum=2)
 
 
 # ------------------------------------------------------------------ term
@@ -242,66 +315,149 @@ class BehaviorTerm(ScoreTerm):
     difference, so :func:`~topotrack.models.class_log_likelihood` up to a
     per-:math:`x` constant is enough.
 
+    **The window the model sees** is read as the model was trained (see the module): its
+    ``window`` and sample times (resampled from the track's own when the scans come at
+    another rate) and its ``reading``.
+
     Parameters
     ----------
     model : SpeedWindowModel
-        E.g. a :class:`~topotrack.behavior_model.BehaviorModel`; its ``window`` must
-        equal ``window``.
+        E.g. a :class:`~topotrack.behavior_model.BehaviorModel`.
     update_interval : float, default=5.0
         Seconds between updates of a track (the paper's slower rate).
-    window : float, default=10.0
-        Seconds of speed per update.
+    window : float, optional
+        Seconds of speed per update; default, and the only value allowed, the model's
+        ``window``.
     prior : (2,) array, default=(0.5, 0.5)
         :math:`\pi^0` (normal, speeder).
     overlap_discount : bool, default=True
     smoother : WindowSmoother, optional
-        Read the window's speeds from the track's smoothed history (the model must have
-        been trained on windows read the same way); default: the filtered estimates.
+        How the window's speeds are read. Default: the model's ``reading``
+        (:meth:`WindowSmoother.from_reading`), or the filtered estimates for a model
+        without one. A smoother that reads otherwise than the model was trained is refused.
+    filter_motion : MotionModel, optional
+        The tracker's motion model (its moving mode's), which a smoothed reading needs to
+        re-filter the track's estimates; required when the model's reading is smoothed and
+        no ``smoother`` is given (:func:`~topotrack.tracking.builder.build_tracker` passes
+        it).
 
     Examples
     --------
     >>> from topotrack.datasets import load_behavior_models
+    >>> from topotrack.tracking import DampedVelocity
     >>> model = load_behavior_models().get(features="persistence", window=10)
-    >>> term = BehaviorTerm(model=model, update_interval=5.0, window=10.0)
+    >>> term = BehaviorTerm(model=model, filter_motion=DampedVelocity())
+    >>> term
+    BehaviorTerm(model='persistence_w10', window=10, update_interval=5, reading='smoothed')
     >>> from types import SimpleNamespace as NS
     >>> llr, state = term.birth(scan=None, index=0, node=NS(time=0.0))
     >>> llr, state.posterior.tolist()
     (0.0, [0.5, 0.5])
     """
 
-    def __init__(self, *, model, update_interval=5.0, window=10.0, prior=(0.5, 0.5),
-                 overlap_discount=True, smoother=None):
-        for name, v in (("update_interval", update_interval), ("window", window)):
-            if isinstance(v, bool) or not np.isfinite(float(v)) or float(v) <= 0:
-                raise ValueError(f"{name} must be a finite number > 0 seconds, got {v!r}")
+    def __init__(self, *, model, update_interval=5.0, window=None, prior=(0.5, 0.5),
+                 overlap_discount=True, smoother=None, filter_motion=None):
         if not isinstance(model, SpeedWindowModel):
             raise TypeError(
-                "model must have window, n_samples and tempered_log_likelihood(speeds) "
-                f"(a SpeedWindowModel such as BehaviorModel), got {type(model).__name__}"
+                "model must have window, frame_rate, n_samples and "
+                "tempered_log_likelihood(speeds) (a SpeedWindowModel such as BehaviorModel), "
+                f"got {type(model).__name__}"
             )
-        if abs(float(model.window) - float(window)) > 1e-9:
+        model_window = check_real(model.window, "model.window", minimum=0.0, open_minimum=True)
+        rate = check_real(model.frame_rate, "model.frame_rate", minimum=0.0, open_minimum=True)
+        n = check_integer(model.n_samples, "model.n_samples", minimum=2)
+        if n != int(round(model_window * rate)) + 1:
+            raise ParameterError(
+                f"model.n_samples must be round(window * frame_rate) + 1 = "
+                f"{int(round(model_window * rate)) + 1} for the model's {model_window:g} s "
+                f"at {rate:g} Hz, got {n}"
+            )
+        self.update_interval = check_real(update_interval, "update_interval", minimum=0.0,
+                                          open_minimum=True)  # fmt: skip
+        window = model_window if window is None else check_real(window, "window", minimum=0.0,
+                                                                open_minimum=True)
+        if abs(model_window - window) > 1e-9:
             raise ValueError(
                 f"model does not match: window must equal the model's window "
                 f"({model.window!r} s), got {window!r}"
             )
-        prior = np.asarray(prior, dtype=float)
-        if prior.shape != (2,) or np.any(prior <= 0) or not np.isclose(prior.sum(), 1.0):
+        prior = check_array(prior, "prior", shape=(2,))
+        if np.any(prior <= 0) or not np.isclose(prior.sum(), 1.0):
             raise ValueError(f"prior must be 2 positive probabilities summing to 1, got {prior!r}")
         self.model = model
-        self.update_interval = float(update_interval)
         self.window = float(window)
         self.prior = prior
-        self.overlap_discount = bool(overlap_discount)
+        self.overlap_discount = check_bool(overlap_discount, "overlap_discount")
+        self.smoother = self._reading(model, smoother, filter_motion)
+        self._spacing = 1.0 / rate
+        self._log_prior = np.log(prior)
+        self._kappa = (min(1.0, self.update_interval / self.window) if self.overlap_discount
+                       else 1.0)
+
+    @staticmethod
+    def _reading(model, smoother, filter_motion):
+        """The smoother that reads windows as ``model`` was trained (None: filtered)."""
+        reading = getattr(model, "reading", None)
         if smoother is not None and not isinstance(smoother, WindowSmoother):
             raise TypeError(f"smoother must be a WindowSmoother or None, got {smoother!r}")
-        self.smoother = smoother
-        self._log_prior = np.log(prior)
-        self._kappa = min(1.0, self.update_interval / self.window) if overlap_discount else 1.0
+        if reading is None:
+            if smoother is not None:
+                raise ParameterError(
+                    "smoother must be None: the model was trained on the tracker's filtered "
+                    f"windows (model.reading is None), got {smoother!r}"
+                )
+            return None
+        if smoother is None:
+            if filter_motion is None:
+                raise ParameterError(
+                    f"filter_motion must be the tracker's motion model: the model was trained "
+                    f"on smoothed windows ({reading}), which re-filter the track's estimates "
+                    f"from what each of the tracker's steps added; got None"
+                )
+            return WindowSmoother.from_reading(reading, filter_motion=filter_motion)
+        if smoother.reading != reading:
+            raise ParameterError(
+                f"smoother must read windows as the model was trained ({reading}), got "
+                f"{smoother.reading}"
+            )
+        if filter_motion is not None and smoother.filter_motion is not filter_motion:
+            raise ParameterError("filter_motion must be the smoother's filter_motion when both "
+                                 f"are given, got {filter_motion!r:.60}")
+        return smoother
+
+    def __repr__(self):
+        name = getattr(self.model, "key", type(self.model).__name__)
+        return (f"BehaviorTerm(model={name!r}, window={self.window:g}, update_interval="
+                f"{self.update_interval:g}, reading="
+                f"{'filtered' if self.smoother is None else 'smoothed'!r})")
+
+    def _model_window(self, times, speeds):
+        """The model's ``n_samples`` speeds of a track window read at ``times``.
+
+        At the model's own sampling, its last ``n_samples``; otherwise the speeds linearly
+        interpolated at the model's sample times ending at the window's end.
+        """
+        n, spacing = self.model.n_samples, self._spacing
+        steps = np.diff(times)
+        if times.size >= n and np.all(np.abs(steps[-(n - 1):] - spacing) <= _SPACING_TOL):
+            return speeds[-n:]
+        if np.median(steps) > spacing + _SPACING_TOL:
+            raise ValueError(
+                f"the track's estimates come every {np.median(steps):g} s, more sparsely than "
+                f"the {spacing:g} s between the samples the behavior model was trained on "
+                f"({self.model.frame_rate:g} Hz): use a model trained at the scan rate"
+            )
+        grid = times[-1] - spacing * np.arange(n - 1, -1, -1)
+        return np.interp(grid, times, speeds)
 
     def step(self, posterior, times, states):
         """``(llr, new posterior)`` for one window of filtered (unsmoothed) states."""
-        s = window_speeds(times, states, window=self.window, n_samples=self.model.n_samples)
-        ll = self.model.tempered_log_likelihood(s[None, :])[0]
+        times = check_array(times, "times", ndim=1)
+        s = track_speeds(states)
+        if times.size < 2 or times[-1] - times[0] < self.window - 1e-6:
+            raise ValueError(f"times must span the window ({self.window:g} s), got "
+                             f"{times.size} times")  # fmt: skip
+        ll = self.model.tempered_log_likelihood(self._model_window(times, s)[None, :])[0]
         return self._bayes(posterior, self._kappa * ll)
 
     def _bayes(self, posterior, ll):
@@ -322,15 +478,14 @@ class BehaviorTerm(ScoreTerm):
                 if times.size and times[-1] - times[0] >= self.window - 1e-6:
                     due.append(c)
                     if self.smoother is None:
-                        speeds.append(window_speeds(times, states, window=self.window,
-                                                    n_samples=self.model.n_samples))
+                        speeds.append(self._model_window(times, track_speeds(states)))
                     continue
             # not due, or the track is younger than a window: nothing, try again next scan
             out[c] = (0.0, BehaviorState(last, post, False) if updated else state)
         if due:
             if self.smoother is not None:
-                speeds = self.smoother.node_speeds([calls[c][2] for c in due], self.window,
-                                                   self.model.n_samples)
+                speeds = [self._model_window(times, sp) for times, sp in
+                          self.smoother.node_speeds([calls[c][2] for c in due], self.window)]
             ll = self._kappa * self.model.tempered_log_likelihood(np.stack(speeds))
             for c, row in zip(due, ll, strict=True):
                 state, _, node = calls[c]
