@@ -17,12 +17,15 @@ from topotrack.experiments.intersection_trial import run_intersection_trial
 from topotrack.experiments.statistics import newcombe_paired_interval, wilson_interval
 from topotrack.tracking import (
     AirborneEOSensor,
+    BehaviorTerm,
     ConstantVelocity,
     MultipleHypothesisTracker,
+    PlanarTerrain,
     SpeedDetectionModel,
     from_moments,
     predict,
     update,
+    update_nonlinear,
 )
 from topotrack.tracking.metrics import evaluate_tracking
 from topotrack.tracking.srif import predict_batch, update_nonlinear_batch
@@ -125,6 +128,78 @@ def test_a_collapse_weight_outside_the_unit_interval_is_refused():
     with pytest.raises(ValueError, match=r"^weight must hold values in \[0, 1\], got 1.5 at"):
         collapse(np.array([1.5]), np.zeros((1, 1)), np.eye(1)[None], np.ones((1, 1)),
                  np.eye(1)[None])
+
+
+# -- issue 26, the tracker core: parts are checked against their contracts when built, and the
+# -- sensor and the SRIF refuse NaN instead of passing it on (each failed on 54a5fb9: accepted,
+# -- then an AttributeError inside run, or NaN returned)
+
+
+def _tracker(**kw):
+    return MultipleHypothesisTracker(**{"sensor": AirborneEOSensor(),
+                                        "motion": ConstantVelocity(), **kw})
+
+
+@pytest.mark.parametrize(("build", "match"), [
+    (lambda: AirborneEOSensor(orbit_phase=float("nan")),
+     r"^orbit_phase must be a finite number, got nan$"),
+    (lambda: AirborneEOSensor(detection=5),
+     r"^detection must be a detection model \(the DetectionModel contract .* expected, pd$"),
+    (lambda: AirborneEOSensor(terrain="flat"),
+     r"^terrain must be a terrain model .* got str 'flat' without gradient, height$"),
+    (lambda: PlanarTerrain(height0=float("inf")), r"^height0 must be a finite number, got inf$"),
+    (lambda: _tracker(motion=None), r"^sensor and motion must be given .* motion=None$"),
+    (lambda: _tracker(stopped_mode=5),
+     r"^stopped_mode must be a mode model .* got int 5 without detection_probability, predict, "
+     r"transitions$"),
+    (lambda: _tracker(terms=[5]),
+     r"^terms must be a sequence of ScoreTerm \(a subclass of topotrack.tracking.ScoreTerm\), "
+     r"got int 5 at index 0$"),
+    (lambda: BehaviorTerm(model=_Toy(), overlap_discount="no"),
+     r"^overlap_discount must be True or False, got str 'no'$"),
+])  # fmt: skip
+def test_tracker_parts_are_checked_when_built(build, match):
+    with pytest.raises(ValueError, match=match):
+        build()
+
+
+class _Toy:
+    """A behavior model of the protocol (filtered windows of 10 s at 2 Hz)."""
+
+    window, frame_rate, n_samples = 10.0, 2.0, 21
+
+    def tempered_log_likelihood(self, speeds):
+        return np.zeros((len(speeds), 2))
+
+
+@pytest.mark.parametrize(("call", "match"), [
+    (lambda s: s.measure(np.array([[np.nan, 0.0, 0.0, 0.0]]), 0.0),
+     r"^states must hold finite numbers, got nan at index \(0, 0\)$"),
+    (lambda s: s.back_project(np.array([[np.nan, -0.6]]), 0.0),
+     r"^measurement must hold finite numbers, got nan at index \(0, 0\)$"),
+    (lambda s: s.jacobian(np.array([[4000.0, 0.0, 0.0, 0.0]]), 0.0),  # under the platform
+     r"^states must be ground points below the platform's altitude and not straight below it"),
+    (lambda s: s.platform_position(float("nan")), r"^t must be a finite number, got nan$"),
+])  # fmt: skip
+def test_the_sensor_refuses_what_it_cannot_measure(call, match):
+    with pytest.raises(ValueError, match=match):
+        call(AirborneEOSensor(orbit_radius=4000.0))
+
+
+def test_update_nonlinear_refuses_a_nan_measurement_function_and_a_negative_tolerance():
+    prior = from_moments(np.zeros(2), np.eye(2))
+    h, H = (lambda x: np.array([x[0]])), (lambda x: np.array([[1.0, 0.0]]))
+    with pytest.raises(ValueError, match=r"^tolerance must be a finite number >= 0, got -1$"):
+        update_nonlinear(prior, h, H, [1.0], [[1.0]], tolerance=-1)
+    with pytest.raises(ValueError, match=r"^measurement_function, jacobian and residual must be "
+                                         r"finite at the state"):
+        update_nonlinear(prior, lambda x: np.array([np.nan]), H, [1.0], [[1.0]])
+
+
+def test_the_stopped_mode_predicts_no_negative_step():
+    # predict(dt=-1) returned a covariance shrunk below the posterior's
+    with pytest.raises(ValueError, match=r"^dt must hold values >= 0, got -1.0$"):
+        StoppedMode().predict(np.zeros((1, 4)), np.eye(4)[None], -1.0)
 
 
 def test_wilson_interval_over_no_trials_is_refused():

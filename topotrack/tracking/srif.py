@@ -20,6 +20,7 @@ from topotrack._validation import (
     ParameterError,
     check_array,
     check_integer,
+    check_real,
     check_spd,
     check_triangular,
 )
@@ -357,6 +358,7 @@ def update_nonlinear(
     _check_state(state)
     y, L = _check_measurement(measurement, noise_cholesky)
     max_iterations = check_integer(max_iterations, "max_iterations", minimum=1)
+    tolerance = check_real(tolerance, "tolerance", minimum=0.0)
     x = state.mean
     post, e2 = state, 0.0
     it = 0
@@ -365,6 +367,17 @@ def update_nonlinear(
         H = np.asarray(jacobian(x), dtype=float)
         hx = np.asarray(measurement_function(x), dtype=float)
         r = y - hx if residual is None else np.asarray(residual(y, hx), dtype=float)
+        if H.shape != (y.size, x.size) or hx.shape != y.shape:
+            raise ParameterError(
+                f"measurement_function and jacobian must return shapes {y.shape} and "
+                f"{(y.size, x.size)} at the state, got {hx.shape} and {H.shape}"
+            )
+        if not (np.all(np.isfinite(H)) and np.all(np.isfinite(r))):
+            raise ParameterError(
+                f"measurement_function, jacobian and residual must be finite at the state "
+                f"{x.tolist()!r:.80}, got h(x) = {hx.tolist()!r:.60}, H(x) with "
+                f"{int(np.sum(~np.isfinite(H)))} non-finite entries"
+            )
         post, e2 = _whitened_update(state, H, r + H @ x, L)
         x_new = post.mean
         step = float(np.linalg.norm(x_new - x))
@@ -451,6 +464,7 @@ def update_nonlinear_batch(
     m = L.shape[0]
     Y = check_array(measurements, "measurements", shape=(N, m))
     max_iterations = check_integer(max_iterations, "max_iterations", minimum=1)
+    tolerance = check_real(tolerance, "tolerance", minimum=0.0)
     Linv = np.ascontiguousarray(np.linalg.inv(L))
     R = np.ascontiguousarray(R)
     z = np.ascontiguousarray(z)
