@@ -104,6 +104,12 @@ def _numbers(given, defaults, part, part_name):
             for k in defaults}
 
 
+def _part_number(part, name):
+    """A read-only attribute of the tracker that reads ``name`` off its part ``part``."""
+    return property(lambda self: getattr(getattr(self, part), name),
+                    doc=f"``{part}.{name}`` (set it on the part).")
+
+
 class MultipleHypothesisTracker:
     r"""Hypothesis-oriented MHT with SRIF kinematics, composed from parts (see the module).
 
@@ -277,12 +283,21 @@ class MultipleHypothesisTracker:
         self.association = association
         self.labels = labels
 
-    # the parts' numbers, read where they live
-    sensor = property(lambda self: self.filter.sensor, doc="The measurement model.")
-    motion = property(lambda self: self.filter.motion, doc="The moving mode's motion model.")
-    stopped_mode = property(lambda self: self.filter.stopped_mode, doc="The second mode.")
-    max_hypotheses = property(lambda self: self.management.max_hypotheses,
-                              doc="Hypotheses kept after each scan.")
+    # the parts' numbers, read where they live (read-only: set them on the part)
+    sensor = _part_number("filter", "sensor")
+    motion = _part_number("filter", "motion")
+    stopped_mode = _part_number("filter", "stopped_mode")
+    negative_information = _part_number("filter", "negative_information")
+    max_iterations = _part_number("filter", "max_iterations")
+    max_hypotheses = _part_number("management", "max_hypotheses")
+    birth_rate = _part_number("management", "birth_rate")
+    initial_speed_sigma = _part_number("management", "initial_speed_sigma")
+    confirm_threshold = _part_number("management", "confirm_threshold")
+    delete_threshold = _part_number("management", "delete_threshold")
+    deletion_drop = _part_number("management", "deletion_drop")
+    n_scan = _part_number("management", "n_scan")
+    merge_threshold = _part_number("management", "merge_threshold")
+    k_best = _part_number("association", "k_best")
 
     def __repr__(self):
         return (f"MultipleHypothesisTracker(sensor={self.sensor!r}, motion={self.motion!r}, "
