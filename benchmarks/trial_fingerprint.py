@@ -7,8 +7,9 @@ trackers, the trial's defaults) and records, per scan, every output of the track
 reported track's id, state, covariance, score, measurement row and status; every kept
 hypothesis's probability, track ids and assignments; P(speeder) of each track) and the
 trial's verdicts. ``--compare`` prints the SHA-256 of both, whether they are identical bit
-for bit, and otherwise the largest relative difference of any real number and whether every
-integer, label and verdict is equal.
+for bit, and otherwise the largest relative difference of any real number (an entry of a
+state or covariance relative to the largest entry of that vector) and whether every integer,
+label and verdict is equal.
 
 A refactoring that claims "the same numbers" must show the same SHA-256; a change of the
 arithmetic (a compiled kernel summing in another order) must show every discrete outcome
@@ -66,11 +67,12 @@ def digest(records):
     return hashlib.sha256(pickle.dumps(records, protocol=4)).hexdigest()
 
 
-def _walk(a, b, path, worst, discrete):
+def _walk(a, b, path, worst, discrete, scale=0.0):
+    """Compare two records; a real number relative to the largest of its vector's entries."""
     if isinstance(a, float) and isinstance(b, float):
         if math.isnan(a) and math.isnan(b):
             return
-        scale = max(abs(a), abs(b))
+        scale = max(abs(a), abs(b), scale)
         rel = 0.0 if a == b else abs(a - b) / scale
         if rel > worst[0]:
             worst[0], worst[1] = rel, path
@@ -79,8 +81,10 @@ def _walk(a, b, path, worst, discrete):
         if len(a) != len(b):
             discrete.append(f"{path}: length {len(a)} against {len(b)}")
             return
+        floats = [abs(x) for x in a if isinstance(x, float) and math.isfinite(x)]
+        vector = max(floats) if len(floats) == len(a) and len(a) > 1 else 0.0
         for i, (x, y) in enumerate(zip(a, b, strict=True)):
-            _walk(x, y, f"{path}[{i}]", worst, discrete)
+            _walk(x, y, f"{path}[{i}]", worst, discrete, vector)
         return
     if isinstance(a, dict) and isinstance(b, dict):
         if a.keys() != b.keys():

@@ -90,7 +90,7 @@ from topotrack.experiments.scenario import (
     parse_tracker,
     tracker_components,
 )
-from topotrack.tracking.metrics import HistoryVerdict, history_verdict
+from topotrack.tracking.metrics import HistoryJudge, HistoryVerdict
 
 __all__ = [
     "MAX_SCANS",
@@ -356,14 +356,14 @@ def track_trial(trial, keep, scans, sensor, *, tracker="kinematic", max_hypothes
     )
     frame_times = [r.time for r in results]
     label_right = association_right(m.matches, frame_times, trial.t_intersection, t_ref)
-    judge = {"t_before": t_ref, "t_after": trial.t_intersection,
-             "n_vehicles": trial.positions.shape[0]}
-    verdicts = [history_verdict(best_tracks[k], scans[: k + 1], **judge)
-                if r.time >= trial.t_intersection else None for k, r in enumerate(results)]
+    # history_verdict's verdicts, each node of the tree summarized once
+    judge = HistoryJudge(scans, t_before=t_ref, t_after=trial.t_intersection,
+                         n_vehicles=trial.positions.shape[0])
+    verdicts = [judge.verdict(best_tracks[k], k) if r.time >= trial.t_intersection else None
+                for k, r in enumerate(results)]
     right = np.array([v is None or v.right for v in verdicts])
     final = [(h.probability, h.tracks) for h in mht.hypotheses_]
-    p_right = float(sum(p for p, tracks in final
-                        if history_verdict(tracks, scans, **judge).right))
+    p_right = float(sum(p for p, tracks in final if judge.verdict(tracks).right))
     return TrialRun(tracker=tracker, results=results, p_speeder=p_speeder, metrics=m,
                     correction_time=_correction_time(right, frame_times, trial.t_intersection),
                     runtime=runtime, behavior_updates=tuple(updates), best_tracks=best_tracks,

@@ -27,7 +27,7 @@ __all__ = [
 
 
 @njit(cache=True)
-def _householder_rows(T):
+def householder_rows(T):
     r"""In place: ``T`` (r, c) becomes the R factor of its QR in its first min(r, c) rows.
 
     Column by column, a Householder reflection :math:`I - 2 v v^T / v^T v` maps
@@ -80,13 +80,13 @@ def triangularize(A):
     T = np.empty((r, c))
     for k in range(N):
         T[:, :] = A[k]
-        _householder_rows(T)
+        householder_rows(T)
         out[k] = T[:K]
     return out
 
 
 @njit(cache=True)
-def _back_substitute(R, b, x):
+def back_substitute(R, b, x):
     n = b.shape[0]
     for i in range(n - 1, -1, -1):
         s = b[i]
@@ -101,7 +101,7 @@ def solve_upper(R, b):
     N, n = b.shape
     x = np.empty((N, n))
     for k in range(N):
-        _back_substitute(R[k], b[k], x[k])
+        back_substitute(R[k], b[k], x[k])
     return x
 
 
@@ -116,7 +116,7 @@ def inv_upper(R):
         for j in range(n):
             e[:] = 0.0
             e[j] = 1.0
-            _back_substitute(R[k], e, col)
+            back_substitute(R[k], e, col)
             out[k, :, j] = col
     return out
 
@@ -153,12 +153,12 @@ def srif_update_step(R, z, H, y, Linv):
             for q in range(m):
                 s += Linv[a, q] * y[k, q]
             A[n + a, n] = s
-        _householder_rows(A)
+        householder_rows(A)
         R_post[k] = A[:n, :n]
         z_post[k] = A[:n, n]
         if m > 0:
             e2[k] = A[n, n] * A[n, n]
-        _back_substitute(R_post[k], z_post[k], x[k])
+        back_substitute(R_post[k], z_post[k], x[k])
     return R_post, z_post, e2, x
 
 
@@ -196,7 +196,7 @@ def information_from_moments(mean, cov):
         for j in range(n):
             e[:] = 0.0
             e[j] = 1.0
-            _back_substitute(U, e, col)
+            back_substitute(U, e, col)
             R[k, :, j] = col
         for i in range(n):
             s = 0.0

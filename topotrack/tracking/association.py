@@ -17,6 +17,8 @@ computed once per scan.
 
 from __future__ import annotations
 
+import itertools
+import math
 from typing import NamedTuple
 
 import numpy as np
@@ -24,7 +26,7 @@ import numpy as np
 from topotrack._validation import check_integer
 
 from .hypotheses import Hypothesis
-from .murty import k_best_assignments
+from .murty import ENUMERATE_LIMIT, k_best_assignments
 
 __all__ = ["Association", "ChildHypothesis", "Expanded"]
 
@@ -114,38 +116,58 @@ class Association:
         return out
 
     def _parent(self, hyp, expanded, rows, k, births, cache):
-        """The k best ``(score change, fixed, choices)`` children of one parent, by cluster."""
+        """The k best ``(score change, fixed, choices)`` children of one parent, by cluster.
+
+        Clusters in the order of their first member (tracks in order, then the rows that no
+        track of this parent gates); a track that gates nothing is a cluster of its own with
+        one option (the miss), so only the gating tracks are joined (union-find).
+        """
         tracks = hyp.tracks
-        n = len(tracks)
-        rows, lone_score, lone = rows  # rows some track gates; the rest start tracks anyway
-        pos = {j: n + q for q, j in enumerate(rows)}
-        # union-find over tracks (0..n-1) and gated measurements (n..)
-        parent = list(range(n + len(rows)))
+        gated, lone_score, lone = rows  # rows some track gates; the rest start tracks anyway
+        root = {}  # gating track index -> its parent in the union-find
+        owner = {}  # row -> a gating track that gates it
 
         def find(a):
-            while parent[a] != a:
-                parent[a] = parent[parent[a]]
-                a = parent[a]
+            while root[a] != a:
+                root[a] = root[root[a]]
+                a = root[a]
             return a
 
         for i, node in enumerate(tracks):
-            for j in expanded[id(node)].updates:
-                ra, rb = find(i), find(pos[j])
-                if ra != rb:
-                    parent[max(ra, rb)] = min(ra, rb)
-        clusters = {}
-        for a in range(n + len(rows)):
-            if a < n:
-                clusters.setdefault(find(a), ([], []))[0].append(a)
-            else:
-                clusters.setdefault(find(a), ([], []))[1].append(rows[a - n])
+            updates = expanded[id(node)].updates
+            if not updates:
+                continue
+            root[i] = i
+            for j in updates:
+                o = owner.get(j)
+                if o is None:
+                    owner[j] = i
+                else:
+                    ra, rb = find(i), find(o)
+                    if ra != rb:
+                        root[max(ra, rb)] = min(ra, rb)
+        members = {}
+        for i in root:
+            members.setdefault(find(i), ([], []))[0].append(i)
+        for j in gated:
+            o = owner.get(j)
+            if o is not None:
+                members[find(o)][1].append(j)
 
         # clusters with a single option are fixed; the others' option lists are
         # combined into the k best joint options
         fixed, fixed_score = dict(lone), lone_score
         options = [(0.0, ())]  # (score, one {id(track) or ('b', j): node} per cluster)
-        for tr, ms in clusters.values():
-            key = (tuple(id(tracks[i]) for i in tr), tuple(ms))
+        for i, node in enumerate(tracks):
+            if i not in root:  # gates nothing: it misses
+                miss = expanded[id(node)].miss
+                fixed_score += miss.score - node.score
+                fixed[id(node)] = miss
+                continue
+            if find(i) != i:
+                continue  # not the first track of its cluster
+            tr, ms = members[i]
+            key = (tuple(id(tracks[c]) for c in tr), tuple(ms))
             if key not in cache:  # the same cluster recurs in other parents
                 cache[key] = _cluster_options(tracks, tr, ms, expanded, k, births)
             opts = cache[key]
@@ -156,6 +178,10 @@ class Association:
             merged = [(s1 + s2, c1 + (c2,)) for s1, c1 in options for s2, c2 in opts]
             merged.sort(key=lambda o: -o[0])
             options = merged[:k]
+        for j in gated:  # rows gated by other parents' tracks only: new tracks here
+            if j not in owner:
+                fixed_score += births[j].score
+                fixed[("b", j)] = births[j]
         return [(fixed_score + score, fixed, choice) for score, choice in options]
 
 
@@ -174,15 +200,33 @@ def _cluster_options(tracks, tr, ms, expanded, k, births):
         take = (base + (upd.score - miss[id(nd)].score), {id(nd): upd})
         start = (base + b.score, {**miss, ("b", j): b})
         return ([take, start] if take[0] >= start[0] else [start, take])[:k]
-    C = np.full((nm, nt + nm), np.inf)
+    # each row's feasible columns and costs: the tracks that gate it, then its own new track
+    feasible = []
     for a, j in enumerate(ms):
-        C[a, nt + a] = -births[j].score
+        row = []
         for c, i in enumerate(tr):
             upd = expanded[id(tracks[i])].updates.get(j)
             if upd is not None:
-                C[a, c] = -(upd.score - miss[id(tracks[i])].score)
+                row.append((c, -(upd.score - miss[id(tracks[i])].score)))
+        row.append((nt + a, -births[j].score))
+        feasible.append(row)
+    if math.prod(len(row) for row in feasible) <= ENUMERATE_LIMIT:
+        # as k_best_assignments enumerates small problems (the same costs, ties, order)
+        found = []
+        for combo in itertools.product(*feasible):
+            cols = tuple(c for c, _ in combo)
+            if len(set(cols)) == len(cols):
+                found.append((sum(v for _, v in combo), cols))
+        found.sort()
+        best = [(float(c), cols) for c, cols in found[:k]]
+    else:
+        C = np.full((nm, nt + nm), np.inf)
+        for a, row in enumerate(feasible):
+            for c, v in row:
+                C[a, c] = v
+        best = k_best_assignments(C, k)
     opts = []
-    for cost, cols in k_best_assignments(C, k):
+    for cost, cols in best:
         choice = dict(miss)
         for a, col in enumerate(cols):
             j = ms[a]

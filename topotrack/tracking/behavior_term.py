@@ -186,12 +186,22 @@ class WindowSmoother:
         return cls(motion=_MOTIONS[reading["motion"]](**numbers), filter_motion=filter_motion)
 
     def node_speeds(self, nodes, window):
-        """Per track node, ``(times, smoothed speeds)`` of its last ``window`` seconds."""
-        from .smoother import smooth_nodes
+        """Per track node, ``(times, smoothed speeds)`` of its last ``window`` seconds.
 
+        The tracker's own nodes (which keep their states in their scans' blocks) are read
+        and smoothed stack by stack (:func:`~topotrack.tracking.smoother.smooth_node_windows`),
+        nodes built otherwise one by one (:func:`~topotrack.tracking.smoother.smooth_nodes`).
+        """
+        from .smoother import smooth_node_windows, smooth_nodes
+
+        if all(hasattr(nd, "block") and nd.block.cov is not None for nd in nodes):
+            return [(times, track_speeds(means)) for times, means in
+                    smooth_node_windows(nodes, window, self.motion,
+                                        filter_motion=self.filter_motion)]
         return [(history.times, track_speeds(smoothed.means))
                 for history, smoothed in smooth_nodes(nodes, window, self.motion,
-                                                      filter_motion=self.filter_motion)]
+                                                      filter_motion=self.filter_motion,
+                                                      check=False)]
 
     def window_speeds(self, dt, means, covariances):
         """Smoothed speeds (m, w) of filtered windows ``means`` (m, w, 4) at step ``dt``."""
@@ -268,6 +278,16 @@ def window_speeds(times, states, *, window, n_samples):
             "match the model's"
         )
     return track_speeds(states[-n_samples:])
+
+
+def _spans(node, window):
+    """Whether ``node``'s track history over the last ``window`` s spans the whole window."""
+    t_end = node.time
+    oldest = t_end
+    while node is not None and node.time >= t_end - window - 1e-9:
+        oldest = node.time
+        node = node.parent
+    return t_end - oldest >= window - 1e-6
 
 
 def _check_window(window, n_samples):
@@ -473,13 +493,12 @@ class BehaviorTerm(ScoreTerm):
         due, speeds = [], []
         for c, (state, _, node) in enumerate(calls):
             last, post, updated = state
-            if node.time - last >= self.update_interval - 1e-9:
-                times, states = node.history(self.window)
-                if times.size and times[-1] - times[0] >= self.window - 1e-6:
-                    due.append(c)
-                    if self.smoother is None:
-                        speeds.append(self._model_window(times, track_speeds(states)))
-                    continue
+            if node.time - last >= self.update_interval - 1e-9 and _spans(node, self.window):
+                due.append(c)
+                if self.smoother is None:
+                    times, states = node.history(self.window)
+                    speeds.append(self._model_window(times, track_speeds(states)))
+                continue
             # not due, or the track is younger than a window: nothing, try again next scan
             out[c] = (0.0, BehaviorState(last, post, False) if updated else state)
         if due:
@@ -487,10 +506,14 @@ class BehaviorTerm(ScoreTerm):
                 speeds = [self._model_window(times, sp) for times, sp in
                           self.smoother.node_speeds([calls[c][2] for c in due], self.window)]
             ll = self._kappa * self.model.tempered_log_likelihood(np.stack(speeds))
-            for c, row in zip(due, ll, strict=True):
-                state, _, node = calls[c]
-                llr, post = self._bayes(state.posterior, row)
-                out[c] = (llr, BehaviorState(float(node.time), post, True))
+            # _bayes for every due window at once
+            joint = ll + np.log(np.stack([calls[c][0].posterior for c in due]))
+            norm = np.logaddexp(joint[:, 0], joint[:, 1])
+            ref = ll + self._log_prior
+            llr = (norm - np.logaddexp(ref[:, 0], ref[:, 1])).tolist()
+            post = np.exp(joint - norm[:, None])
+            for q, c in enumerate(due):
+                out[c] = (llr[q], BehaviorState(float(calls[c][2].time), post[q], True))
         return out
 
     def birth(self, *, scan, index, node):

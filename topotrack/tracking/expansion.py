@@ -2,11 +2,13 @@ r"""One scan's kinematics for every distinct track node: its miss child and its 
 
 Every track node alive in some hypothesis is predicted to the scan once, however many
 hypotheses hold it; each gated (node, measurement) pair is updated once. The filter
-(:class:`~topotrack.tracking.filter.TwoModeFilter`, or anything with its four methods) does
-all of it as stacked arrays; this module turns the nodes into the filter's
-:class:`~topotrack.tracking.filter.TrackStates` and its estimates back into one
-:class:`Child` per (node, decision). The kinematic score change of a child is the
-log-likelihood ratio of its data against a false alarm:
+(:class:`~topotrack.tracking.filter.TwoModeFilter`, or anything with its ``step``) does all of
+it in one pass over stacked arrays (compiled for the shipped measurement, detection and mode
+models); this module gathers the nodes' states into the filter's
+:class:`~topotrack.tracking.filter.TrackStates`, stores its estimates as the scan's
+:class:`~topotrack.tracking.hypotheses.NodeBlock` and makes one :class:`Child` per (node,
+decision). The kinematic score change of a child is the log-likelihood ratio of its data
+against a false alarm:
 
 .. math::
 
@@ -27,10 +29,11 @@ import numpy as np
 
 from .filter import TrackStates
 from .hypotheses import TrackNode
-from .srif import InformationState, stacked_covariances
 from .stopped import ModeStates
 
-__all__ = ["Child", "expand"]
+__all__ = ["Child", "expand", "track_states"]
+
+_MODE_FIELDS = ("moving_mean", "moving_cov", "stopped_mean", "stopped_cov")
 
 
 class Child(NamedTuple):
@@ -38,44 +41,70 @@ class Child(NamedTuple):
 
     Attributes
     ----------
-    parent : TrackNode
-    info : InformationState
-        The child's posterior (its mean, and for a miss its covariance, already known).
-    mean : (4,) array
+    node : TrackNode
+        The child's node, its state in the scan's block; its score, status and term states
+        are still the parent's (the score terms see it so; track management sets them).
     row : int
         The measurement taken, -1 for a miss.
-    p_stop : float
-        :math:`P(\\text{stopped})` after the scan (0 without a stopped mode).
     delta : float
         The kinematic score change (the module).
-    modes : ModeStates or None
-        The child's mode-conditioned posteriors (with a stopped mode).
     """
 
-    parent: TrackNode
-    info: InformationState
-    mean: np.ndarray
+    node: TrackNode
     row: int
-    p_stop: float
     delta: float
-    modes: ModeStates | None = None
+
+    @property
+    def parent(self):
+        return self.node.parent
+
+
+def _groups(nodes):
+    """``[(block, positions, rows)]``: where each node's state is, grouped by block."""
+    groups = {}
+    for i, nd in enumerate(nodes):
+        g = groups.get(id(nd.block))
+        if g is None:
+            g = groups[id(nd.block)] = (nd.block, [], [])
+        g[1].append(i)
+        g[2].append(nd.row)
+    return list(groups.values())
+
+
+def _gather(groups, k, field):
+    """``field`` of every node's block row, stacked in the nodes' order."""
+    if len(groups) == 1 and len(groups[0][1]) == k:
+        block, _, rows = groups[0]
+        return getattr(block, field)[rows]
+    first = getattr(groups[0][0], field)
+    out = np.empty((k,) + first.shape[1:])
+    for block, at, rows in groups:
+        out[at] = getattr(block, field)[rows]
+    return out
 
 
 def track_states(nodes, filter):
     """The :class:`~topotrack.tracking.filter.TrackStates` of ``nodes`` (what ``filter`` needs).
 
-    The moments and mode states are stacked only when the filter has a stopped mode; a node
+    The moments and mode states are gathered only when the filter has a stopped mode; a node
     without mode states (a new track) starts both modes from its one posterior.
     """
-    infos = [nd.info for nd in nodes]
+    k = len(nodes)
+    groups = _groups(nodes)
     confirmed = np.array([nd.confirmed for nd in nodes])
-    R, z = np.stack([i.R for i in infos]), np.stack([i.z for i in infos])
+    R, z = _gather(groups, k, "R"), _gather(groups, k, "z")
     if filter.stopped_mode is None:
         return TrackStates(R=R, z=z, confirmed=confirmed)
-    means, covs = np.stack([nd.mean for nd in nodes]), stacked_covariances(infos)
-    modes = ModeStates(*(np.stack([merged if nd.modes is None else nd.modes[i]
-                                   for nd, merged in zip(nodes, both, strict=True)])
-                         for i, both in enumerate((means, covs, means, covs))))
+    means, covs = _gather(groups, k, "mean"), _gather(groups, k, "cov")
+    if all(block.modes is not None for block, _, _ in groups):
+        modes = ModeStates(*(_gather([(b.modes, at, rows) for b, at, rows in groups], k, f)
+                             for f in _MODE_FIELDS))
+    else:
+        modes = ModeStates(means.copy(), covs.copy(), means.copy(), covs.copy())
+        for block, at, rows in groups:
+            if block.modes is not None:
+                for mine, theirs in zip(modes, block.modes, strict=True):
+                    mine[at] = theirs[rows]
     return TrackStates(R=R, z=z, confirmed=confirmed, mean=means, cov=covs,
                        p_stop=np.array([nd.p_stop for nd in nodes]),
                        seen_speed=np.array([nd.seen_speed for nd in nodes]), modes=modes)
@@ -93,7 +122,7 @@ def expand(nodes, Z, t, *, filter, gate_threshold, ln_fa):
     t : float
         The scan's time, seconds.
     filter : TwoModeFilter
-        ``predict``, ``gate``, ``update``, ``miss`` over stacked tracks.
+        Its ``step`` over stacked tracks.
     gate_threshold : float
         The gate on :math:`\\nu^T S^{-1} \\nu`.
     ln_fa : float
@@ -110,21 +139,13 @@ def expand(nodes, Z, t, *, filter, gate_threshold, ln_fa):
     states = track_states(nodes, filter)
     dt = np.array([t - nd.time for nd in nodes])
     since = np.array([t - nd.seen_time for nd in nodes]) if filter.stopped_mode else None
-    pred = filter.predict(states, dt, since_seen=since)
-    pairs = (np.argwhere(filter.gate(pred, Z, t, gate_threshold)) if len(Z)
-             else np.empty((0, 2), int))
-    miss = filter.miss(pred)
-    p_miss, ln_miss = miss.p_stop.tolist(), miss.log_likelihood.tolist()
-    kids = [Child(nd, InformationState.with_moments(miss.R[a], miss.z[a], miss.mean[a],
-                                                    miss.cov[a]),
-                  miss.mean[a], -1, p_miss[a], ln_miss[a],
-                  None if miss.modes is None else miss.modes.take(a))
-            for a, nd in enumerate(nodes)]  # fmt: skip
-    if len(pairs):
-        upd = filter.update(pred, pairs[:, 0], Z[pairs[:, 1]], t)
-        gain, p_upd = (upd.log_likelihood - ln_fa).tolist(), upd.p_stop.tolist()
-        kids += [Child(nodes[a], InformationState.with_moments(upd.R[q], upd.z[q], upd.mean[q]),
-                       upd.mean[q], jj, p_upd[q], gain[q],
-                       None if upd.modes is None else upd.modes.take(q))
-                 for q, (a, jj) in enumerate(pairs.tolist())]  # fmt: skip
+    out = filter.step(states, dt, Z, t, gate_threshold, since_seen=since)
+    block = out.block
+    k = len(nodes)
+    p_stop, ll = out.p_stop.tolist(), out.log_likelihood.tolist()
+    kids = [Child(TrackNode.child_of(nd, t, block, a, -1, p_stop[a]), -1, ll[a])
+            for a, nd in enumerate(nodes)]
+    for q, (a, jj) in enumerate(out.pairs.tolist()):
+        kids.append(Child(TrackNode.child_of(nodes[a], t, block, k + q, jj, p_stop[k + q]), jj,
+                          ll[k + q] - ln_fa))
     return kids

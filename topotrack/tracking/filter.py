@@ -43,14 +43,17 @@ import numpy as np
 
 from topotrack._validation import ParameterError, check_bool, check_integer, check_real
 
-from . import _kernels
+from . import _kernels, _scan
 from .contracts import MeasurementModel, ModeModel, MotionModel, check_part
+from .detection import ConstantDetection, SpeedDetectionModel
+from .hypotheses import NodeBlock
 from .srif import predict_batch_factored, predict_factors, update_nonlinear_batch
-from .stopped import ModeStates, collapse
+from .stopped import ModeStates, StoppedMode, collapse
 
 __all__ = [
     "Estimate",
     "Prediction",
+    "ScanStep",
     "StoppedPrediction",
     "TrackStates",
     "TwoModeFilter",
@@ -246,6 +249,30 @@ class Estimate:
     modes: ModeStates | None = None
 
 
+@dataclass(frozen=True, eq=False)
+class ScanStep:
+    """One scan's pass of :meth:`TwoModeFilter.step` over ``k`` tracks.
+
+    Attributes
+    ----------
+    block : NodeBlock
+        The posteriors: rows ``0 .. k-1`` each track missed, then one row per gated pair.
+    pairs : (p, 2) int array
+        The gated (track, measurement row) pairs, by track and row.
+    log_likelihood : (k + p,) array
+        Per row, :math:`\\ln` of its data's likelihood under the prediction (detection
+        probability, residual density and mode mixing included; a miss's is
+        :math:`\\ln \\sum w (1 - P_D)`).
+    p_stop : (k + p,) array
+        Per row, :math:`P(\\text{stopped})` after the scan.
+    """
+
+    block: NodeBlock
+    pairs: np.ndarray
+    log_likelihood: np.ndarray
+    p_stop: np.ndarray
+
+
 class TwoModeFilter:
     """The batched SRIF step of every track, with an optional stopped mode (see the module).
 
@@ -287,6 +314,25 @@ class TwoModeFilter:
         self.max_iterations = check_integer(max_iterations, "max_iterations", minimum=1)
         self.tolerance = check_real(tolerance, "tolerance", minimum=0.0, open_minimum=True)
         self._factors = {}  # dt -> the motion step's factors (scans come at few intervals)
+        self._cache = {}  # the compiled pass's inputs that do not change between scans
+
+    @property
+    def compiled(self):
+        """Whether :meth:`step` and :meth:`births` run compiled (see :mod:`._scan`).
+
+        They do for the shipped models: a measurement model with ``compiled_model`` (the EO
+        sensor on planar terrain, Cartesian, range-bearing), a
+        :class:`~topotrack.tracking.SpeedDetectionModel` or
+        :class:`~topotrack.tracking.ConstantDetection`, no stopped mode or a
+        :class:`~topotrack.tracking.StoppedMode`, and no negative information; otherwise
+        they run the NumPy methods (the same numbers to rounding).
+        """
+        sensor = self.sensor
+        return (callable(getattr(sensor, "compiled_model", None))
+                and getattr(sensor, "ndim_measurement", None) == 2
+                and type(sensor.detection) in (SpeedDetectionModel, ConstantDetection)
+                and (self.stopped_mode is None or type(self.stopped_mode) is StoppedMode)
+                and not self.negative_information)
 
     def __repr__(self):
         return (f"TwoModeFilter(sensor={self.sensor!r}, motion={self.motion!r}, stopped_mode="
@@ -364,6 +410,139 @@ class TwoModeFilter:
                                         p_detect=stop.detection_probability(detection))
         return Prediction(R=Rb, z=zb, mean=xbar, cov=P, ln_pd=np.log(pd), ln_miss=np.log1p(-pd),
                           confirmed=confirmed, stopped=stopped)
+
+    def step(self, states, dt, Z, t, threshold, *, since_seen=None):
+        """One scan for ``k`` tracks: predict, gate, miss every track, update every gated pair.
+
+        Returns a :class:`ScanStep`. ``states``, ``dt`` and ``since_seen`` as for
+        :meth:`predict`; ``Z`` (m, d) the scan's measurements at time ``t``; ``threshold``
+        the gate (:meth:`gate`).
+        """
+        spec = self.sensor.compiled_model(t) if self.compiled else None
+        if spec is not None:
+            return self._compiled_step(spec, states, dt, Z, threshold, since_seen)
+        pred = self.predict(states, dt, since_seen=since_seen)
+        pairs = (np.argwhere(self.gate(pred, Z, t, threshold)) if len(Z)
+                 else np.empty((0, 2), int))
+        miss = self.miss(pred)
+        if not len(pairs):
+            return ScanStep(NodeBlock(miss.R, miss.z, miss.mean, miss.cov, miss.modes), pairs,
+                            miss.log_likelihood, miss.p_stop)
+        upd = self.update(pred, pairs[:, 0], Z[pairs[:, 1]], t)
+        modes = None
+        if miss.modes is not None:
+            modes = ModeStates(*(np.concatenate([a, b])
+                                 for a, b in zip(miss.modes, upd.modes, strict=True)))
+        block = NodeBlock(np.concatenate([miss.R, upd.R]), np.concatenate([miss.z, upd.z]),
+                          np.concatenate([miss.mean, upd.mean]),
+                          np.concatenate([miss.cov, covariances(upd.R)]), modes)
+        return ScanStep(block, pairs, np.concatenate([miss.log_likelihood, upd.log_likelihood]),
+                        np.concatenate([miss.p_stop, upd.p_stop]))
+
+    def _noise(self):
+        """``(L L^T, L^{-1}, sum log |L_ii|)`` of the sensor's noise factor (kept per factor)."""
+        L = np.asarray(self.sensor.noise_cholesky, dtype=float)
+        key = L.tobytes()
+        got = self._cache.get(("noise", key))
+        if got is None:
+            got = self._cache[("noise", key)] = (
+                L @ L.T, np.ascontiguousarray(np.linalg.inv(L)),
+                float(np.sum(np.log(np.abs(np.diag(L))))))
+        return got
+
+    def _stop_numbers(self, det, detection_numbers):
+        """The stopped mode's numbers and mean :math:`P_D` for the compiled pass (kept)."""
+        stop = self.stopped_mode
+        numbers = (stop.stop_time, stop.go_time, stop.speed_sigma, stop.position_noise,
+                   stop.max_deceleration, stop.stop_speed)
+        key = ("stop", numbers, detection_numbers)
+        got = self._cache.get(key)
+        if got is None:
+            got = self._cache[key] = (np.array(numbers), stop.detection_probability(det))
+        return got
+
+    def _factor_stacks(self, dts):
+        """``(dt_index, F^{-1} (S, 4, 4), R_w (S, 4, 4), has R_w (S,))`` of the steps ``dts``."""
+        first = dts[0] if len(dts) else 0.0
+        if len(dts) and np.all(dts == first):
+            key = ("factors", float(first))
+            got = self._cache.get(key)
+            if got is None:
+                f = self._motion_factors(float(first))
+                got = self._cache[key] = (
+                    np.ascontiguousarray(f[0][None], dtype=float),
+                    (np.zeros((4, 4)) if f[1] is None else f[1])[None].copy(),
+                    np.array([f[1] is not None]))
+            return (np.zeros(len(dts), dtype=np.int64),) + got
+        steps, dt_index = np.unique(dts, return_inverse=True)
+        factors = [self._motion_factors(step) for step in steps]
+        return (dt_index.astype(np.int64),
+                np.ascontiguousarray(np.stack([f[0] for f in factors]), dtype=float),
+                np.stack([np.zeros((4, 4)) if f[1] is None else f[1] for f in factors]),
+                np.array([f[1] is not None for f in factors]))
+
+    def _compiled_step(self, spec, states, dt, Z, threshold, since_seen):
+        kind, params = spec
+        dts = np.asarray(dt, dtype=float)
+        dt_index, Finv, Rw, has_rw = self._factor_stacks(dts)
+        det = self.sensor.detection
+        if type(det) is ConstantDetection:
+            p_min = p_max = det.probability
+            v_ref = 1.0
+        else:
+            p_min, p_max, v_ref = det.p_min, det.p_max, det.v_ref
+        stop = self.stopped_mode
+        two = stop is not None
+        k = len(states.R)
+        if two:
+            modes = states.modes
+            mixing = modes is not None
+            if modes is None:
+                modes = (states.mean, states.cov, states.mean, states.cov)
+            mm, mP, sm, sP = (np.ascontiguousarray(x, dtype=float) for x in modes)
+            p_stop = np.asarray(states.p_stop, dtype=float)
+            use_floor = states.seen_speed is not None
+            seen = np.asarray(states.seen_speed if use_floor else np.zeros(k), dtype=float)
+            since = np.asarray(since_seen if since_seen is not None else np.zeros(k), float)
+            if use_floor and since_seen is None:
+                raise ValueError("since_seen is needed with states.seen_speed, got None")
+            stop_p, pd_s = self._stop_numbers(det, (p_min, p_max, v_ref))
+        else:
+            mm = mP = sm = sP = np.empty((0, 4, 4))
+            mm = sm = np.empty((0, 4))
+            mixing = use_floor = False
+            p_stop = seen = since = np.zeros(k)
+            stop_p, pd_s = np.zeros(6), 0.0
+        LL, Linv, log_det_L = self._noise()
+        out = _scan.scan_step(
+            np.ascontiguousarray(states.R, dtype=float), np.ascontiguousarray(states.z, float),
+            mm, mP, sm, sP, np.asarray(states.confirmed, dtype=bool), p_stop, seen, since,
+            use_floor, dts, dt_index, Finv, Rw, has_rw,
+            np.ascontiguousarray(Z, dtype=float).reshape(-1, 2), kind, params, LL, Linv,
+            log_det_L, float(threshold), True, float(p_min), float(p_max), float(v_ref), two,
+            mixing, stop_p, float(pd_s), self.max_iterations, self.tolerance,
+        )  # fmt: skip
+        R, z, mean, cov, ll, p, omm, omP, osm, osP, pairs = out
+        modes = ModeStates(omm, omP, osm, osP) if two else None
+        return ScanStep(NodeBlock(R, z, mean, cov, modes), pairs, ll, p)
+
+    def births(self, Z, t, initial_speed_sigma):
+        """``(R, z, x0, cov)`` of new tracks started by measurements ``Z`` (m, d) at ``t``.
+
+        :func:`birth_information` (compiled for the shipped measurement models), with the
+        covariances.
+        """
+        spec = self.sensor.compiled_model(t) if self.compiled else None
+        if spec is None or not len(Z):
+            R, z, x0 = birth_information(self.sensor, Z, t, initial_speed_sigma)
+            return R, z, x0, covariances(R) if len(Z) else np.empty((0, 4, 4))
+        kind, params = spec
+        Z = np.ascontiguousarray(Z, dtype=float)
+        if kind == _scan.EO and np.any(Z[:, 1] >= 0):
+            raise ValueError(f"measurement elevation must be < 0 (looking down), got {Z!r}")
+        _, Linv, _ = self._noise()
+        return _scan.births(Z, kind, params, float(params[-1]) if kind == _scan.EO else 0.0,
+                            Linv, float(initial_speed_sigma))
 
     def gate(self, prediction, Z, t, threshold):
         """(k, m) bool: the measurements ``Z`` (m, d) within ``threshold`` of either mode.

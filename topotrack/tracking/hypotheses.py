@@ -19,15 +19,63 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .srif import InformationState, stacked_covariances
+from .srif import InformationState
 from .stopped import ModeStates
 
-__all__ = ["Hypothesis", "ScanResult", "TrackNode", "TrackReport", "best_tracks", "report"]
+__all__ = [
+    "Hypothesis",
+    "NodeBlock",
+    "ScanResult",
+    "TrackNode",
+    "TrackReport",
+    "best_tracks",
+    "report",
+]
 
 
-@dataclass(frozen=True, eq=False, slots=True)
+class NodeBlock:
+    """The states of the track nodes one scan made, as stacked arrays (one row a node).
+
+    The filter's compiled pass reads and writes whole blocks; a :class:`TrackNode` holds
+    its block and row, and its ``mean``, ``info``, ``covariance`` and ``modes`` read that row.
+
+    Attributes
+    ----------
+    R, z : (n, 4, 4), (n, 4) arrays or None
+        Information pairs (:mod:`~topotrack.tracking.srif`).
+    mean, cov : (n, 4), (n, 4, 4) arrays (``cov`` may be None)
+        The moments.
+    modes : ModeStates or None
+        The mode-conditioned posteriors (with a stopped mode).
+    """
+
+    __slots__ = ("R", "cov", "mean", "modes", "z")
+
+    def __init__(self, R, z, mean, cov=None, modes=None):
+        self.R, self.z, self.mean, self.cov, self.modes = R, z, mean, cov, modes
+
+    @classmethod
+    def single(cls, info, mean, modes=None):
+        """A block of one node from an InformationState (or None), its mean and mode states."""
+        R = z = cov = None
+        if info is not None:
+            R, z = np.asarray(info.R)[None], np.asarray(info.z)[None]
+            known = info.__dict__.get("covariance")
+            cov = None if known is None else np.asarray(known)[None]
+        m = None if mean is None else np.asarray(mean)[None]
+        if modes is not None:
+            modes = ModeStates(*(np.asarray(x)[None] for x in modes))
+        return cls(R, z, m, cov, modes)
+
+    def __len__(self):
+        return len(self.mean)
+
+
 class TrackNode:
-    """One track's state after one scan; immutable, shared between hypotheses.
+    """One track's state after one scan; shared between hypotheses (never modify one).
+
+    The constructor takes the state as ``info``, ``mean`` and ``modes``; the tracker's own
+    nodes instead point into the :class:`NodeBlock` of their scan (``block``, ``row``).
 
     Attributes
     ----------
@@ -35,6 +83,7 @@ class TrackNode:
     time : float
     info : InformationState
     mean : (4,) array
+    covariance : (4, 4) array
     score : float
         The track's LLR.
     birth_score : float
@@ -54,23 +103,73 @@ class TrackNode:
         (:class:`~topotrack.tracking.stopped.ModeStates`, one track's;
         :class:`~topotrack.tracking.filter.TwoModeFilter`); ``info`` and ``mean`` are their
         merge.
+    block, row : NodeBlock, int
+        Where the node's state is stored.
     """
 
-    track_id: int
-    time: float
-    info: InformationState
-    mean: np.ndarray
-    score: float
-    birth_score: float
-    max_score: float
-    measurement: int
-    term_states: tuple
-    confirmed: bool
-    parent: TrackNode | None = None
-    p_stop: float = 0.0
-    seen_time: float = 0.0
-    seen_speed: float = 0.0
-    modes: ModeStates | None = None
+    __slots__ = ("_info", "birth_score", "block", "confirmed", "max_score", "measurement",
+                 "p_stop", "parent", "row", "score", "seen_speed", "seen_time", "term_states",
+                 "time", "track_id")
+
+    def __init__(self, track_id, time, info=None, mean=None, score=0.0, birth_score=0.0,
+                 max_score=0.0, measurement=-1, term_states=(), confirmed=False, parent=None,
+                 p_stop=0.0, seen_time=0.0, seen_speed=0.0, modes=None, *, block=None, row=0):
+        if block is None:
+            block = NodeBlock.single(info, mean, modes)
+        self.track_id, self.time, self.block, self.row = track_id, time, block, row
+        self.score, self.birth_score, self.max_score = score, birth_score, max_score
+        self.measurement, self.term_states, self.confirmed = measurement, term_states, confirmed
+        self.parent, self.p_stop = parent, p_stop
+        self.seen_time, self.seen_speed = seen_time, seen_speed
+        self._info = info
+
+    @classmethod
+    def child_of(cls, parent, time, block, row, measurement, p_stop):
+        """A child of ``parent`` at ``time``, its state in ``block`` row ``row``.
+
+        Score, status, term states and last detection are still the parent's: the score
+        terms see the child so, then track management sets them
+        (:meth:`~topotrack.tracking.management.TrackManagement.successors`).
+        """
+        node = cls.__new__(cls)
+        node.track_id, node.time, node.block, node.row = parent.track_id, time, block, row
+        node.score, node.birth_score = parent.score, parent.birth_score
+        node.max_score, node.measurement = parent.max_score, measurement
+        node.term_states, node.confirmed = parent.term_states, parent.confirmed
+        node.parent, node.p_stop = parent, p_stop
+        node.seen_time, node.seen_speed = parent.seen_time, parent.seen_speed
+        node._info = None
+        return node
+
+    def __repr__(self):
+        return (f"TrackNode(track_id={self.track_id}, time={self.time:g}, measurement="
+                f"{self.measurement}, score={self.score:.3f}, confirmed={self.confirmed})")
+
+    @property
+    def mean(self):
+        """The state estimate (4,): position (m) and velocity (m/s)."""
+        return self.block.mean[self.row]
+
+    @property
+    def covariance(self):
+        """The estimate's covariance (4, 4)."""
+        cov = self.block.cov
+        return self.info.covariance if cov is None else cov[self.row]
+
+    @property
+    def info(self):
+        """The state as an :class:`~topotrack.tracking.srif.InformationState` (moments known)."""
+        if self._info is None and self.block.R is not None:
+            b, r = self.block, self.row
+            self._info = InformationState.with_moments(
+                b.R[r], b.z[r], b.mean[r], None if b.cov is None else b.cov[r])
+        return self._info
+
+    @property
+    def modes(self):
+        """The mode-conditioned posteriors of this track (ModeStates), or None."""
+        modes = self.block.modes
+        return None if modes is None else modes.take(self.row)
 
     def history(self, window):
         """``(times (w,), states (w, 4))`` of the track over the last ``window`` s, oldest first."""
@@ -157,7 +256,7 @@ def report(t, hypotheses, ids):
     ``ids`` are the output ids of :func:`best_tracks` (:mod:`~topotrack.tracking.labels`).
     """
     best = best_tracks(hypotheses)
-    covs = stacked_covariances([n.info for n in best])
+    covs = np.array([n.covariance for n in best]).reshape(len(best), 4, 4)
     reports = [
         TrackReport(
             track_id=ids[i], state=n.mean.copy(), covariance=covs[i],

@@ -32,10 +32,15 @@ class LabelState(NamedTuple):
         The last scan's output: each output id and its track node.
     next_id : int
         The next new output id.
+    memo : dict or None
+        ``{id(node): (node, its last detections)}`` of the nodes seen so far (each node's
+        are its parent's and its own), so a scan costs O(tracks), not a walk through each
+        track's history.
     """
 
     shown: tuple = ()
     next_id: int = 0
+    memo: dict | None = None
 
 
 class OutputLabels:
@@ -63,22 +68,37 @@ class OutputLabels:
     def __repr__(self):
         return f"OutputLabels(memory={self.memory})"
 
-    def detections(self, node):
-        """``{(time, row)}`` of the last ``memory`` detections of ``node``'s track."""
-        out = set()
-        while node is not None and len(out) < self.memory:
-            if node.measurement >= 0:
-                out.add((node.time, node.measurement))
+    def detections(self, node, memo=None):
+        """``{(time, row)}`` of the last ``memory`` detections of ``node``'s track.
+
+        With ``memo`` (a dict), each node's are kept and built from its parent's.
+        """
+        if memo is None:
+            out = set()
+            while node is not None and len(out) < self.memory:
+                if node.measurement >= 0:
+                    out.add((node.time, node.measurement))
+                node = node.parent
+            return out
+        chain = []
+        while node is not None and id(node) not in memo:
+            chain.append(node)
             node = node.parent
-        return out
+        last = () if node is None else memo[id(node)][1]
+        for nd in reversed(chain):
+            if nd.measurement >= 0:
+                last = (last + ((nd.time, nd.measurement),))[-self.memory:]
+            memo[id(nd)] = (nd, last)
+        return set(last)
 
     def assign(self, best, state):
         """Output ids of the track nodes ``best`` (in order), and the new :class:`LabelState`."""
         ids = [-1] * len(best)
-        shown, next_id = state
+        shown, next_id, memo = state
+        memo = {} if memo is None else memo
         if shown and best:
-            new = [self.detections(n) for n in best]
-            old = [self.detections(n) for _, n in shown]
+            new = [self.detections(n, memo) for n in best]
+            old = [self.detections(n, memo) for _, n in shown]
             overlap = np.array([[len(a & b) for b in old] for a in new])
             rows, cols = linear_sum_assignment(-overlap)
             for r, c in zip(rows.tolist(), cols.tolist(), strict=True):
@@ -88,4 +108,4 @@ class OutputLabels:
             if ids[i] < 0:
                 ids[i] = next_id
                 next_id += 1
-        return ids, LabelState(tuple(zip(ids, best, strict=True)), next_id)
+        return ids, LabelState(tuple(zip(ids, best, strict=True)), next_id, memo)

@@ -25,7 +25,7 @@ r"""Track management: births, the sequential ratio test, deletion, and the hypot
 
 from __future__ import annotations
 
-from dataclasses import replace
+import operator
 
 import numpy as np
 
@@ -36,11 +36,11 @@ from topotrack._validation import (
     check_real,
 )
 
-from .filter import birth_information
-from .hypotheses import Hypothesis, TrackNode
-from .srif import InformationState
+from .hypotheses import Hypothesis, NodeBlock, TrackNode
 
 __all__ = ["CONFIRM_THRESHOLD", "DELETE_THRESHOLD", "TrackManagement"]
+
+_TRACK_ID = operator.attrgetter("track_id")
 
 CONFIRM_THRESHOLD = float(np.log(0.9 / 1e-3))
 """The ratio test's default upper threshold :math:`\\ln((1 - \\beta)/\\alpha)`, with
@@ -111,32 +111,30 @@ class TrackManagement:
         """A new track's kinematic score :math:`\\ln(1 + \\beta_{NT} / \\beta_{FA})`."""
         return float(np.log1p(self.birth_rate / clutter_rate))
 
-    def births(self, sensor, Z, t, scan, *, terms, first_id, ln_ratio):
+    def births(self, filter, Z, t, scan, *, terms, first_id, ln_ratio):
         """New-track nodes for every measurement row of ``Z`` (back-projection, batched).
 
-        Track ids are ``first_id, first_id + 1, ...`` by row; each score term adds its
-        birth contribution (:meth:`~topotrack.tracking.scoring.ScoreTerm.birth`).
+        Their states are the ``filter``'s (:meth:`TwoModeFilter.births
+        <topotrack.tracking.filter.TwoModeFilter.births>`). Track ids are ``first_id,
+        first_id + 1, ...`` by row; each score term adds its birth contribution
+        (:meth:`~topotrack.tracking.scoring.ScoreTerm.birth`).
         """
         if not len(Z):
             return []
-        R, zz, x0 = birth_information(sensor, Z, t, self.initial_speed_sigma)
+        block = NodeBlock(*filter.births(Z, t, self.initial_speed_sigma))
         out = []
         for j in range(len(Z)):
-            node = TrackNode(
-                track_id=first_id + j, time=t,
-                info=InformationState.with_moments(R[j], zz[j], x0[j]), mean=x0[j],
-                score=ln_ratio, seen_time=t,
-                birth_score=ln_ratio, max_score=ln_ratio, measurement=j, term_states=(),
-                confirmed=False,
-            )
+            node = TrackNode(first_id + j, t, score=ln_ratio, birth_score=ln_ratio,
+                             max_score=ln_ratio, measurement=j, term_states=(),
+                             confirmed=False, seen_time=t, block=block, row=j)
             if terms:
                 delta, states = ln_ratio, []
                 for term in terms:
                     d, s_ = term.birth(scan=scan, index=j, node=node)
                     delta += d
                     states.append(s_)
-                node = replace(node, score=delta, birth_score=delta, max_score=delta,
-                               term_states=tuple(states))
+                node.score = node.birth_score = node.max_score = delta
+                node.term_states = tuple(states)
             out.append(node)
         return out
 
@@ -146,21 +144,21 @@ class TrackManagement:
 
         Each node's score is its parent's plus ``deltas``, its term states ``states``; a
         tentative track whose gain since birth reaches ``confirm_threshold`` is confirmed.
-        The node remembers its last detection (time and moving-mode speed).
+        The node remembers its last detection (time and moving-mode speed). The children's
+        nodes are completed in place (they are new: no hypothesis holds them yet).
         """
         out = []
         for kid, delta, st in zip(children, deltas, states, strict=True):
-            nd = kid.parent
+            node = kid.node
+            nd = node.parent
             score = nd.score + delta
-            v = kid.mean if kid.modes is None else kid.modes.moving_mean  # the speed if it moves
-            seen = (t, float(np.hypot(v[2], v[3]))) if kid.row >= 0 else (nd.seen_time,
-                                                                           nd.seen_speed)
-            out.append(TrackNode(
-                nd.track_id, t, kid.info, kid.mean, score, nd.birth_score,
-                max(nd.max_score, score), kid.row, st,
-                nd.confirmed or score - nd.birth_score >= self.confirm_threshold, nd,
-                kid.p_stop, *seen, kid.modes,
-            ))
+            node.score, node.max_score, node.term_states = score, max(nd.max_score, score), st
+            node.confirmed = nd.confirmed or score - nd.birth_score >= self.confirm_threshold
+            if kid.row >= 0:  # the speed if it moves
+                modes = node.block.modes
+                v = node.mean if modes is None else modes.moving_mean[node.row]
+                node.seen_time, node.seen_speed = t, float(np.hypot(v[2], v[3]))
+            out.append(node)
         return out
 
     def alive(self, node):
@@ -203,30 +201,41 @@ class TrackManagement:
                             == best[n_scan - 1]]
         alive = {}
         kept, index = [], {}
+        exact = self.merge_threshold == 0  # twins are children of the very same nodes
         for child in children:
             if len(kept) >= self.max_hypotheses:
                 break  # children below the cut are dropped (duplicates of kept ones too)
             lw, parent = child.log_weight, child.parent
-            tracks = child.tracks()
-            for nd in tracks:
-                if id(nd) not in alive:
-                    alive[id(nd)] = self.alive(nd)
-            tracks = tuple(sorted((nd for nd in tracks if alive[id(nd)]),
-                                  key=lambda nd: nd.track_id))
-            key = tuple((nd.track_id, nd.confirmed) for nd in tracks)
-            twin = next((i for i in index.get(key, ())
-                         if self.equivalent(kept[i].tracks, tracks, terms)), None)
+            living = []
+            for nd in child.tracks():
+                ok = alive.get(id(nd))
+                if ok is None:
+                    ok = alive[id(nd)] = self.alive(nd)
+                if ok:
+                    living.append(nd)
+            tracks = tuple(sorted(living, key=_TRACK_ID))
+            if exact:
+                key = tuple(map(id, tracks))
+                twin = index.get(key)
+            else:
+                key = tuple((nd.track_id, nd.confirmed) for nd in tracks)
+                twin = next((i for i in index.get(key, ())
+                             if self.equivalent(kept[i].tracks, tracks, terms)), None)
             if twin is not None:
-                kept[twin] = replace(
-                    kept[twin], log_weight=float(np.logaddexp(kept[twin].log_weight, lw))
-                )
+                h = kept[twin]
+                kept[twin] = Hypothesis(h.tracks, float(np.logaddexp(h.log_weight, lw)), h.hid,
+                                        h.ancestors)
                 continue
-            index.setdefault(key, []).append(len(kept))
+            if exact:
+                index[key] = len(kept)
+            else:
+                index.setdefault(key, []).append(len(kept))
             anc = ((parent.hid,) + parent.ancestors)[:n_scan]
-            kept.append(Hypothesis(tracks=tracks, log_weight=lw, hid=next_hid, ancestors=anc))
+            kept.append(Hypothesis(tracks, lw, next_hid, anc))
             next_hid += 1
         kept.sort(key=lambda h: -h.log_weight)  # merging duplicates can reorder
         lw = np.array([h.log_weight for h in kept])
         top = lw.max()
         total = top + np.log(np.sum(np.exp(lw - top)))  # logsumexp; scipy's costs 5 % of a scan
-        return [replace(h, log_weight=float(h.log_weight - total)) for h in kept], next_hid
+        return [Hypothesis(h.tracks, float(h.log_weight - total), h.hid, h.ancestors)
+                for h in kept], next_hid

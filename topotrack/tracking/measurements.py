@@ -143,18 +143,17 @@ def simulate_scans(
     n_frames = int(np.floor((times[-1] - times[0]) * sensor.frame_rate + 1e-9)) + 1
     frame_times = times[0] + np.arange(n_frames) / sensor.frame_rate
     velocities = np.gradient(positions[:, :, :2], times, axis=1)
+    # every frame's truth at once: (n_frames, n_targets, columns)
+    at = np.stack([np.stack([np.interp(frame_times, times, positions[i, :, c])
+                             for c in range(positions.shape[2])], axis=-1)
+                   for i in range(n_targets)], axis=1)
+    speed = np.stack([np.hypot(np.interp(frame_times, times, velocities[i, :, 0]),
+                               np.interp(frame_times, times, velocities[i, :, 1]))
+                      for i in range(n_targets)], axis=1)
     scans = []
-    for t in frame_times:
-        p = np.stack(
-            [
-                [np.interp(t, times, positions[i, :, c]) for c in range(positions.shape[2])]
-                for i in range(n_targets)
-            ]
-        )
-        v = np.stack(
-            [[np.interp(t, times, velocities[i, :, c]) for c in range(2)] for i in range(n_targets)]
-        )
-        pd = sensor.detection.pd(np.hypot(v[:, 0], v[:, 1]))
+    for f, t in enumerate(frame_times):
+        p = at[f]
+        pd = sensor.detection.pd(speed[f])
         detected = np.flatnonzero(rng.random(n_targets) < pd)
         z = sensor.canonical(sensor.simulate(p[detected], float(t), rng))
         clutter = sensor.sample_clutter(t, rng)

@@ -25,6 +25,7 @@ the occlusion must be the track that took most of its last ``n_last`` detections
 
 from __future__ import annotations
 
+import bisect
 from dataclasses import dataclass
 
 import numpy as np
@@ -41,6 +42,7 @@ from topotrack._validation import (
 )
 
 __all__ = [
+    "HistoryJudge",
     "HistoryVerdict",
     "TrackingMetrics",
     "association_correct",
@@ -439,3 +441,128 @@ def history_verdict(tracks, scans, *, t_before, t_after, n_vehicles=None, n_last
         strict = all(owner.get(h) == {v} for v, h in enumerate(before))
     return HistoryVerdict(verdict=verdict, strict=strict, before=tuple(before),
                           after=tuple(after))
+
+
+class HistoryJudge:
+    """:func:`history_verdict` of many hypotheses of one run, each track node summarized once.
+
+    A tracker's hypotheses share their nodes and each scan adds one node per track, so a
+    node's summary (which of the detections that can decide a verdict its track took, and
+    the origins of everything it took) is its parent's plus its own measurement: computed
+    once per node and kept, a verdict costs O(tracks) instead of a walk through every track's
+    history. The verdicts equal :func:`history_verdict`'s (tested); the judge reads the true
+    origins of the scans, the tracker never does.
+
+    Parameters
+    ----------
+    scans : sequence of Scan
+        All the scans of the run.
+    t_before, t_after, n_vehicles, n_last
+        As for :func:`history_verdict`.
+    """
+
+    def __init__(self, scans, *, t_before, t_after, n_vehicles=None, n_last=5):
+        if isinstance(n_last, bool) or not isinstance(n_last, (int, np.integer)) or n_last < 1:
+            raise ValueError(f"n_last must be an integer >= 1, got {n_last!r}")
+        if not t_before <= t_after:
+            raise ValueError(f"t_before must be <= t_after ({t_after!r}), got {t_before!r}")
+        self.scans = list(scans)
+        self.n_last = int(n_last)
+        self._index = {float(s.time): k for k, s in enumerate(self.scans)}
+        self._origins = [np.asarray(s.origins).tolist() for s in self.scans]
+        if n_vehicles is None:
+            n_vehicles = 1 + max((max(o) for o in self._origins if o), default=-1)
+        self.n_vehicles = int(n_vehicles)
+        dets = [[] for _ in range(self.n_vehicles)]  # per vehicle: (k, j, t) in scan order
+        for k, (s, origins) in enumerate(zip(self.scans, self._origins, strict=True)):
+            for j, v in enumerate(origins):
+                if 0 <= v < self.n_vehicles:
+                    dets[v].append((k, j, float(s.time)))
+        # per vehicle, its last n_last detections before the occlusion (fixed: every scan
+        # before it is known) and all of its detections after it, in scan order
+        self._pre = [frozenset((k, j) for k, j, t in [x for x in d if x[2] < t_before]
+                               [-self.n_last:]) for d in dets]
+        self._pre_any = frozenset().union(*self._pre)
+        self._post = [[(k, j) for k, j, t in d if t >= t_after] for d in dets]
+        self._post_scan = [[k for k, _ in post] for post in self._post]
+        self._t_after = float(t_after)
+        self._memo = {}
+
+    def _summary(self, node):
+        """``(pre keys held, per vehicle the last n_last post keys held, origins taken)``."""
+        chain = []
+        while node is not None and id(node) not in self._memo:
+            chain.append(node)
+            node = node.parent
+        summary = ((frozenset(), ((),) * self.n_vehicles, frozenset()) if node is None
+                   else self._memo[id(node)][1])
+        for nd in reversed(chain):
+            if nd.measurement >= 0:
+                k = self._index.get(float(nd.time))
+                if k is None:
+                    raise ValueError(f"tracks hold a node at t = {nd.time!r} s, which is no "
+                                     "scan's time")
+                key, v = (k, int(nd.measurement)), self._origins[k][nd.measurement]
+                pre, post, origins = summary
+                if key in self._pre_any:
+                    pre = pre | {key}
+                if 0 <= v < self.n_vehicles and float(nd.time) >= self._t_after:
+                    post = post[:v] + ((post[v] + (key,))[-self.n_last:],) + post[v + 1:]
+                if v not in origins:
+                    origins = origins | {v}
+                summary = (pre, post, origins)
+            self._memo[id(nd)] = (nd, summary)
+        return summary
+
+    def verdict(self, tracks, k=None):
+        """The :class:`HistoryVerdict` of a hypothesis's ``tracks`` on the scans up to ``k``.
+
+        ``k`` is a scan index (default the last scan); the tracks' nodes must not be newer.
+        """
+        k = len(self.scans) - 1 if k is None else int(k)
+        summaries = [(int(nd.track_id), self._summary(nd)) for nd in tracks]
+        before, after = [], []
+        for v in range(self.n_vehicles):
+            pre = self._pre[v]
+            counts = {}
+            for tid, (held, _, _) in summaries:
+                c = len(held & pre)
+                if c:
+                    counts[tid] = counts.get(tid, 0) + c
+            before.append(_plurality(counts, len(pre)))
+            last = bisect.bisect_right(self._post_scan[v], k)
+            post = frozenset(self._post[v][max(0, last - self.n_last):last])
+            counts = {}
+            for tid, (_, held, _) in summaries:
+                c = sum(key in post for key in held[v])
+                if c:
+                    counts[tid] = counts.get(tid, 0) + c
+            after.append(_plurality(counts, len(post)))
+        if None in before or None in after or not set(after) <= set(before):
+            verdict = "lost"
+        elif len(set(before)) < len(before) or len(set(after)) < len(after):
+            verdict = "other"
+        elif after == before:
+            verdict = "right"
+        else:
+            verdict = "swapped"
+        strict = False
+        if verdict == "right":
+            owner = {}
+            for tid, (_, _, origins) in summaries:
+                owner[tid] = owner.get(tid, frozenset()) | origins
+            strict = all(owner.get(h) == {v} for v, h in enumerate(before))
+        return HistoryVerdict(verdict=verdict, strict=strict, before=tuple(before),
+                              after=tuple(after))
+
+
+def _plurality(counts, n_keys):
+    """:func:`_holder` from counts per track and the number of keys (the rest held by none)."""
+    untaken = n_keys - sum(counts.values())
+    if untaken:
+        counts = {**counts, None: untaken}
+    if not counts:
+        return None
+    top = max(counts.values())
+    best = [h for h, c in counts.items() if c == top]
+    return best[0] if len(best) == 1 else None

@@ -357,14 +357,14 @@ class MultipleHypothesisTracker:
                 distinct.setdefault(id(node), node)
         kids = expand(list(distinct.values()), Z, t, filter=self.filter,
                       gate_threshold=self._gate, ln_fa=ln_fa)
-        deltas, states = score_children(self.terms, kids, t=t, scan=scan)
+        deltas, states = score_children(self.terms, kids, scan=scan)
         expanded = {}
         for kid, child in zip(kids, manage.successors(kids, deltas, states, t), strict=True):
             if kid.row < 0:
                 expanded[id(kid.parent)] = Expanded(child, {})
             else:
                 expanded[id(kid.parent)].updates[kid.row] = child
-        births = manage.births(self.sensor, Z, t, scan, terms=self.terms,
+        births = manage.births(self.filter, Z, t, scan, terms=self.terms,
                                first_id=self._next_track,
                                ln_ratio=manage.birth_log_ratio(self._rate_fa))
         self._next_track += len(births)

@@ -31,6 +31,7 @@ import numpy as np
 
 from topotrack._validation import ParameterError, check_array, check_real, check_spd
 
+from ._scan import CARTESIAN, RANGE_BEARING
 from .contracts import DetectionModel, check_part
 from .detection import ConstantDetection
 from .sensor import MAX_CLUTTER_RATE, wrap_angle
@@ -112,6 +113,10 @@ class CartesianSensor(_PlanarSensor):
                          footprint_half_width=footprint_half_width, detection=detection)
         self.covariance = check_spd(covariance, "covariance", ndim=2, size=2)
         self._cholesky = np.linalg.cholesky(self.covariance)
+
+    def compiled_model(self, t):
+        """``(kind, parameters)`` for the filter's compiled pass (see ``_scan``)."""
+        return CARTESIAN, np.zeros(0)
 
     def __repr__(self):
         return (f"CartesianSensor(covariance={self.covariance.tolist()}, frame_rate="
@@ -213,6 +218,10 @@ class RangeBearingSensor(_PlanarSensor):
                                         maximum=0.1, open_minimum=True)  # fmt: skip
         self.sigma_range = check_real(sigma_range, "sigma_range", minimum=0.0,
                                       open_minimum=True)  # fmt: skip
+
+    def compiled_model(self, t):
+        """``(kind, parameters)`` for the filter's compiled pass: the radar's position."""
+        return RANGE_BEARING, self.position.copy()
 
     def __repr__(self):
         return (f"RangeBearingSensor(position={tuple(self.position.tolist())}, sigma_bearing="

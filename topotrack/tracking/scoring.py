@@ -16,8 +16,6 @@ import numpy as np
 
 from topotrack._validation import ParameterError
 
-from .hypotheses import TrackNode
-
 __all__ = ["MultiRateTerm", "ScoreTerm", "TypeTerm", "check_terms", "score_children"]
 
 
@@ -97,25 +95,22 @@ def check_terms(terms):
     return terms
 
 
-def score_children(terms, children, *, t, scan):
+def score_children(terms, children, *, scan):
     """Each child's score change from the kinematics and every term, and its term states.
 
-    ``children`` are :class:`~topotrack.tracking.expansion.Child` ren of one scan at time
-    ``t``. Each term scores all of them in one call (:meth:`ScoreTerm.score_children`,
-    which sees each new node's kinematics and history); the changes are summed in the
-    terms' order after the kinematic one. Returns ``(deltas, states)``: per child, the
-    total change (float) and the tuple of its term states (the parent's without terms).
+    ``children`` are :class:`~topotrack.tracking.expansion.Child` ren of one scan. Each
+    term scores all of them in one call (:meth:`ScoreTerm.score_children`, which sees each
+    new node: its kinematics and history, its parent's score and status); the changes are
+    summed in the terms' order after the kinematic one. Returns ``(deltas, states)``: per
+    child, the total change (float) and the tuple of its term states (the parent's without
+    terms).
     """
     deltas = [kid.delta for kid in children]
-    states = [kid.parent.term_states for kid in children]
+    states = [kid.node.parent.term_states for kid in children]
     if terms:
-        bases = [TrackNode(nd.track_id, t, kid.info, kid.mean, nd.score, nd.birth_score,
-                           nd.max_score, kid.row, nd.term_states, nd.confirmed, nd, kid.p_stop)
-                 for kid in children for nd in (kid.parent,)]  # fmt: skip
         per_term = [
             term.score_children(
-                [(kid.parent.term_states[i], kid.row, base)
-                 for kid, base in zip(children, bases, strict=True)],
+                [(kid.node.parent.term_states[i], kid.row, kid.node) for kid in children],
                 scan=scan,
             )
             for i, term in enumerate(terms)

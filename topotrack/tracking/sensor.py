@@ -23,6 +23,7 @@ import numpy as np
 
 from topotrack._validation import ParameterError, check_array, check_real
 
+from ._scan import EO as _EO
 from .contracts import DetectionModel, TerrainModel, check_part
 from .detection import SpeedDetectionModel
 
@@ -257,6 +258,20 @@ class AirborneEOSensor:
         J[..., 1, 0] = -dz * dx / (rho * r2) + gx * rho / r2
         J[..., 1, 1] = -dz * dy / (rho * r2) + gy * rho / r2
         return J
+
+    def compiled_model(self, t):
+        """``(kind, parameters)`` of this sensor at time ``t`` for the filter's compiled pass.
+
+        The platform position, the terrain's height and slope and its height at the scene
+        centre, when the terrain is a :class:`PlanarTerrain`; None otherwise (the filter
+        then calls :meth:`measure` and :meth:`jacobian`).
+        """
+        if type(self.terrain) is not PlanarTerrain:
+            return None
+        s = self._platform(t)
+        g0 = float(self.terrain.height(self.center[0], self.center[1]))
+        return _EO, np.array([s[0], s[1], s[2], self.terrain.height0, self.terrain.slope[0],
+                              self.terrain.slope[1], g0])
 
     @staticmethod
     def canonical(measurements):

@@ -106,6 +106,7 @@ __all__ = [
     "measurement_information",
     "smooth",
     "smooth_batch",
+    "smooth_node_windows",
     "smooth_nodes",
 ]
 
@@ -187,9 +188,9 @@ def history_moments(node, window):
 
     Follows ``node.parent`` back while a node's time is within ``window`` seconds of
     ``node.time`` (the nodes :meth:`~topotrack.tracking.TrackNode.history` returns) and reads
-    each node's ``time``, ``mean`` and ``info.covariance`` (computed in one batch where a
-    node does not hold it yet, by :func:`~topotrack.tracking.srif.stacked_covariances`,
-    which keeps them on the nodes' states).
+    each node's ``time``, ``mean`` and ``covariance`` (for a node without one, its
+    ``info.covariance``, computed in one batch where the state does not hold it yet, by
+    :func:`~topotrack.tracking.srif.stacked_covariances`, which keeps them on the states).
 
     Parameters
     ----------
@@ -232,7 +233,10 @@ def history_moments(node, window):
     chain.reverse()
     times = np.array([nd.time for nd in chain], dtype=float)
     means = np.array([nd.mean for nd in chain], dtype=float)
-    covs = srif.stacked_covariances([nd.info for nd in chain])
+    try:  # a TrackNode keeps its covariance
+        covs = np.array([nd.covariance for nd in chain], dtype=float)
+    except AttributeError:  # a node built by hand: from its information pair
+        covs = srif.stacked_covariances([nd.info for nd in chain])
     return History._make((times, means, covs))
 
 
@@ -685,7 +689,7 @@ def smooth_batch(dt, means, covariances, motion, *, filter_motion=None):
     return _smooth(means, covs, motion, filter_motion, np.full(means.shape[1] - 1, dt))
 
 
-def smooth_nodes(nodes, window, motion, *, filter_motion=None):
+def smooth_nodes(nodes, window, motion, *, filter_motion=None, check=True):
     r"""The smoothed last ``window`` seconds of each of many track nodes.
 
     :func:`history_moments` of each node, then :func:`smooth_batch` over the histories
@@ -699,6 +703,10 @@ def smooth_nodes(nodes, window, motion, *, filter_motion=None):
         Seconds, >= 0.
     motion, filter_motion
         As for :func:`smooth`.
+    check : bool, default=True
+        Check the motion models and the histories' moments; ``False`` for the tracker's own
+        nodes, whose moments its filter made (the behavior term's windows, every few seconds
+        for every child of a scan).
 
     Returns
     -------
@@ -717,9 +725,10 @@ def smooth_nodes(nodes, window, motion, *, filter_motion=None):
     ...                                                          ConstantVelocity())]
     [(3, (3, 4)), (3, (3, 4))]
     """
-    _check_motion(motion, 4)
-    if filter_motion is not None:
-        _check_motion(filter_motion, 4, "filter_motion")
+    if check:
+        _check_motion(motion, 4)
+        if filter_motion is not None:
+            _check_motion(filter_motion, 4, "filter_motion")
     histories = [history_moments(nd, window) for nd in nodes]
     out = [None] * len(histories)
     groups = {}
@@ -732,9 +741,62 @@ def smooth_nodes(nodes, window, motion, *, filter_motion=None):
             out[i] = (h, smooth(h.times, h.means, h.covariances, motion,
                                 filter_motion=filter_motion))
     for dt, rows in groups.values():
-        s = smooth_batch(dt, np.stack([histories[i].means for i in rows]),
-                         np.stack([histories[i].covariances for i in rows]), motion,
-                         filter_motion=filter_motion)
+        means = np.stack([histories[i].means for i in rows])
+        covs = np.stack([histories[i].covariances for i in rows])
+        if check:
+            s = smooth_batch(dt, means, covs, motion, filter_motion=filter_motion)
+        else:
+            s = _smooth(means, covs, motion, filter_motion, np.full(means.shape[1] - 1, dt))
         for j, i in enumerate(rows):
             out[i] = (histories[i], SmoothedHistory._make((s.means[j], s.covariances[j])))
+    return out
+
+
+def smooth_node_windows(nodes, window, motion, *, filter_motion=None):
+    r"""Smoothed speeds' windows of many of the tracker's own nodes, gathered block by block.
+
+    The fast form of :func:`smooth_nodes` for :class:`~topotrack.tracking.TrackNode` s that
+    store their state in their scan's :class:`~topotrack.tracking.hypotheses.NodeBlock`:
+    the windows of nodes at the same times (the children of one scan) are read from the
+    scans' blocks with one indexing per scan and smoothed as one stack (the same recursions
+    and numbers as :func:`smooth_nodes`; unchecked: the moments are the filter's).
+
+    Returns
+    -------
+    list of (times (w,), means (w, 4))
+        Per node, its window's times and smoothed means.
+    """
+    groups = {}
+    for i, node in enumerate(nodes):
+        t_end = node.time
+        chain, times = [], []
+        nd = node
+        while nd is not None and nd.time >= t_end - window - 1e-9:
+            chain.append(nd)
+            times.append(nd.time)
+            nd = nd.parent
+        groups.setdefault(tuple(reversed(times)), []).append((i, chain[::-1]))
+    out = [None] * len(nodes)
+    for key, members in groups.items():
+        times = np.array(key, dtype=float)
+        w, m = len(key), len(members)
+        means, covs = np.empty((m, w, 4)), np.empty((m, w, 4, 4))
+        for p in range(w):  # every member's node at one scan: that scan's blocks
+            by_block = {}
+            for q, (_, chain) in enumerate(members):
+                nd = chain[p]
+                g = by_block.get(id(nd.block))
+                if g is None:
+                    g = by_block[id(nd.block)] = (nd.block, [], [])
+                g[1].append(q)
+                g[2].append(nd.row)
+            for block, at, rows in by_block.values():
+                means[at, p] = block.mean[rows]
+                covs[at, p] = block.cov[rows]
+        steps = np.diff(times)
+        if steps.size and np.ptp(steps) <= 1e-9 * max(1.0, steps[0]):
+            steps = np.full(w - 1, float(steps[0]))
+        s = _smooth(means, covs, motion, filter_motion, steps)
+        for q, (i, _) in enumerate(members):
+            out[i] = (times, s.means[q])
     return out
