@@ -49,8 +49,9 @@ class ChildHypothesis(NamedTuple):
     fixed : dict
         ``{id(parent node) or ("b", row): child node}`` of the clusters with one option and
         of the lone measurements (which start tracks).
-    choices : tuple of dict
-        One such dict per cluster with several options: the chosen option of each.
+    choices : tuple or None
+        The chosen option (such a dict) of each cluster with several options, as a chain
+        ``(earlier choices, dict)`` (None: none), so that combining clusters costs O(1).
     """
 
     log_weight: float
@@ -61,7 +62,9 @@ class ChildHypothesis(NamedTuple):
     def tracks(self):
         """The child's track nodes: the parent's tracks' successors in order, then new tracks."""
         full = dict(self.fixed)
-        for choice in self.choices:
+        chain = self.choices
+        while chain is not None:
+            chain, choice = chain
             full.update(choice)
         nodes = [full[id(nd)] for nd in self.parent.tracks]
         new = sorted((key[1], v) for key, v in full.items() if isinstance(key, tuple))
@@ -157,7 +160,7 @@ class Association:
         # clusters with a single option are fixed; the others' option lists are
         # combined into the k best joint options
         fixed, fixed_score = dict(lone), lone_score
-        options = [(0.0, ())]  # (score, one {id(track) or ('b', j): node} per cluster)
+        several = []  # the option lists of the clusters with several options, in order
         for i, node in enumerate(tracks):
             if i not in root:  # gates nothing: it misses
                 miss = expanded[id(node)].miss
@@ -175,14 +178,41 @@ class Association:
                 fixed_score += opts[0][0]
                 fixed.update(opts[0][1])
                 continue
-            merged = [(s1 + s2, c1 + (c2,)) for s1, c1 in options for s2, c2 in opts]
-            merged.sort(key=lambda o: -o[0])
-            options = merged[:k]
+            several.append(opts)
+        options = _k_best_joint(several, k)
         for j in gated:  # rows gated by other parents' tracks only: new tracks here
             if j not in owner:
                 fixed_score += births[j].score
                 fixed[("b", j)] = births[j]
         return [(fixed_score + score, fixed, choice) for score, choice in options]
+
+
+def _k_best_joint(several, k):
+    """The ``k`` best joint options ``(score, chain)`` of independent clusters' option lists.
+
+    Each list is sorted best first. The clusters are merged in order, each merge keeping the
+    ``k`` best partial sums (exact for a sum over independent clusters). A cluster whose
+    second option loses more against its first than the ``k``-th smallest such loss of all
+    the clusters cannot deviate from its first option in the ``k`` best joint options (each
+    deviation only adds loss), so it is merged with its first option alone: the same
+    options, in the same order and summed in the same order, at a cost that grows with
+    ``k`` instead of with the number of clusters (a tracker of 64 cars has 64 of them).
+    """
+    options = [(0.0, None)]  # (score, a chain of {id(track) or ('b', j): node}, one a cluster)
+    if not several:
+        return options
+    losses = sorted(opts[0][0] - opts[1][0] for opts in several)
+    bound = losses[min(k, len(losses)) - 1]
+    bound += 1e-9 * (1.0 + abs(bound))  # rounding of the sums: err on the side of merging
+    for opts in several:
+        if opts[0][0] - opts[1][0] > bound:
+            s2, c2 = opts[0]
+            options = [(s1 + s2, (c1, c2)) for s1, c1 in options]
+            continue
+        merged = [(s1 + s2, (c1, c2)) for s1, c1 in options for s2, c2 in opts]
+        merged.sort(key=lambda o: -o[0])
+        options = merged[:k]
+    return options
 
 
 def _cluster_options(tracks, tr, ms, expanded, k, births):

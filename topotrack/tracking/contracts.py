@@ -23,6 +23,11 @@ with its name instead of deep inside a run.
 * :class:`TerrainModel`: ground height and its gradient (the EO sensor's elevation data).
   :class:`~topotrack.tracking.PlanarTerrain`.
 
+A measurement model may also offer ``compiled_model(t)``, its code and numbers for the
+filter's compiled pass (:mod:`topotrack.tracking._scan`; the shipped models do); without it
+the filter calls ``measure``, ``jacobian`` and ``residual`` on stacked arrays, with the same
+results to rounding.
+
 Score terms are :class:`~topotrack.tracking.scoring.ScoreTerm` subclasses (the tracker
 calls :meth:`~topotrack.tracking.scoring.ScoreTerm.birth`,
 :meth:`~topotrack.tracking.scoring.ScoreTerm.score_children` and

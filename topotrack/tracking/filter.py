@@ -27,6 +27,9 @@ The measurement model is any :class:`~topotrack.tracking.contracts.MeasurementMo
 (measurement function, Jacobian, residual, noise factor, detection model), the motion any
 :class:`~topotrack.tracking.contracts.MotionModel`, the second mode any
 :class:`~topotrack.tracking.contracts.ModeModel`; the filter checks them when it is built.
+:meth:`TwoModeFilter.step` runs the four for one scan in one compiled pass over every track
+and gated pair (:mod:`topotrack.tracking._scan`) when the models have a compiled form (the
+shipped ones do), else through these NumPy methods; the results agree to rounding (tested).
 :class:`~topotrack.tracking.mht.MultipleHypothesisTracker` calls it for every distinct
 track node of a scan (:mod:`~topotrack.tracking.expansion`), and the behavior models'
 training (:mod:`topotrack.experiments.behavior_training`) for every training path with the

@@ -97,9 +97,16 @@ class OutputLabels:
         shown, next_id, memo = state
         memo = {} if memo is None else memo
         if shown and best:
-            new = [self.detections(n, memo) for n in best]
-            old = [self.detections(n, memo) for _, n in shown]
-            overlap = np.array([[len(a & b) for b in old] for a in new])
+            owner = {}  # a detection -> the old output track that took it
+            for c, (_, n) in enumerate(shown):
+                for key in self.detections(n, memo):
+                    owner[key] = c
+            overlap = np.zeros((len(best), len(shown)), dtype=int)
+            for r, n in enumerate(best):
+                for key in self.detections(n, memo):
+                    c = owner.get(key)
+                    if c is not None:
+                        overlap[r, c] += 1
             rows, cols = linear_sum_assignment(-overlap)
             for r, c in zip(rows.tolist(), cols.tolist(), strict=True):
                 if overlap[r, c] > 0:
