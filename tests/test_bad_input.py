@@ -7,6 +7,7 @@ The cache, timeout and scratch-folder faults are tested beside their modules
 the outcomes of bad calls over the whole public API.
 """
 
+import re
 from types import SimpleNamespace as NS
 
 import numpy as np
@@ -175,7 +176,8 @@ def test_a_trial_at_an_absurd_frame_rate_is_refused_at_once():
         ({"frame_rate": -1.0}, r"^frame_rate must be a finite number > 0, got -1.0$"),
         ({"sigma_angles": []}, r"^sigma_angles must hold at least 1 value, got shape \(0,\)$"),
         ({"n_scenarios": 0}, r"^n_scenarios must be an integer >= 1, got 0$"),
-        ({"seed": 2.5}, r"^seed must be an integer >= 0, got float 2.5$"),
+        ({"seed": 2.5}, r"^seed must be an integer >= 0, None or a numpy.random Generator, "
+                        r"BitGenerator or SeedSequence, got float 2.5$"),
         ({"every": 0.0}, r"^every must be a finite number > 0, got 0.0$"),
         ({"every": 0.1}, r"^every must round to at least one frame"),
         ({"windows": [np.nan]}, r"^windows must hold finite numbers, got nan at index 0$"),
@@ -417,3 +419,69 @@ def test_plot_diagrams_refuses_no_diagrams():
 
     with pytest.raises(ValueError, match=r"^diagrams must contain at least one diagram"):
         plot_diagrams([])
+
+
+# ------------------------------------------------- issue 26: the parts the first fuzz missed
+
+
+def _seed_calls():
+    from topotrack.experiments.ablation import run_ablation
+    from topotrack.experiments.intersection_trial import simulate_trial
+    from topotrack.experiments.sweep import trial_seeds
+    from topotrack.models import logistic_regression, make_models
+    from topotrack.simulation import generate_behavior_dataset
+
+    return {
+        "trial_seeds": lambda s: trial_seeds(s, 2),
+        "simulate_trial": lambda s: simulate_trial(s, lead_time=4.0, duration_after=4.0),
+        "run_ablation": lambda s: run_ablation([s]),
+        "generate_behavior_dataset": lambda s: generate_behavior_dataset(4, 5, seed=s),
+        "logistic_regression": lambda s: logistic_regression(seed=s),
+        "make_models": lambda s: make_models(seed=s),
+    }
+
+
+@pytest.mark.parametrize("where", sorted(_seed_calls()))
+@pytest.mark.parametrize(("seed", "got"), [(-1, "-1"), ("a", "str 'a'"), (1.5, "float 1.5"),
+                                           (True, "bool True")])
+def test_one_seed_rule_everywhere(where, seed, got):
+    # the sweep, the trial and the data set had rules of their own ("non-negative integer"),
+    # run_ablation read 1.5 as seed 1, logistic_regression took any seed until fit
+    name = "seeds[0]" if where == "run_ablation" else "seed"
+    rule = r"an integer in \[0, 2\*\*32 - 1\] \(a scikit-learn random_state\)" if where in (
+        "logistic_regression", "make_models") else "an integer >= 0"
+    with pytest.raises(ValueError, match=rf"^{re.escape(name)} must be {rule}, got "
+                                         rf"{re.escape(got)}$"):
+        _seed_calls()[where](seed)
+
+
+def test_a_generator_is_a_seed_only_where_nothing_records_it():
+    from topotrack._validation import check_seed
+    from topotrack.experiments.sweep import trial_seeds
+
+    rng = np.random.default_rng(0)
+    assert check_seed(rng) is rng
+    with pytest.raises(ValueError, match=r"^seed must be an integer >= 0, got Generator"):
+        trial_seeds(rng, 2)
+    with pytest.raises(ValueError, match=r"^seed must be .* \(a scikit-learn random_state\), "
+                                         r"got 4294967296$"):
+        __import__("topotrack.models", fromlist=["x"]).logistic_regression(seed=2**32)
+
+
+@pytest.mark.parametrize("n_jobs", [0, 2.5, "2", True])
+def test_one_n_jobs_rule_everywhere(n_jobs):
+    # monte_carlo said "a positive integer or -1", generate_behavior_dataset "an integer >= 1",
+    # run_ablation and evaluate passed anything on to joblib
+    from topotrack.experiments.ablation import run_ablation
+    from topotrack.experiments.intersection_trial import run_intersection_trial
+    from topotrack.experiments.sweep import monte_carlo
+    from topotrack.simulation import generate_behavior_dataset
+
+    for call in (
+        lambda: monte_carlo(run_intersection_trial, grid={"sigma_angle": [1e-4]}, n_trials=1,
+                            n_jobs=n_jobs, use_cache=False, progress=False),
+        lambda: generate_behavior_dataset(4, 5, n_jobs=n_jobs),
+        lambda: run_ablation([0], n_jobs=n_jobs),
+    ):
+        with pytest.raises(ValueError, match=r"^n_jobs must be a nonzero integer or None, got "):
+            call()

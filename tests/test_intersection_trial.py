@@ -84,7 +84,7 @@ def test_truth_and_measurements_are_independent_and_repeatable():
 
 
 def test_bad_input():
-    with pytest.raises(ValueError, match="seed must be a non-negative integer"):
+    with pytest.raises(ValueError, match=r"^seed must be an integer >= 0, got "):
         run_intersection_trial(-1, trackers=("kinematic",))
     with pytest.raises(ValueError, match="trackers must be a sequence of names"):
         run_intersection_trial(0, trackers="kinematic")

@@ -123,11 +123,12 @@ def test_network_bad_arguments(tmp_path):
         ({"n_paths": 1}, ValueError, "n_paths must be an integer >= 2, got 1"),
         ({"n_samples": 1}, ValueError, "n_samples must be an integer >= 2, got 1"),
         ({"n_paths": 2.5}, TypeError, "n_paths must be an integer >= 2, got float"),
-        ({"seed": "abc"}, TypeError, "seed must be a non-negative int .* got str: 'abc'"),
-        ({"seed": 1.0}, TypeError, "seed must be a non-negative int .* got float"),
-        ({"seed": np.random.default_rng(0)}, TypeError, "seed must be a non-negative int"),
-        ({"seed": -3}, ValueError, "seed must be a non-negative int, got -3"),
-        ({"n_jobs": 0}, ValueError, "n_jobs must be an integer >= 1, got 0"),
+        ({"seed": "abc"}, TypeError, r"^seed must be an integer >= 0, got str 'abc'$"),
+        ({"seed": 1.0}, TypeError, r"^seed must be an integer >= 0, got float 1.0$"),
+        ({"seed": np.random.default_rng(0)}, TypeError, r"^seed must be an integer >= 0, got "
+                                                        r"Generator"),
+        ({"seed": -3}, ValueError, r"^seed must be an integer >= 0, got -3$"),
+        ({"n_jobs": 0}, ValueError, r"^n_jobs must be a nonzero integer or None, got 0$"),
     ],
 )
 def test_generate_bad_arguments(kwargs, error, match):
@@ -268,8 +269,8 @@ def test_trial_same_seed_same_bytes(trials):
 @pytest.mark.parametrize(
     ("kwargs", "error", "match"),
     [
-        ({"seed": "a"}, TypeError, "seed must be a non-negative int"),
-        ({"seed": -1}, ValueError, "seed must be a non-negative int, got -1"),
+        ({"seed": "a"}, TypeError, r"^seed must be an integer >= 0, got str 'a'$"),
+        ({"seed": -1}, ValueError, r"^seed must be an integer >= 0, got -1$"),
         ({"frame_rate": 1.0}, ValueError, "frame_rate gives a SUMO step of 1.0 s, longer than"),
         ({"frame_rate": 0}, ValueError, "frame_rate must be a positive finite number, got 0"),
         ({"turn_probability": 1.5}, ValueError, r"turn_probability must be in \[0, 1\], got 1.5"),

@@ -33,9 +33,11 @@ __all__ = [
     "ParameterError",
     "check_array",
     "check_bool",
+    "check_generator",
     "check_increasing",
     "check_integer",
     "check_integer_array",
+    "check_json",
     "check_labels",
     "check_n_jobs",
     "check_path",
@@ -160,23 +162,65 @@ def check_real(value, name, *, minimum=None, maximum=None, open_minimum=False,
     return x
 
 
-def check_seed(seed, name="seed"):
-    """Return ``seed`` if :func:`numpy.random.default_rng` may take it: an integer >= 0, None,
-    a ``Generator``, ``BitGenerator`` or ``SeedSequence`` (a float, bool or str is refused).
+def check_seed(seed, name="seed", *, generator=True, sklearn=False):
+    """Return ``seed`` if it is a seed: the project's one rule for every ``seed`` argument.
+
+    A seed is an integer >= 0 (a bool, float or str is refused, not read as one). Where a
+    function draws from a generator (``generator=True``, for
+    :func:`numpy.random.default_rng`), ``None`` (fresh entropy), a ``Generator``, a
+    ``BitGenerator`` or a ``SeedSequence`` is taken as well; where the seed is recorded or
+    spawns the children that make a parallel run equal to a serial one
+    (``generator=False``), only the integer is. A scikit-learn ``random_state``
+    (``sklearn=True``, implies ``generator=False``) must also be below :math:`2^{32}`, as
+    :class:`numpy.random.RandomState` requires.
 
     Examples
     --------
     >>> check_seed(7)
     7
-    >>> check_seed(2.5)
+    >>> check_seed(2.5, generator=False)
     Traceback (most recent call last):
     ...
     topotrack._validation.ParameterError: seed must be an integer >= 0, got float 2.5
+    >>> check_seed(-1)
+    Traceback (most recent call last):
+    ...
+    topotrack._validation.ParameterError: seed must be an integer >= 0, None or a numpy.random \
+Generator, BitGenerator or SeedSequence, got -1
     """
-    if seed is None or isinstance(seed, (np.random.Generator, np.random.BitGenerator,
-                                         np.random.SeedSequence)):
+    generator = generator and not sklearn
+    if generator and (seed is None or isinstance(seed, (np.random.Generator,
+                                                        np.random.BitGenerator,
+                                                        np.random.SeedSequence))):
         return seed
-    return check_integer(seed, name, minimum=0)
+    rule = "an integer in [0, 2**32 - 1] (a scikit-learn random_state)" if sklearn else \
+        "an integer >= 0" + (", None or a numpy.random Generator, BitGenerator or "
+                             "SeedSequence" if generator else "")
+    if isinstance(seed, (bool, np.bool_)) or not isinstance(seed, numbers.Integral):
+        got = f"{type(seed).__name__} {seed!r}" if isinstance(seed, numbers.Real) and not \
+            isinstance(seed, (bool, np.bool_)) else _got(seed)
+        raise ParameterError(f"{name} must be {rule}, got {got}")
+    if seed < 0 or (sklearn and seed >= 2**32):
+        raise ParameterError(f"{name} must be {rule}, got {int(seed)!r}")
+    return int(seed)
+
+
+def check_generator(rng, name="rng"):
+    """Return ``rng`` if it is a :class:`numpy.random.Generator` (a seed is refused: a
+    function that takes ``rng`` draws from the caller's stream, it does not start one).
+
+    Examples
+    --------
+    >>> check_generator(0)
+    Traceback (most recent call last):
+    ...
+    topotrack._validation.ParameterError: rng must be a numpy.random.Generator (e.g. \
+numpy.random.default_rng(seed)), got 0
+    """
+    if not isinstance(rng, np.random.Generator):
+        raise ParameterError(f"{name} must be a numpy.random.Generator (e.g. "
+                             f"numpy.random.default_rng(seed)), got {_got(rng)}")  # fmt: skip
+    return rng
 
 
 def check_positive(value, name, *, allow_inf=False):
@@ -444,13 +488,18 @@ def check_triangular(value, name, *, lower=False, ndim=None, size=None):
     return arr
 
 
-def check_path(value, name="path"):
+def check_path(value, name="path", *, default=None):
     """Return ``value`` as a :class:`~pathlib.Path` if it is a non-empty str or path-like.
+
+    The one rule of every file and folder argument. With ``default``, ``None`` stands for
+    it (the argument's documented default folder); without, ``None`` is refused.
 
     Examples
     --------
     >>> check_path("table.csv")
     PosixPath('table.csv')
+    >>> check_path(None, "figure_dir", default="figures")
+    PosixPath('figures')
     >>> check_path(42)
     Traceback (most recent call last):
     ...
@@ -460,6 +509,8 @@ def check_path(value, name="path"):
     ...
     topotrack._validation.ParameterError: path must be a non-empty file path, got str ''
     """
+    if value is None and default is not None:
+        value = default
     if not isinstance(value, (str, os.PathLike)):
         raise ParameterError(f"{name} must be a file path (str or os.PathLike), got {_got(value)}")
     if os.fspath(value) == "":
@@ -467,8 +518,11 @@ def check_path(value, name="path"):
     return Path(value)
 
 
-def check_records(value, name="records", *, min_size=0):
+def check_records(value, name="records", *, min_size=0, keys=()):
     """Return ``value`` as a list if it is a sequence of dicts (at least ``min_size``).
+
+    Every dict must hold each of ``keys`` (the fields the caller reads); the first record
+    without one is named with what it lacks.
 
     Examples
     --------
@@ -482,6 +536,11 @@ def check_records(value, name="records", *, min_size=0):
     Traceback (most recent call last):
     ...
     topotrack._validation.ParameterError: records must be a list of dicts, got NoneType None
+    >>> check_records([{"seed": 0, "correct": True}, {"seed": 1}], keys=("seed", "correct"))
+    Traceback (most recent call last):
+    ...
+    topotrack._validation.ParameterError: records must be dicts with the keys ['correct', \
+'seed'], got records[1] without 'correct' (it has ['seed'])
     """
     rule = "a list of dicts" if not min_size else (
         f"a list of at least {min_size} dict{'s' * (min_size != 1)}")
@@ -494,7 +553,50 @@ def check_records(value, name="records", *, min_size=0):
     for i, r in enumerate(out):
         if not isinstance(r, dict):
             raise ParameterError(f"{name} must be {rule}, got {_got(r)} at index {i}")
+        missing = [k for k in keys if k not in r]
+        if missing:
+            have = sorted(map(str, r))
+            shown = have if len(have) <= 12 else [*have[:12], "..."]
+            raise ParameterError(
+                f"{name} must be dicts with the keys {sorted(map(str, keys))}, got {name}[{i}] "
+                f"without {', '.join(map(repr, missing))} (it has {shown})"
+            )
     return out
+
+
+_JSON_SCALARS = (str, int, float, bool, type(None))
+
+
+def check_json(value, name):
+    """Return ``value`` if :func:`json.dumps` writes it as it is: dicts with str keys, lists,
+    tuples, str, int, float, bool and None, nested (a NumPy array, integer or bool is
+    refused, with where it sits, not converted; ``numpy.float64`` is a float).
+
+    Examples
+    --------
+    >>> check_json({"seed": 0, "grid": [1.0, 2.0]}, "params")
+    {'seed': 0, 'grid': [1.0, 2.0]}
+    >>> check_json({"grid": np.arange(2)}, "params")
+    Traceback (most recent call last):
+    ...
+    topotrack._validation.ParameterError: params must hold JSON data (dicts with str keys, \
+lists, str, int, float, bool, None), got array([0, 1]) at params['grid']
+    """
+    rule = "JSON data (dicts with str keys, lists, str, int, float, bool, None)"
+    stack = [(value, name)]
+    while stack:
+        item, where = stack.pop()
+        if isinstance(item, dict):
+            for k, v in item.items():
+                if not isinstance(k, str):
+                    raise ParameterError(f"{name} must hold {rule}, got the key {_got(k)} "
+                                         f"in {where}")  # fmt: skip
+                stack.append((v, f"{where}[{k!r}]"))
+        elif isinstance(item, (list, tuple)):
+            stack.extend((v, f"{where}[{i}]") for i, v in enumerate(item))
+        elif not isinstance(item, _JSON_SCALARS):
+            raise ParameterError(f"{name} must hold {rule}, got {_got(item)} at {where}")
+    return value
 
 
 def check_labels(value, name="y"):

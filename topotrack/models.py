@@ -32,6 +32,8 @@ from sklearn.utils._param_validation import Interval
 from sklearn.utils.multiclass import check_classification_targets
 from sklearn.utils.validation import check_is_fitted, validate_data
 
+from topotrack._validation import check_integer, check_positive, check_real, check_seed
+
 __all__ = [
     "MODEL_NAMES",
     "PoissonNB",
@@ -388,6 +390,10 @@ def logistic_regression(*, seed=0, alpha=1e-3, max_iter=1000, tol=1e-3):
     >>> clf.predict([[0, 5], [5, 0]])
     array([0, 1])
     """
+    seed = check_seed(seed, sklearn=True)
+    alpha = check_positive(alpha, "alpha")
+    max_iter = check_integer(max_iter, "max_iter", minimum=1)
+    tol = None if tol is None else check_real(tol, "tol", minimum=0.0)
     return SGDClassifier(
         loss="log_loss",
         penalty="l2",
@@ -435,6 +441,7 @@ def multinomial(*, alpha=1.0):
     array([[0.125, 0.875],
            [0.75 , 0.25 ]])
     """
+    alpha = check_real(alpha, "alpha", minimum=0.0)
     return MultinomialNB(alpha=alpha, force_alpha=True)
 
 
@@ -462,6 +469,9 @@ def make_models(*, seed=0, poisson_alpha=0.1, multinomial_alpha=1.0, logistic_al
     >>> sorted(make_models())
     ['logistic', 'multinomial', 'poisson']
     """
+    poisson_alpha = check_positive(poisson_alpha, "poisson_alpha")
+    multinomial_alpha = check_real(multinomial_alpha, "multinomial_alpha", minimum=0.0)
+    logistic_alpha = check_positive(logistic_alpha, "logistic_alpha")
     return {
         "logistic": logistic_regression(seed=seed, alpha=logistic_alpha),
         "poisson": PoissonNB(alpha=poisson_alpha),

@@ -11,6 +11,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from topotrack._validation import ParameterError, check_n_jobs, check_seed
+
 __all__ = ["ABLATION_TRACKERS", "ablation_table", "run_ablation"]
 
 ABLATION_TRACKERS = (
@@ -31,9 +33,13 @@ def run_ablation(seeds, *, sigma_angle=3e-4, trackers=ABLATION_TRACKERS, n_jobs=
 
     from topotrack.experiments.intersection_trial import run_intersection_trial
 
-    seeds = [int(s) for s in seeds]
+    if isinstance(seeds, (str, bytes)) or not hasattr(seeds, "__iter__"):
+        raise ParameterError(f"seeds must be a sequence of seeds, got {type(seeds).__name__} "
+                             f"{seeds!r}")  # fmt: skip
+    seeds = [check_seed(s, f"seeds[{i}]", generator=False) for i, s in enumerate(seeds)]
     if not seeds:
-        raise ValueError("seeds must hold at least one seed, got none")
+        raise ParameterError("seeds must hold at least one seed, got none")
+    n_jobs = check_n_jobs(n_jobs)
     it = seeds
     if progress:
         from tqdm.auto import tqdm

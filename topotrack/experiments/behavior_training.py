@@ -233,7 +233,8 @@ def intersection_training_seeds(n_scenarios, *, root=None):
     ``root`` (default :data:`INTERSECTION_TRAINING_ROOT`) gives another disjoint family.
     """
     n_scenarios = check_integer(n_scenarios, "n_scenarios", minimum=0)
-    root = INTERSECTION_TRAINING_ROOT if root is None else check_integer(root, "root", minimum=0)
+    root = INTERSECTION_TRAINING_ROOT if root is None else check_seed(root, "root",
+                                                                      generator=False)
     children = np.random.SeedSequence(root).spawn(n_scenarios)
     return [int(c.generate_state(1)[0] & 0x7FFFFFFF) for c in children]
 
@@ -449,6 +450,8 @@ def fit_behavior_models(*, progress=False, data=None, n_jobs=1, **params):
     if unknown:
         raise ValueError(f"unknown training parameters {sorted(unknown)}; "
                          f"known: {sorted(DEFAULT_TRAINING)}")  # fmt: skip
+    check_seed(p["seed"], "seed", generator=False)  # the manifest records it
+    n_jobs = check_n_jobs(n_jobs)
     start = time.perf_counter()
     tr = training_speeds(windows=p["windows"], sigma_angles=p["sigma_angles"],
                          frame_rate=p["frame_rate"], burn_in=p["burn_in"], seed=p["seed"],

@@ -50,7 +50,7 @@ import numpy as np
 from sklearn.model_selection import GridSearchCV, StratifiedKFold
 from sklearn.pipeline import Pipeline
 
-from topotrack._validation import check_integer, check_labels
+from topotrack._validation import check_integer, check_labels, check_n_jobs, check_seed
 from topotrack.experiments.evaluation import seeded_clone
 from topotrack.features import BinnedDiagram, check_diagrams
 from topotrack.models import make_models
@@ -250,6 +250,8 @@ def binning_study(
     check_integer(n_splits, "n_splits", minimum=2)
     grid = DEFAULT_GRID if grid is None else grid
     _check_grid(grid)
+    seed = check_seed(seed, sklearn=True)
+    n_jobs = check_n_jobs(n_jobs)
     models = make_models(seed=seed) if models is None else models
     folds = StratifiedKFold(n_splits=n_splits, shuffle=True, random_state=seed)
     grids = grid if isinstance(grid, list | tuple) else [grid]

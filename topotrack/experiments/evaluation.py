@@ -21,6 +21,7 @@ from scipy.special import logsumexp
 from sklearn.base import clone
 from tqdm.auto import tqdm
 
+from topotrack._validation import check_n_jobs, check_seed
 from topotrack.experiments.statistics import wilson_interval
 from topotrack.models import class_log_likelihood
 
@@ -63,6 +64,7 @@ def log_posterior(model, X):
 
 def seeded_clone(estimator, seed):
     """Clone ``estimator`` and set every ``random_state`` in it (nested too) to ``seed``."""
+    seed = check_seed(seed, sklearn=True)
     est = clone(estimator)
     keys = [k for k in est.get_params(deep=True) if k.split("__")[-1] == "random_state"]
     if keys:
@@ -144,6 +146,8 @@ def evaluate(featurize, models, y, splits, *, seed=0, n_jobs=1, keep_proba=False
         ``features``, ``model``, ``train_size``, ``repeat``, ``n_test``,
         ``error``, ``log_loss``, and for two classes ``brier`` (and ``proba``).
     """
+    seed = check_seed(seed, generator=False)
+    n_jobs = check_n_jobs(n_jobs)
     y = np.asarray(y)
     tasks = splits.tasks()
     children = np.random.SeedSequence(seed).spawn(len(tasks))

@@ -82,6 +82,7 @@ from topotrack._validation import (
     check_integer_array,
     check_positive,
     check_real,
+    check_seed,
 )
 from topotrack.datasets import load_behavior_models
 from topotrack.experiments.scenario import (
@@ -132,9 +133,7 @@ def stop_time(trial, threshold=0.1):
 
 
 def _child_seeds(seed):
-    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
-        raise ValueError(f"seed must be a non-negative integer, got {seed!r}")
-    truth, meas = np.random.SeedSequence(int(seed)).spawn(2)
+    truth, meas = np.random.SeedSequence(check_seed(seed, generator=False)).spawn(2)
     return int(truth.generate_state(1)[0] & 0x7FFFFFFF), np.random.default_rng(meas)
 
 

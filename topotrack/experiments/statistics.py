@@ -21,7 +21,7 @@ from numbers import Integral
 import numpy as np
 from scipy import stats
 
-from topotrack._validation import check_integer, check_probability
+from topotrack._validation import check_integer, check_probability, check_seed
 
 __all__ = [
     "mcnemar_exact",
@@ -378,7 +378,7 @@ def _bootstrap_crossings(records, *, level, threshold, outcome, n_boot, confiden
             "whole trials"
         )
     levels = np.array(xs)
-    rng = np.random.default_rng(check_integer(seed, "seed", minimum=0))
+    rng = np.random.default_rng(check_seed(seed, generator=False))
     draws = rng.integers(0, len(units), size=(n_boot, len(units)))
     outcomes = cube.astype(float)
     point = _crossings(levels, outcomes.mean(axis=2), threshold)

@@ -39,7 +39,7 @@ import numpy as np
 from tqdm.auto import tqdm
 
 from topotrack import paths
-from topotrack._validation import check_path, check_records
+from topotrack._validation import check_n_jobs, check_path, check_records, check_seed
 
 __all__ = [
     "BACKENDS",
@@ -80,7 +80,7 @@ def trial_seeds(seed, n_trials):
     True
     """
     n_trials = _check_count(n_trials, "n_trials")
-    seed = _check_seed(seed)
+    seed = check_seed(seed, generator=False)
     children = np.random.SeedSequence(seed).spawn(n_trials)
     return [int(c.generate_state(1, dtype=np.uint32)[0] & 0x7FFFFFFF) for c in children]
 
@@ -137,8 +137,9 @@ def monte_carlo(
         ``"joblib"``: processes on the local cores; ``"dask"``: a
         ``dask.distributed`` cluster, at ``scheduler`` or a new ``LocalCluster``.
         Every backend returns the same table for the same seeds.
-    n_jobs : int, default=-1
-        joblib workers, or the LocalCluster's worker count (-1: all cores).
+    n_jobs : int or None, default=-1
+        joblib workers, or the LocalCluster's worker count, as joblib counts them: -1 all
+        cores, -2 all but one, ..., None one.
     scheduler : str or distributed.Client, default=None
         Dask only: a scheduler address (``"tcp://host:8786"``) or a connected
         client; ``None`` starts a LocalCluster for this sweep.
@@ -196,14 +197,16 @@ def monte_carlo(
         raise ValueError(f"trial_kwargs must not repeat grid parameters; both have {clash}")
     if backend not in BACKENDS:
         raise ValueError(f"backend must be one of {BACKENDS}; got {backend!r}")
-    if isinstance(n_jobs, bool) or not isinstance(n_jobs, Integral) or n_jobs == 0 or n_jobs < -1:
-        raise ValueError(f"n_jobs must be a positive integer or -1 (all cores); got {n_jobs!r}")
+    n_jobs = check_n_jobs(n_jobs)
     if not isinstance(timeout, Real) or not timeout > 0:
         raise ValueError(f"timeout must be a positive number of seconds; got {timeout!r}")
     if scheduler is not None and backend != "dask":
         raise ValueError(f"scheduler is for backend='dask' only; got backend={backend!r}")
     if not isinstance(version, str):
         raise TypeError(f"version must be a string; got {type(version).__name__}")
+    cache_dir = check_path(cache_dir, "cache_dir", default=DEFAULT_CACHE_DIR)
+    if csv_path is not None:
+        csv_path = check_path(csv_path, "csv_path")
 
     names = list(grid)
     points = [dict(zip(names, values, strict=True)) for values in product(*grid.values())]
@@ -215,8 +218,7 @@ def monte_carlo(
 
     cache = None
     if use_cache:
-        folder = Path(DEFAULT_CACHE_DIR if cache_dir is None else cache_dir)
-        cache = _Cache(folder, name, version)
+        cache = _Cache(cache_dir, name, version)
     results = [None] * len(tasks)
     missing = []
     for i, (_, _, s, kwargs) in enumerate(tasks):
@@ -372,7 +374,8 @@ def _execute_dask(jobs, n_jobs, scheduler, processes, timeout):
         raise ImportError("backend='dask' needs dask and distributed installed") from err
     owned = []
     if scheduler is None:
-        n_workers = (os.cpu_count() or 1) if n_jobs == -1 else n_jobs
+        n_workers = 1 if n_jobs is None else n_jobs if n_jobs > 0 else \
+            max(1, (os.cpu_count() or 1) + 1 + n_jobs)  # joblib's count: -1 every core
         cluster = LocalCluster(
             n_workers=n_workers,
             threads_per_worker=1,
@@ -696,12 +699,6 @@ def _check_count(value, name):
     if isinstance(value, bool) or not isinstance(value, Integral) or value < 1:
         raise ValueError(f"{name} must be an integer >= 1; got {value!r}")
     return int(value)
-
-
-def _check_seed(seed):
-    if isinstance(seed, bool) or not isinstance(seed, Integral) or seed < 0:
-        raise ValueError(f"seed must be a non-negative integer; got {seed!r}")
-    return int(seed)
 
 
 def _is_scalar(value):

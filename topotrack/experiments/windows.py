@@ -28,7 +28,13 @@ from joblib import Parallel, delayed
 from sklearn.base import clone
 from tqdm.auto import tqdm
 
-from topotrack._validation import check_integer, check_labels, check_n_jobs, check_seed
+from topotrack._validation import (
+    check_generator,
+    check_integer,
+    check_labels,
+    check_n_jobs,
+    check_seed,
+)
 from topotrack.experiments.evaluation import evaluate
 from topotrack.experiments.splits import held_out_splits
 from topotrack.features import BinnedDiagram
@@ -137,8 +143,7 @@ def random_windows(signals, length, *, rng):
     True
     """
     signals, _ = _check_signals(signals, None)
-    if not isinstance(rng, np.random.Generator):
-        raise TypeError(f"rng must be a numpy.random.Generator; got {type(rng).__name__}")
+    check_generator(rng)
     n_paths, n_values = signals.shape
     length = _check_length(length, n_values, "length")
     starts = rng.integers(0, n_values - length + 1, size=n_paths)
@@ -276,7 +281,7 @@ def _study(
     binner = BinnedDiagram() if binner is None else binner
     # Fail on bad splits here, before any worker starts (held_out_splits words the error).
     held_out_splits(y, train_sizes=[train_size], n_repeats=1, test_size=test_size, seed=seed)
-    children = np.random.SeedSequence(check_seed(seed)).spawn(n_runs)
+    children = np.random.SeedSequence(check_seed(seed, generator=False)).spawn(n_runs)
     jobs = (
         delayed(_run)(
             signals, y, pairs, child, test_size, int(train_size), models, binner, augmented,

@@ -10,6 +10,8 @@ class away.
 
 import numpy as np
 
+from topotrack._validation import check_generator
+
 __all__ = [
     "DRIVER_CLASSES",
     "DRIVER_PARAM_NAMES",
@@ -181,8 +183,7 @@ def draw_driver_params(rng, target, classes=None):
     >>> bool(p["accel"][0] < 2.6 < 3.5 < p["accel"][1])
     True
     """
-    if not isinstance(rng, np.random.Generator):
-        raise TypeError(f"rng must be a numpy.random.Generator, got {type(rng).__name__}")
+    check_generator(rng)
     target = np.asarray(target)
     if target.ndim != 1 or not np.isin(target, (0, 1)).all():
         raise ValueError(f"target must be a 1-D array of 0/1 labels, got {target!r}")

@@ -14,6 +14,8 @@ from pathlib import Path
 
 import numpy as np
 
+from topotrack._validation import check_seed
+
 from ._sumo import (
     LIBSUMO_LOCK,
     scratch_folder,
@@ -23,7 +25,6 @@ from ._sumo import (
 )
 from .drivers import CLASS_NAMES, draw_driver_params, vtype_xml
 from .network import INTERSECTION_TLS, build_intersection_network
-from .run import check_seed
 
 __all__ = ["IntersectionTrial", "intersection_scenario"]
 
@@ -221,7 +222,7 @@ def intersection_scenario(
     >>> bool(float((gap**2).sum()) ** 0.5 < 5.0 and trial.speeds[:, k].max() < 0.1)
     True
     """
-    seed = check_seed(seed)
+    seed = check_seed(seed, generator=False)
     frame_rate = _check_positive("frame_rate", frame_rate)
     approach_length = _check_positive("approach_length", approach_length)
     exit_length = _check_positive("exit_length", exit_length)

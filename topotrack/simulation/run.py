@@ -23,7 +23,7 @@ from pathlib import Path
 
 import numpy as np
 
-from topotrack._validation import check_integer
+from topotrack._validation import check_integer, check_n_jobs, check_seed
 
 from ._sumo import LIBSUMO_LOCK, scratch_folder, sumo_binary, sumo_home, sumo_version
 from .drivers import CLASS_NAMES, DRIVER_VARIANTS, draw_driver_params, vtype_xml
@@ -97,18 +97,6 @@ def write_sumo_config(path, net_file, options):
     lines += ["    </processing>", "</configuration>", ""]
     Path(path).write_text("\n".join(lines), encoding="utf-8")
     return Path(path)
-
-
-def check_seed(seed):
-    """Validate a seed: a non-negative integer (what a manifest can record)."""
-    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)):
-        raise TypeError(
-            f"seed must be a non-negative int (so the data set can be reproduced), "
-            f"got {type(seed).__name__}: {seed!r}"
-        )
-    if seed < 0:
-        raise ValueError(f"seed must be a non-negative int, got {seed!r}")
-    return int(seed)
 
 
 def _grid_successors(net_file):
@@ -235,8 +223,8 @@ def generate_behavior_dataset(
     seed : int, default=DEFAULT_SEED
         Non-negative seed of everything: labels, parameters, routes,
         departures and SUMO's own seeds.
-    n_jobs : int, default=1
-        Worker processes (joblib, loky); the result does not depend on it.
+    n_jobs : int or None, default=1
+        Worker processes (joblib, loky; -1 every core); the result does not depend on it.
     chunk_size : int, default=CHUNK_SIZE
         Vehicles per SUMO run; part of the recipe (changes the result).
     progress : bool, default=False
@@ -275,8 +263,8 @@ def generate_behavior_dataset(
 
     n_paths = check_integer(n_paths, "n_paths", minimum=2)
     n_samples = check_integer(n_samples, "n_samples", minimum=2)
-    seed = check_seed(seed)
-    n_jobs = check_integer(n_jobs, "n_jobs", minimum=1)
+    seed = check_seed(seed, generator=False)  # a manifest records it
+    n_jobs = check_n_jobs(n_jobs)
     chunk_size = check_integer(chunk_size, "chunk_size", minimum=1)
     if variant not in DRIVER_VARIANTS:
         raise ValueError(f"variant must be one of {sorted(DRIVER_VARIANTS)}, got {variant!r}")
@@ -305,7 +293,7 @@ def generate_behavior_dataset(
             chunks.append((int(sumo_seeds[c]), veh))
 
         args = (n_samples, STEP_LENGTH, SAMPLE_INTERVAL)
-        if n_jobs == 1:
+        if n_jobs in (None, 1):
             results = (_run_chunk(net_file, s, veh, *args) for s, veh in chunks)
         else:
             from joblib import Parallel, delayed
