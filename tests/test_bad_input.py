@@ -485,3 +485,46 @@ def test_one_n_jobs_rule_everywhere(n_jobs):
     ):
         with pytest.raises(ValueError, match=r"^n_jobs must be a nonzero integer or None, got "):
             call()
+
+
+def _path_calls(tmp_path):
+    from topotrack import datasets, paths, report, reproduce
+    from topotrack.experiments.intersection_trial import run_intersection_trial
+    from topotrack.experiments.sweep import monte_carlo
+    from topotrack.plotting import save_figure
+    from topotrack.simulation.network import build_intersection_network
+    from topotrack.simulation.run import write_sumo_config
+
+    return [
+        ("data_dir", lambda p: datasets.load_behavior_dataset(p)),
+        ("data_dir", lambda p: datasets.load_behavior_models(p)),
+        ("data_dir", lambda p: datasets.read_manifest_section("x", p)),
+        ("path", lambda p: datasets.file_sha256(p)),
+        ("path", lambda p: datasets.write_npz(p, {"x": np.arange(3)})),
+        ("directory", lambda p: paths.output_dir(p)),
+        ("directory", lambda p: report.claims_files(p)),
+        ("path", lambda p: report.read_claims(p)),
+        ("target", lambda p: report.write_reproduction_report(tmp_path, p)),
+        ("path", lambda p: reproduce.NotebookSpec.from_path(p)),
+        ("figure_dir", lambda p: reproduce.reproduce(figure_dir=p)),
+        ("build_dir", lambda p: reproduce.reproduce(build_dir=p)),
+        ("figure_dir", lambda p: save_figure(None, "x", p)),
+        ("cache_dir", lambda p: monte_carlo(run_intersection_trial, grid={"sigma_angle": [1e-4]},
+                                            n_trials=1, cache_dir=p, progress=False)),
+        ("csv_path", lambda p: monte_carlo(run_intersection_trial, grid={"sigma_angle": [1e-4]},
+                                           n_trials=1, csv_path=p, progress=False)),
+        ("model_path", lambda p: run_intersection_trial(0, model_path=p)),
+        ("directory", lambda p: build_intersection_network(p)),
+        ("net_file", lambda p: write_sumo_config(tmp_path / "x.sumocfg", p, [])),
+    ]
+
+
+@pytest.mark.parametrize("k", range(18))
+@pytest.mark.parametrize(("bad", "rule"), [(42, r"a file path \(str or os.PathLike\), got 42"),
+                                           ("", r"a non-empty file path, got str ''")])
+def test_every_path_parameter_names_a_bad_path(k, bad, rule, tmp_path):
+    # each leaked pathlib's "argument should be a str or an os.PathLike object ..., not 'int'"
+    # (or used the current folder for "")
+    name, call = _path_calls(tmp_path)[k]
+    with pytest.raises(ValueError, match=rf"^{name} must be {rule}$"):
+        call(bad)

@@ -27,9 +27,10 @@ import hashlib
 import io
 import json
 import zipfile
-from pathlib import Path
 
 import numpy as np
+
+from topotrack._validation import check_path
 
 __all__ = [
     "BEHAVIOR_FILE",
@@ -87,16 +88,14 @@ class ChecksumError(ValueError):
 
 def data_folder(data_dir=None):
     """The folder of the shipped data: ``data_dir``, or the repository's ``data/`` if None."""
-    if data_dir is None:
-        from .paths import DATA_DIR
+    from .paths import DATA_DIR
 
-        return Path(DATA_DIR)
-    return Path(data_dir)
+    return check_path(data_dir, "data_dir", default=DATA_DIR)
 
 
 def file_sha256(path):
     """The SHA-256 (hex) of a file's bytes."""
-    return hashlib.sha256(Path(path).read_bytes()).hexdigest()
+    return hashlib.sha256(check_path(path).read_bytes()).hexdigest()
 
 
 def _write_npz(path, arrays):
@@ -124,7 +123,7 @@ def write_npz(path, arrays):
     ...     a == file_sha256(Path(d) / "b.npz")
     True
     """
-    _write_npz(path, arrays)
+    _write_npz(check_path(path), arrays)
 
 
 def _read_manifest(folder):
@@ -248,10 +247,11 @@ def write_behavior_dataset(data, directory=None):
     dict
         The manifest written to ``<directory>/manifest.json`` (all of it).
     """
+    from .paths import DATA_DIR
     from .simulation.network import build_grid_network, build_intersection_network
     from .simulation.run import GRID, behavior_sumo_options, write_sumo_config
 
-    out = data_folder(directory)
+    out = check_path(directory, "directory", default=DATA_DIR)
     out.mkdir(parents=True, exist_ok=True)
     arrays = {name: data[name] for name in _ARRAYS}
     arrays["target_names"] = np.asarray(data["target_names"], dtype="U16")

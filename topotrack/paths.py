@@ -9,6 +9,8 @@ point elsewhere.
 import os
 from pathlib import Path
 
+from topotrack._validation import check_path
+
 __all__ = [
     "ROOT",
     "DATA_DIR",
@@ -59,4 +61,4 @@ def output_dir(directory=None):
     >>> output_dir("figures").name
     'figures'
     """
-    return Path(SCRATCH_FIGURES_DIR if directory is None else directory)
+    return check_path(directory, "directory", default=SCRATCH_FIGURES_DIR)

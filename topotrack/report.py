@@ -21,6 +21,7 @@ import json
 from pathlib import Path
 
 from topotrack import paths
+from topotrack._validation import check_path
 
 __all__ = [
     "VERDICTS",
@@ -173,7 +174,7 @@ def write_claims(claims, notebook: str, directory=None) -> Path:
 
 
 def _load(path):
-    path = Path(path)
+    path = check_path(path)
     try:
         payload = json.loads(path.read_text(encoding="utf-8"))
     except json.JSONDecodeError as err:
@@ -232,7 +233,7 @@ def claims_markdown(claims) -> str:
 
 def claims_files(directory=None):
     """Every ``claims_*.json`` of ``directory`` (default ``figures/``), in name order."""
-    folder = Path(paths.FIGURES_DIR if directory is None else directory)
+    folder = check_path(directory, "directory", default=paths.FIGURES_DIR)
     return sorted(folder.glob("claims_*.json"))
 
 
@@ -269,7 +270,7 @@ def reproduction_report(directory=None) -> str:
     """
     files = claims_files(directory)
     if not files:
-        folder = Path(paths.FIGURES_DIR if directory is None else directory)
+        folder = check_path(directory, "directory", default=paths.FIGURES_DIR)
         raise ValueError(f"no claims_*.json files in {folder.name}/: run the notebooks first")
     parts = [HEADER]
     for path in files:
@@ -289,6 +290,6 @@ def reproduction_report(directory=None) -> str:
 
 def write_reproduction_report(directory=None, target=None) -> Path:
     """Write :func:`reproduction_report` to ``target`` (default ``REPRODUCTION.md`` at the root)."""
-    target = Path(paths.REPRODUCTION_REPORT if target is None else target)
+    target = check_path(target, "target", default=paths.REPRODUCTION_REPORT)
     target.write_text(reproduction_report(directory), encoding="utf-8")
     return target

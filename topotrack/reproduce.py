@@ -32,7 +32,7 @@ from pathlib import Path
 import yaml
 
 from topotrack import paths, report
-from topotrack._validation import check_positive
+from topotrack._validation import check_path, check_positive
 
 __all__ = [
     "DEFAULT_CELL_TIMEOUT",
@@ -83,7 +83,7 @@ class NotebookSpec:
 
     @classmethod
     def from_path(cls, path):
-        path = Path(path)
+        path = check_path(path)
         spec_file = path.with_suffix(".yaml")
         if not spec_file.exists():
             raise FileNotFoundError(
@@ -151,7 +151,7 @@ def run_notebook(spec, output_path, *, parameters=None, progress_bar=True,
                 f"{spec.name}: parameters {unknown} are not in the notebook's parameters cell "
                 f"(it declares {sorted(declared)})"
             )
-    output_path = Path(output_path)
+    output_path = check_path(output_path, "output_path")
     output_path.parent.mkdir(parents=True, exist_ok=True)
     try:
         papermill.execute_notebook(
@@ -220,8 +220,10 @@ def reproduce(
     root when ``figure_dir`` is ``figures/``, else ``figure_dir/REPRODUCTION.md``
     (so a trial run elsewhere never overwrites the committed report).
     """
-    figure_dir = Path(paths.FIGURES_DIR if figure_dir is None else figure_dir).resolve()
-    build_dir = Path(paths.BUILD_DIR / "notebooks" if build_dir is None else build_dir)
+    figure_dir = check_path(figure_dir, "figure_dir", default=paths.FIGURES_DIR).resolve()
+    build_dir = check_path(build_dir, "build_dir", default=paths.BUILD_DIR / "notebooks")
+    if notebook_dir is not None:
+        notebook_dir = check_path(notebook_dir, "notebook_dir")
     if names:
         specs = [find_notebook(n, notebook_dir) for n in names]
     else:

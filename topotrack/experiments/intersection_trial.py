@@ -80,6 +80,7 @@ from topotrack._validation import (
     ParameterError,
     check_increasing,
     check_integer_array,
+    check_path,
     check_positive,
     check_real,
     check_seed,
@@ -445,6 +446,8 @@ def run_intersection_trial(
     """
     trackers = _check_trackers(trackers)
     parsed = [parse_tracker(t) for t in trackers]
+    if model_path is not None:
+        model_path = check_path(model_path, "model_path")
     trial, keep, scans, sensor = simulate_trial(
         seed, sigma_angle=sigma_angle, clutter_rate=clutter_rate, detection=detection,
         frame_rate=frame_rate, lead_time=lead_time, duration_after=duration_after,

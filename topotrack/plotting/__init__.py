@@ -17,6 +17,7 @@ import matplotlib as mpl
 import matplotlib.pyplot as plt
 
 from topotrack import paths
+from topotrack._validation import check_path
 
 __all__ = ["STYLE", "COLORS", "use_style", "style", "save_figure", "new_axes", "axis_label"]
 
@@ -99,7 +100,7 @@ def save_figure(fig, name, figure_dir=None, *, formats=("png",)):
         raise ValueError(f"name must be a plain file stem such as 'speeds', got {name!r}")
     if not formats:
         raise ValueError("formats must name at least one file format, got an empty sequence")
-    folder = paths.output_dir(figure_dir)
+    folder = paths.output_dir(None if figure_dir is None else check_path(figure_dir, "figure_dir"))
     folder.mkdir(parents=True, exist_ok=True)
     written = []
     for fmt in formats:

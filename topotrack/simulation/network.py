@@ -5,9 +5,8 @@ folder of the caller's choice; the files are reproducible byte for byte (SUMO's
 dated header comment is removed).
 """
 
-from pathlib import Path
 
-from topotrack._validation import check_integer
+from topotrack._validation import check_integer, check_path
 
 from ._sumo import run_tool, strip_header
 
@@ -57,7 +56,7 @@ def build_grid_network(
     length = _positive("block_length", block_length)
     lanes = check_integer(lanes, "lanes", minimum=1)
     speed = _positive("speed", speed)
-    out = Path(directory) / f"{name}.net.xml"
+    out = check_path(directory, "directory") / f"{name}.net.xml"
     run_tool(
         "netgenerate",
         [
@@ -94,7 +93,7 @@ def build_intersection_network(
     e = _positive("exit_length", exit_length)
     lanes = check_integer(lanes, "lanes", minimum=1)
     speed = _positive("speed", speed)
-    directory = Path(directory)
+    directory = check_path(directory, "directory")
     nodes = directory / f"{name}.nod.xml"
     edges = directory / f"{name}.edg.xml"
     ends = {"W": (-a, 0.0), "E": (e, 0.0), "N": (0.0, e), "S": (0.0, -e)}

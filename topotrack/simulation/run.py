@@ -23,7 +23,7 @@ from pathlib import Path
 
 import numpy as np
 
-from topotrack._validation import check_integer, check_n_jobs, check_seed
+from topotrack._validation import check_integer, check_n_jobs, check_path, check_seed
 
 from ._sumo import LIBSUMO_LOCK, scratch_folder, sumo_binary, sumo_home, sumo_version
 from .drivers import CLASS_NAMES, DRIVER_VARIANTS, draw_driver_params, vtype_xml
@@ -85,6 +85,7 @@ def behavior_sumo_options(step_length=STEP_LENGTH):
 
 def write_sumo_config(path, net_file, options):
     """Write a ``.sumocfg`` naming ``net_file`` (relative to it) and ``options``."""
+    path, net_file = check_path(path), check_path(net_file, "net_file")
     lines = [
         '<?xml version="1.0" encoding="UTF-8"?>',
         "<configuration>",
@@ -95,8 +96,8 @@ def write_sumo_config(path, net_file, options):
     ]
     lines += [f'        <{name} value="{value}"/>' for name, value in options]
     lines += ["    </processing>", "</configuration>", ""]
-    Path(path).write_text("\n".join(lines), encoding="utf-8")
-    return Path(path)
+    path.write_text("\n".join(lines), encoding="utf-8")
+    return path
 
 
 def _grid_successors(net_file):
