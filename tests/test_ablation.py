@@ -59,7 +59,8 @@ def test_ablation_table_without_a_right_trial_has_no_correction_time():
 
 
 def test_ablation_table_rejects_no_records():
-    with pytest.raises(ValueError, match="records must hold at least one record, got none"):
+    with pytest.raises(ValueError,
+                       match=r"^records must be a list of at least 1 dict, got list \[\]$"):
         ablation_table([])
 
 

@@ -528,3 +528,47 @@ def test_every_path_parameter_names_a_bad_path(k, bad, rule, tmp_path):
     name, call = _path_calls(tmp_path)[k]
     with pytest.raises(ValueError, match=rf"^{name} must be {rule}$"):
         call(bad)
+
+
+def _record_calls():
+    from topotrack.datasets import write_behavior_dataset
+    from topotrack.experiments.ablation import ablation_table
+    from topotrack.experiments.binning import best_partitions
+    from topotrack.experiments.evaluation import summarize
+    from topotrack.plotting.persistence import plot_stability
+
+    eval_rec = {"features": "f", "model": "m", "train_size": 4, "n_test": 10, "error": 0.1,
+                "log_loss": 0.3}
+    trial = {"tracker": "kinematic", "seed": 0, "correct": True, "features": "none",
+             "window": np.nan, "correction_time": 1.0, "idf1": 1.0, "runtime": 0.1}
+    return [
+        (lambda: summarize([eval_rec, {k: v for k, v in eval_rec.items() if k != "log_loss"}]),
+         r"^records must be dicts with the keys \['error', 'features', 'log_loss', 'model', "
+         r"'n_test', 'train_size'\], got records\[1\] without 'log_loss'"),
+        (lambda: summarize([{**eval_rec, "brier": 0.1}, eval_rec]),
+         r"^records must be dicts with the keys \['brier'\], got records\[1\] without 'brier'"),
+        (lambda: best_partitions([{"features": "f", "model": "m", "r_v": 5,
+                                   "cv_error_mean": 0.2}, {"features": "f", "model": "m",
+                                                           "cv_error_mean": 0.3}]),
+         r"^records must be dicts with the keys \['cv_error_mean', 'r_v'\], got records\[1\] "
+         r"without 'r_v'"),
+        (lambda: ablation_table([{k: v for k, v in trial.items() if k != "runtime"}]),
+         r"^records must be dicts with the keys \[.*'runtime'.*\], got records\[0\] without "
+         r"'runtime'"),
+        (lambda: write_behavior_dataset({"positions": np.zeros((1, 2, 3))}),
+         r"^data must be a dict with the keys \[.*\], got data without 'times', 'target'"),
+        (lambda: plot_stability({"sup_norm": np.zeros(3)}),
+         r"^table must be a dict with the keys \['bottleneck', 'sup_norm'\], got table without "
+         r"'bottleneck'"),
+        (lambda: plot_stability({"sup_norm": np.zeros(3), "bottleneck": np.zeros(2)}),
+         r"^table\['bottleneck'\] must have shape \(3,\), got shape \(2,\)$"),
+    ]
+
+
+@pytest.mark.parametrize("k", range(7))
+def test_a_record_without_a_field_is_named(k):
+    # each was a KeyError ('log_loss', 'brier', 'r_v', 'runtime', 'times', 'bottleneck'), or
+    # for stability tables of two lengths a scatter of mismatched arrays
+    call, match = _record_calls()[k]
+    with pytest.raises(ValueError, match=match):
+        call()

@@ -152,7 +152,8 @@ def test_best_partitions_averages_over_functions_and_models():
     assert rows[0]["mean_cv_error"] == pytest.approx(0.2)
     assert rows[1]["mean_cv_error"] == pytest.approx(0.3)
     assert rows[1]["worst_cv_error"] == pytest.approx(0.5)
-    with pytest.raises(ValueError, match="records must not be empty"):
+    with pytest.raises(ValueError,
+                       match=r"^records must be a list of at least 1 dict, got list \[\]$"):
         best_partitions([])
 
 

@@ -94,5 +94,6 @@ def test_summarize_by_hand_and_wilson_against_scipy():
     low, high = wilson_interval(0.0, 300)
     assert low == 0.0 and high == pytest.approx(stats.binomtest(0, 300).proportion_ci(
         method="wilson").high)
-    with pytest.raises(ValueError, match=r"confidence must be in \(0, 1\); got 1.5"):
+    with pytest.raises(ValueError,
+                       match=r"^confidence must be a finite number in \(0, 1\), got 1.5$"):
         summarize(records, confidence=1.5)

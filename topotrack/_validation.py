@@ -25,6 +25,7 @@ from __future__ import annotations
 import functools
 import numbers
 import os
+from collections.abc import Mapping
 from pathlib import Path
 
 import numpy as np
@@ -44,6 +45,7 @@ __all__ = [
     "check_positive",
     "check_probability",
     "check_real",
+    "check_record",
     "check_records",
     "check_seed",
     "check_spd",
@@ -553,15 +555,37 @@ def check_records(value, name="records", *, min_size=0, keys=()):
     for i, r in enumerate(out):
         if not isinstance(r, dict):
             raise ParameterError(f"{name} must be {rule}, got {_got(r)} at index {i}")
-        missing = [k for k in keys if k not in r]
-        if missing:
-            have = sorted(map(str, r))
-            shown = have if len(have) <= 12 else [*have[:12], "..."]
-            raise ParameterError(
-                f"{name} must be dicts with the keys {sorted(map(str, keys))}, got {name}[{i}] "
-                f"without {', '.join(map(repr, missing))} (it has {shown})"
-            )
+        _check_keys(r, name, keys, f"{name}[{i}]", "dicts")
     return out
+
+
+def _check_keys(record, name, keys, where, what):
+    missing = [k for k in keys if k not in record]
+    if missing:
+        have = sorted(map(str, record))
+        shown = have if len(have) <= 12 else [*have[:12], "..."]
+        raise ParameterError(
+            f"{name} must be {what} with the keys {sorted(map(str, keys))}, got {where} "
+            f"without {', '.join(map(repr, missing))} (it has {shown})"
+        )
+
+
+def check_record(value, name, *, keys=()):
+    """Return ``value`` if it is a dict (a mapping) holding each of ``keys``.
+
+    Examples
+    --------
+    >>> check_record({"sup_norm": [0.1]}, "table", keys=("sup_norm", "bottleneck"))
+    Traceback (most recent call last):
+    ...
+    topotrack._validation.ParameterError: table must be a dict with the keys ['bottleneck', \
+'sup_norm'], got table without 'bottleneck' (it has ['sup_norm'])
+    """
+    if not isinstance(value, Mapping):
+        raise ParameterError(f"{name} must be a dict with the keys {sorted(map(str, keys))}, "
+                             f"got {_got(value)}")  # fmt: skip
+    _check_keys(value, name, keys, name, "a dict")
+    return value
 
 
 _JSON_SCALARS = (str, int, float, bool, type(None))

@@ -30,7 +30,7 @@ import zipfile
 
 import numpy as np
 
-from topotrack._validation import check_path
+from topotrack._validation import check_json, check_path, check_record
 
 __all__ = [
     "BEHAVIOR_FILE",
@@ -228,6 +228,14 @@ def _events(data):
     }
 
 
+def _check_dataset(data):
+    """``data`` if it holds every array and parameter :func:`write_behavior_dataset` writes."""
+    data = check_record(data, "data", keys=(*_ARRAYS, "params"))
+    params = check_record(data["params"], "data['params']", keys=("seed", "sumo_version"))
+    check_json(params, "data['params']")  # the manifest records them
+    return data
+
+
 def write_behavior_dataset(data, directory=None):
     """Write a behavior data set, its SUMO inputs and the manifest into ``directory``.
 
@@ -251,6 +259,7 @@ def write_behavior_dataset(data, directory=None):
     from .simulation.network import build_grid_network, build_intersection_network
     from .simulation.run import GRID, behavior_sumo_options, write_sumo_config
 
+    data = _check_dataset(data)
     out = check_path(directory, "directory", default=DATA_DIR)
     out.mkdir(parents=True, exist_ok=True)
     arrays = {name: data[name] for name in _ARRAYS}

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from topotrack._validation import ParameterError, check_n_jobs, check_seed
+from topotrack._validation import ParameterError, check_n_jobs, check_records, check_seed
 
 __all__ = ["ABLATION_TRACKERS", "ablation_table", "run_ablation"]
 
@@ -78,9 +78,10 @@ def ablation_table(records):
 
     from topotrack.experiments.statistics import wilson_interval
 
+    records = check_records(records, min_size=1, keys=(
+        "tracker", "seed", "correct", "features", "window", "correction_time", "idf1",
+        "runtime"))
     df = pd.DataFrame(records)
-    if df.empty:
-        raise ValueError("records must hold at least one record, got none")
     base = df[df.tracker == "kinematic"].set_index("seed")["correct"]
     rows = []
     for name in dict.fromkeys(df.tracker):

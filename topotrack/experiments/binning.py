@@ -50,7 +50,14 @@ import numpy as np
 from sklearn.model_selection import GridSearchCV, StratifiedKFold
 from sklearn.pipeline import Pipeline
 
-from topotrack._validation import check_integer, check_labels, check_n_jobs, check_seed
+from topotrack._validation import (
+    ParameterError,
+    check_integer,
+    check_labels,
+    check_n_jobs,
+    check_records,
+    check_seed,
+)
 from topotrack.experiments.evaluation import seeded_clone
 from topotrack.features import BinnedDiagram, check_diagrams
 from topotrack.models import make_models
@@ -321,11 +328,13 @@ def best_partitions(records, *, keys=None):
     >>> [(r["zero_row"], round(r["mean_cv_error"], 2)) for r in best_partitions(recs)]
     [(True, 0.15), (False, 0.25)]
     """
-    records = list(records)
-    if not records:
-        raise ValueError("records must not be empty")
+    records = check_records(records, min_size=1, keys=("cv_error_mean",))
     scores = {"features", "model", "cv_error_mean", "cv_error_std", "rank", "n_train"}
+    if keys is not None and (isinstance(keys, (str, bytes)) or not hasattr(keys, "__iter__")):
+        raise ParameterError(f"keys must be a sequence of record keys, got "
+                             f"{type(keys).__name__} {keys!r}")  # fmt: skip
     keys = [k for k in records[0] if k not in scores] if keys is None else list(keys)
+    records = check_records(records, keys=("cv_error_mean", *keys))
     groups = {}
     for r in records:
         groups.setdefault(tuple(r[k] for k in keys), []).append(r["cv_error_mean"])

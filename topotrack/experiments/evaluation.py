@@ -21,7 +21,7 @@ from scipy.special import logsumexp
 from sklearn.base import clone
 from tqdm.auto import tqdm
 
-from topotrack._validation import check_n_jobs, check_seed
+from topotrack._validation import check_n_jobs, check_probability, check_records, check_seed
 from topotrack.experiments.statistics import wilson_interval
 from topotrack.models import class_log_likelihood
 
@@ -207,8 +207,12 @@ def summarize(records, *, confidence=0.95):
         ``log_loss_ci_low``, ``log_loss_ci_high`` and, if present,
         ``brier_mean``; in the order first seen.
     """
-    if not 0 < confidence < 1:
-        raise ValueError(f"confidence must be in (0, 1); got {confidence!r}")
+    confidence = check_probability(confidence, "confidence", open_low=True, open_high=True)
+    records = check_records(records, keys=("features", "model", "train_size", "n_test", "error",
+                                           "log_loss"))
+    with_brier = [r for r in records if "brier" in r]
+    if with_brier and len(with_brier) < len(records):
+        check_records(records, keys=("brier",))  # all or none: names the first without it
     groups = defaultdict(list)
     for r in records:
         groups[(r["features"], r["model"], r["train_size"])].append(r)

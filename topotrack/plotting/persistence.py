@@ -9,7 +9,7 @@ import matplotlib.ticker as mticker
 import numpy as np
 from matplotlib.colors import LogNorm
 
-from topotrack._validation import check_positive
+from topotrack._validation import check_array, check_positive, check_record
 from topotrack.plotting import COLORS, axis_label, new_axes
 
 __all__ = [
@@ -360,9 +360,10 @@ def plot_stability(table, *, ax=None, units="", distance="bottleneck"):
         raise ValueError(
             f"distance must be 'bottleneck' or 'wasserstein', got {distance!r}"
         )
+    table = check_record(table, "table", keys=("sup_norm", distance))
+    x = check_array(table["sup_norm"], "table['sup_norm']", ndim=1, minimum=0.0)
+    y = check_array(table[distance], f"table[{distance!r}]", shape=(x.size,), minimum=0.0)
     ax = new_axes(ax)
-    x = np.asarray(table["sup_norm"], dtype=float)
-    y = np.asarray(table[distance], dtype=float)
     top = float(max(np.max(x), np.max(y))) * 1.05 if x.size else 1.0
     sup = r"$\|f - g\|_\infty$"
     if distance == "bottleneck":
