@@ -572,3 +572,32 @@ def test_a_record_without_a_field_is_named(k):
     call, match = _record_calls()[k]
     with pytest.raises(ValueError, match=match):
         call()
+
+
+def test_a_numpy_array_in_a_table_field_is_named_not_leaked_from_json(tmp_path):
+    # each was json's "Object of type ndarray is not JSON serializable" (or, for the CSV
+    # writers, the array's str "[0. 0.]" in a cell, and np.float64(0.5) as "np.float64(0.5)")
+    from topotrack.behavior_model import BehaviorModels
+    from topotrack.datasets import update_manifest_section
+    from topotrack.experiments.classifier_study import write_study_csv
+    from topotrack.experiments.sweep import table_digest, write_csv
+
+    rows = [{"seed": 0, "proba": np.zeros(2)}]
+    cell = r"must hold one scalar \(str, number, bool or None\) per field, got array\(\[0., 0.\]\)"
+    with pytest.raises(ValueError, match=rf"^records {cell} at records\[0\]\['proba'\]$"):
+        table_digest(rows)
+    with pytest.raises(ValueError, match=rf"^records {cell} at records\[0\]\['proba'\]$"):
+        write_csv(rows, tmp_path / "t.csv")
+    with pytest.raises(ValueError, match=rf"^rows {cell} at rows\[0\]\['proba'\]$"):
+        write_study_csv(rows, tmp_path / "s.csv")
+    json_rule = r"must hold JSON data \(dicts with str keys, lists, str, int, float, bool, None\)"
+    with pytest.raises(ValueError, match=rf"^section {json_rule}, got array\(\[0, 1\]\) at "
+                                         r"section\['grid'\]$"):
+        update_manifest_section("fuzz", {"grid": np.arange(2)}, tmp_path)
+    assert not (tmp_path / "manifest.json").exists()
+    with pytest.raises(ValueError, match=rf"^params {json_rule}, got array"):
+        BehaviorModels([], {"windows": np.array([5.0, 10.0])})
+    # a NumPy scalar is its number: the same digest and the same CSV as the plain one
+    assert table_digest([{"a": np.int64(3), "b": np.float64(0.5)}]) == table_digest(
+        [{"a": 3, "b": 0.5}])
+    assert write_csv([{"b": np.float64(0.5)}], tmp_path / "n.csv").read_text() == "b\n0.5\n"

@@ -49,6 +49,7 @@ __all__ = [
     "check_records",
     "check_seed",
     "check_spd",
+    "check_table",
     "check_triangular",
 ]
 
@@ -589,6 +590,40 @@ def check_record(value, name, *, keys=()):
 
 
 _JSON_SCALARS = (str, int, float, bool, type(None))
+
+
+def check_table(value, name="records", *, min_size=0):
+    """Return ``value`` as a list of flat records: dicts whose every field is a scalar.
+
+    A field holds a str, int, float, bool or None; a NumPy scalar is read as the Python
+    number it holds (``np.int64(3)`` as ``3``: the same value, so a digest or a CSV cell
+    does not depend on where a number was computed). An array, list or dict in a field is
+    refused, with where it sits: a table cell holds one value.
+
+    Examples
+    --------
+    >>> check_table([{"seed": np.int64(3), "rate": 0.5}])
+    [{'seed': 3, 'rate': 0.5}]
+    >>> check_table([{"seed": 0, "proba": np.zeros(2)}])
+    Traceback (most recent call last):
+    ...
+    topotrack._validation.ParameterError: records must hold one scalar (str, number, bool or \
+None) per field, got array([0., 0.]) at records[0]['proba']
+    """
+    out = []
+    for i, r in enumerate(check_records(value, name, min_size=min_size)):
+        row = {}
+        for k, v in r.items():
+            if isinstance(v, np.generic) and v.dtype.kind in "biufU":
+                v = v.item()
+            elif not isinstance(v, _JSON_SCALARS):
+                raise ParameterError(f"{name} must hold one scalar (str, number, bool or None) "
+                                     f"per field, got {_got(v)} at {name}[{i}][{k!r}]")  # fmt: skip
+            row[k] = v
+        out.append(row)
+    return out
+
+
 
 
 def check_json(value, name):

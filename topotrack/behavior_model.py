@@ -30,7 +30,14 @@ from functools import cached_property
 import numpy as np
 from scipy.special import logsumexp
 
-from topotrack._validation import ParameterError, check_array, check_integer, check_positive
+from topotrack._validation import (
+    ParameterError,
+    check_array,
+    check_integer,
+    check_json,
+    check_positive,
+    check_record,
+)
 
 __all__ = ["FEATURE_KINDS", "BehaviorModel", "BehaviorModels", "fit_behavior_model"]
 
@@ -279,8 +286,17 @@ class BehaviorModels:
     """
 
     def __init__(self, models, params):
+        if isinstance(models, (str, bytes, BehaviorModel)) or not hasattr(models, "__iter__"):
+            raise ParameterError(f"models must be an iterable of BehaviorModel, got "
+                                 f"{type(models).__name__}")  # fmt: skip
+        models = list(models)
+        for i, m in enumerate(models):
+            if not isinstance(m, BehaviorModel):
+                raise ParameterError(f"models[{i}] must be a BehaviorModel, got "
+                                     f"{type(m).__name__} {m!r}"[:200])  # fmt: skip
+        params = check_record(params, "params")
         self.models = {m.key: m for m in models}
-        self.params = dict(params)
+        self.params = dict(check_json(params, "params"))  # the file records them as JSON
 
     def get(self, *, features="persistence", window=10.0):
         """The model for ``features`` and ``window`` seconds; ValueError if none was fitted."""
@@ -304,6 +320,8 @@ class BehaviorModels:
                 "n_samples": m.n_samples, "intercept": m.intercept,
                 "temperature": m.temperature, "binning": m.binning, "metrics": m.metrics,
             }  # fmt: skip
+        for key, d in meta["models"].items():
+            check_json(d, f"the model {key!r}'s fields (binning, metrics, ...)")
         arrays["meta"] = np.array(json.dumps(meta, sort_keys=True))
         return arrays
 

@@ -30,7 +30,7 @@ import zipfile
 
 import numpy as np
 
-from topotrack._validation import check_json, check_path, check_record
+from topotrack._validation import ParameterError, check_json, check_path, check_record
 
 __all__ = [
     "BEHAVIOR_FILE",
@@ -147,9 +147,12 @@ def update_manifest_section(key, section, data_dir=None):
     section; :func:`write_behavior_dataset` keeps such sections.
     Returns the whole manifest.
     """
+    if not isinstance(key, str) or not key:
+        raise ParameterError(f"key must be a non-empty str, got {type(key).__name__} {key!r}")
     if key in _DATASET_KEYS:
         raise ValueError(f"key must not be one of the data set's own keys {_DATASET_KEYS}, "
                          f"got {key!r}")  # fmt: skip
+    section = check_json(section, "section")
     folder = data_folder(data_dir)
     folder.mkdir(parents=True, exist_ok=True)
     manifest = _read_manifest(folder)

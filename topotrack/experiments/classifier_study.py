@@ -27,7 +27,7 @@ from itertools import combinations
 import numpy as np
 from scipy import stats
 
-from topotrack._validation import check_path, check_records
+from topotrack._validation import ParameterError, check_path, check_records, check_table
 from topotrack.behavior import behavior_functions
 from topotrack.experiments.baselines import baseline_curves
 from topotrack.experiments.behavior_training import training_speeds
@@ -222,11 +222,18 @@ def study_table(results, *, train_size=None):
 
 def write_study_csv(rows, path):
     """Write the study table (:func:`study_table`) to ``path`` as CSV; returns the path."""
-    rows = check_records(rows, "rows", min_size=1)
+    rows = check_table(rows, "rows", min_size=1)
+    columns = list(rows[0])
+    check_records(rows, "rows", keys=columns)
+    extra = [(i, k) for i, r in enumerate(rows) for k in r if k not in columns]
+    if extra:
+        i, k = extra[0]
+        raise ParameterError(f"rows must all have the columns of rows[0] {columns}, got rows[{i}] "
+                             f"with {k!r} as well")  # fmt: skip
     path = check_path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     with path.open("w", newline="", encoding="utf-8") as fh:
-        writer = csv.DictWriter(fh, fieldnames=list(rows[0]), lineterminator="\n")
+        writer = csv.DictWriter(fh, fieldnames=columns, lineterminator="\n")
         writer.writeheader()
         for r in rows:
             writer.writerow({k: (f"{v:.6f}" if isinstance(v, float) else v) for k, v in r.items()})

@@ -39,7 +39,7 @@ import numpy as np
 from tqdm.auto import tqdm
 
 from topotrack import paths
-from topotrack._validation import check_n_jobs, check_path, check_records, check_seed
+from topotrack._validation import check_n_jobs, check_path, check_seed, check_table
 
 __all__ = [
     "BACKENDS",
@@ -296,10 +296,11 @@ def deterministic_view(records):
     """``records`` without the :data:`NONDETERMINISTIC` keys (to compare two runs).
 
     NaN never equals NaN, so compare two views with :func:`table_digest`, or
-    through JSON, not with ``==``.
+    through JSON, not with ``==``. Every field must hold one scalar
+    (:func:`~topotrack._validation.check_table`: a NumPy scalar is read as its number).
     """
     return [{k: v for k, v in r.items() if k not in NONDETERMINISTIC}
-            for r in check_records(records)]
+            for r in check_table(records)]
 
 
 def table_digest(records):
@@ -322,7 +323,7 @@ def write_csv(records, path):
 
     Floats are written with ``repr`` (exact round trip); NaN as ``nan``.
     """
-    records = check_records(records, min_size=1)
+    records = check_table(records, min_size=1)
     columns = list(dict.fromkeys(k for r in records for k in r))
     path = check_path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
