@@ -601,3 +601,39 @@ def test_a_numpy_array_in_a_table_field_is_named_not_leaked_from_json(tmp_path):
     assert table_digest([{"a": np.int64(3), "b": np.float64(0.5)}]) == table_digest(
         [{"a": 3, "b": 0.5}])
     assert write_csv([{"b": np.float64(0.5)}], tmp_path / "n.csv").read_text() == "b\n0.5\n"
+
+
+@pytest.mark.parametrize(
+    ("times", "kind", "match"),
+    [
+        ([0.0, np.nan, 2.0], "speed", r"^times must hold finite numbers, got nan at index 1$"),
+        ([2.0, 1.0, 0.0], "turning", r"^times must be strictly increasing, got 1.0 after 2.0 "
+                                     r"at index 1$"),
+        ([0.0, 1.0, 1.0], "acceleration", r"^times must be strictly increasing, got 1.0 after "
+                                          r"1.0 at index 2$"),
+        ([0.0, 1.0], "turning", r"^times must hold at least 3 values, got shape \(2,\)$"),
+        (["0", "1"], "speed", r"^times must hold real numbers, got an array of dtype <U1$"),
+    ],
+)
+def test_sample_times_refuses_times_no_track_has(times, kind, match):
+    # NaN, reversed and repeated times gave sample times (NaN, decreasing, repeated) without
+    # a word, two times an empty turning grid, strings were parsed as numbers
+    from topotrack.behavior import sample_times
+
+    with pytest.raises(ValueError, match=match):
+        sample_times(times, kind)
+
+
+def test_behavior_functions_of_no_tracks_is_an_empty_batch():
+    # was an IndexError (the shared grid was checked against positions[0])
+    from topotrack.behavior import behavior_functions
+
+    out = behavior_functions(np.zeros((0, 5, 2)), np.arange(5.0))
+    assert {k: v.shape for k, v in out.items()} == {"speed": (0, 4), "acceleration": (0, 3),
+                                                    "turning": (0, 3)}
+    with pytest.raises(ValueError, match=r"^times must be strictly increasing, got 0.0 after "
+                                         r"1.0 at index 1$"):
+        behavior_functions(np.zeros((0, 2, 2)), [1.0, 0.0])
+    with pytest.raises(ValueError, match=r"^positions must hold real numbers, got an array of "
+                                         r"dtype <U32$"):
+        behavior_functions(np.zeros((2, 5, 2)).astype(str), np.arange(5.0))

@@ -94,13 +94,14 @@ def test_sliding_windows():
 @pytest.mark.parametrize(
     ("positions", "times", "match"),
     [
-        (np.zeros((5, 4)), np.arange(5.0), "positions must have shape"),
-        (np.zeros(5), np.arange(5.0), "positions must have shape"),
+        (np.zeros((5, 4)), np.arange(5.0), r"^positions must have shape \(n, 2\) or \(n, 3\)"),
+        (np.zeros(5), np.arange(5.0), r"^positions must be 2-D, got shape \(5,\)$"),
         (np.zeros((5, 2)), np.arange(4.0), "same length"),
         (np.zeros((5, 2)), np.zeros((5, 1)), "times must be 1-D"),
-        (np.full((5, 2), np.nan), np.arange(5.0), "positions must be finite"),
-        (np.zeros((5, 2)), [0, 1, np.inf, 3, 4], "times must be finite"),
-        (np.zeros((5, 2)), [0, 1, 1, 3, 4], r"strictly increasing, got times\[1\]"),
+        (np.full((5, 2), np.nan), np.arange(5.0), r"^positions must hold finite numbers, got nan"),
+        (np.zeros((5, 2)), [0, 1, np.inf, 3, 4], r"^times must hold finite numbers, got inf"),
+        (np.zeros((5, 2)), [0, 1, 1, 3, 4], r"strictly increasing, got 1.0 after 1.0 at index 2"),
+        (np.zeros((5, 2)).astype(str), np.arange(5.0), r"^positions must hold real numbers"),
         (np.zeros((1, 2)), [0.0], "at least 2 samples"),
     ],
 )

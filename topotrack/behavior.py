@@ -29,7 +29,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from topotrack._validation import check_array, check_integer
+from topotrack._validation import ParameterError, check_array, check_increasing, check_integer
 
 __all__ = [
     "velocity",
@@ -43,28 +43,23 @@ __all__ = [
 ]
 
 
+def _check_dims(positions, shape):
+    """``positions`` (an array) has a last axis of 2 or 3 coordinates and ``shape`` before it."""
+    if positions.shape[:-1] != shape or positions.shape[-1] not in (2, 3):
+        want = ", ".join(["n_tracks"] * (len(shape) == 2) + ["n"])
+        raise ParameterError(f"positions must have shape ({want}, 2) or ({want}, 3), got shape "
+                             f"{positions.shape}")  # fmt: skip
+
+
 def _validate_track(positions, times):
-    positions = np.asarray(positions, dtype=float)
-    times = np.asarray(times, dtype=float)
-    if positions.ndim != 2 or positions.shape[1] not in (2, 3):
-        raise ValueError(f"positions must have shape (n, 2) or (n, 3), got shape {positions.shape}")
-    if times.ndim != 1:
-        raise ValueError(f"times must be 1-D, got shape {times.shape}")
-    if times.shape[0] != positions.shape[0]:
-        raise ValueError(
+    times = check_increasing(times, "times", min_size=0)
+    positions = check_array(positions, "positions", ndim=2)
+    if positions.shape[0] != times.shape[0]:
+        raise ParameterError(
             f"times and positions must have the same length, got {times.shape[0]} times "
             f"and {positions.shape[0]} positions"
         )
-    if not np.all(np.isfinite(positions)):
-        raise ValueError("positions must be finite, got NaN or inf values")
-    if not np.all(np.isfinite(times)):
-        raise ValueError("times must be finite, got NaN or inf values")
-    if times.size > 1 and not np.all(np.diff(times) > 0):
-        bad = int(np.flatnonzero(np.diff(times) <= 0)[0])
-        raise ValueError(
-            f"times must be strictly increasing, got times[{bad}]={times[bad]!r} "
-            f">= times[{bad + 1}]={times[bad + 1]!r}"
-        )
+    _check_dims(positions, times.shape)
     return positions, times
 
 
@@ -191,7 +186,9 @@ def sample_times(times, kind):
 
     Speed values sit at interval midpoints (``n - 1`` times); acceleration and
     turning values at the interior samples :math:`t_1, \\dots, t_{n-2}` (for
-    acceleration, the midpoint of :math:`m_i, m_{i+1}` on a regular grid).
+    acceleration, the midpoint of :math:`m_i, m_{i+1}` on a regular grid). ``times`` are
+    one track's: finite, strictly increasing, at least as many as the function needs
+    (2 for speed, 3 for the others).
 
     Examples
     --------
@@ -200,9 +197,9 @@ def sample_times(times, kind):
     >>> sample_times([0.0, 1.0, 2.0, 3.0], "turning")
     array([1., 2.])
     """
-    times = np.asarray(times, dtype=float)
-    if kind not in BEHAVIOR_FUNCTIONS:
-        raise ValueError(f"kind must be one of {sorted(BEHAVIOR_FUNCTIONS)}, got {kind!r}")
+    if not isinstance(kind, str) or kind not in BEHAVIOR_FUNCTIONS:
+        raise ParameterError(f"kind must be one of {sorted(BEHAVIOR_FUNCTIONS)}, got {kind!r}")
+    times = check_increasing(times, "times", min_size=_KERNELS[kind][1])
     if kind == "speed":
         return _midpoints(times)
     return times[1:-1].copy()
@@ -228,7 +225,8 @@ def behavior_functions(positions, times, *, kinds=("speed", "acceleration", "tur
     -------
     dict of str to ndarray
         For each kind, an array of shape ``(len,)`` for one track, or
-        ``(n_tracks, len)`` for a batch (``len`` as documented per function).
+        ``(n_tracks, len)`` for a batch (``len`` as documented per function); a batch of
+        no tracks, ``(0, n, d)``, gives ``(0, len)`` arrays.
 
     Examples
     --------
@@ -237,41 +235,40 @@ def behavior_functions(positions, times, *, kinds=("speed", "acceleration", "tur
     array([[1., 1.],
            [2., 2.]])
     """
+    if isinstance(kinds, str) or not hasattr(kinds, "__iter__"):
+        raise ParameterError(f"kinds must be a non-empty list of names from "
+                             f"{sorted(BEHAVIOR_FUNCTIONS)}, got {kinds!r}")  # fmt: skip
     kinds = list(kinds)
-    unknown = [k for k in kinds if k not in BEHAVIOR_FUNCTIONS]
+    unknown = [k for k in kinds if not isinstance(k, str) or k not in BEHAVIOR_FUNCTIONS]
     if unknown or not kinds:
-        raise ValueError(
+        raise ParameterError(
             f"kinds must be a non-empty list of names from {sorted(BEHAVIOR_FUNCTIONS)}, "
             f"got {kinds!r}"
         )
-    positions = np.asarray(positions, dtype=float)
-    times = np.asarray(times, dtype=float)
+    positions = check_array(positions, "positions", allow_nan=True, allow_inf=True)
     if positions.ndim == 2:
         return {k: BEHAVIOR_FUNCTIONS[k](positions, times) for k in kinds}
     if positions.ndim != 3:
-        raise ValueError(
+        raise ParameterError(
             f"positions must have shape (n, d) or (n_tracks, n, d), got shape {positions.shape}"
         )
+    times = check_array(times, "times")
     if times.ndim == 1:
-        _validate_track(positions[0], times)  # the shared grid, with the first track's shape
+        times = check_increasing(times, "times", min_size=0)  # the shared grid
         grid = times
     elif times.shape == positions.shape[:2]:
         grid = None
     else:
-        raise ValueError(
+        raise ParameterError(
             f"times must have shape (n,) or (n_tracks, n) = {positions.shape[:2]}, "
             f"got shape {times.shape}"
         )
+    _check_dims(positions, (positions.shape[0], times.shape[-1]))
     for i in range(positions.shape[0]) if grid is None else ():
-        _validate_track(positions[i], times[i])
+        check_increasing(times[i], f"times[{i}]", min_size=0)
     if not np.all(np.isfinite(positions)):
         bad = int(np.flatnonzero(~np.isfinite(positions).all(axis=(1, 2)))[0])
-        raise ValueError(f"positions must be finite, got NaN or inf values in track {bad}")
-    if positions.shape[2] not in (2, 3):
-        raise ValueError(
-            f"positions must have shape (n_tracks, n, 2) or (n_tracks, n, 3), "
-            f"got shape {positions.shape}"
-        )
+        raise ParameterError(f"positions must be finite, got NaN or inf values in track {bad}")
     out = {}
     for k in kinds:
         kernel, needed = _KERNELS[k]
