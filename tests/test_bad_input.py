@@ -637,3 +637,49 @@ def test_behavior_functions_of_no_tracks_is_an_empty_batch():
     with pytest.raises(ValueError, match=r"^positions must hold real numbers, got an array of "
                                          r"dtype <U32$"):
         behavior_functions(np.zeros((2, 5, 2)).astype(str), np.arange(5.0))
+
+
+def test_a_constant_velocity_step_too_long_for_a_float_covariance_is_named():
+    # ConstantVelocity().covariance(1e300) was an OverflowError from dt**3
+    from topotrack.tracking.damped import DampedVelocity
+
+    for model in (ConstantVelocity(), DampedVelocity(time_constant=1e200)):
+        with pytest.raises(ValueError, match=r"^dt must be short enough for a finite process "
+                                             r"noise covariance .*dt <= [\d.]+e\+102 s at "
+                                             r"noise_intensity=(1.0|20.0)\), got 1e\+300$"):
+            model.covariance(1e300)
+    # as long as the covariance is a float it is computed, whatever the order of the product
+    assert ConstantVelocity(noise_intensity=1e-300).covariance(1e150)[0, 0] == pytest.approx(
+        1e150 / 3.0)
+    with pytest.raises(ValueError, match=r"^noise_intensity must be a finite number > 0, got "
+                                         r"str '2'$"):
+        ConstantVelocity(noise_intensity="2")  # was read as 2.0
+
+
+@pytest.mark.parametrize("tau", [1e120, 1e300, np.inf])
+def test_a_very_long_time_constant_is_constant_velocity(tau):
+    # 1e120 and 1e300 divided by zero (1/tau cubed underflows); inf was refused
+    from topotrack.tracking.damped import DampedVelocity
+
+    cv, damped = ConstantVelocity(noise_intensity=20.0), DampedVelocity(time_constant=tau)
+    for dt in (0.0, 0.5, 7.0):
+        np.testing.assert_array_equal(damped.transition(dt), cv.transition(dt))
+        np.testing.assert_array_equal(damped.covariance(dt), cv.covariance(dt))
+
+
+@pytest.mark.parametrize("tau", [1e-120, 1e-200, 1e-320])
+def test_a_very_short_time_constant_is_its_own_limit(tau):
+    # b**3 and b**2 of b = 1 / tau overflowed (an OverflowError), 1 / 1e-320 is inf (NaN)
+    from topotrack.tracking.damped import DampedVelocity
+
+    q, dt = 20.0, 0.5
+    F, Q = (DampedVelocity(time_constant=tau, noise_intensity=q).transition(dt),
+            DampedVelocity(time_constant=tau, noise_intensity=q).covariance(dt))
+    # the velocity is forgotten within the step: x += tau v, v -> 0; Q -> q diag(tau^2 dt, tau/2)
+    np.testing.assert_array_equal(F[2:, 2:], 0.0)
+    assert F[0, 2] == pytest.approx(tau, rel=1e-12) and F[0, 0] == 1.0
+    assert Q[2, 2] == pytest.approx(q * tau / 2, rel=1e-12)
+    assert Q[0, 2] == pytest.approx(q * tau**2 / 2, rel=1e-12, abs=0.0) if tau > 1e-150 else \
+        Q[0, 2] == 0.0
+    assert Q[0, 0] == pytest.approx(q * tau**2 * (dt - 1.5 * tau), rel=1e-12, abs=0.0) \
+        if tau > 1e-150 else Q[0, 0] == 0.0

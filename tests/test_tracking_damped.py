@@ -33,7 +33,7 @@ def test_damped_velocity_tends_to_constant_velocity():
 
 
 def test_damped_velocity_bad_input():
-    with pytest.raises(ValueError, match="time_constant must be a finite number > 0"):
+    with pytest.raises(ValueError, match=r"^time_constant must be a number > 0, got 0.0$"):
         DampedVelocity(time_constant=0.0)
     with pytest.raises(ValueError, match="dt must be a finite number >= 0"):
         DampedVelocity().transition(-1.0)
