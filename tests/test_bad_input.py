@@ -683,3 +683,50 @@ def test_a_very_short_time_constant_is_its_own_limit(tau):
         Q[0, 2] == 0.0
     assert Q[0, 0] == pytest.approx(q * tau**2 * (dt - 1.5 * tau), rel=1e-12, abs=0.0) \
         if tau > 1e-150 else Q[0, 0] == 0.0
+
+
+def _plot_calls():
+    from topotrack.features import BinnedDiagram
+    from topotrack.plotting import association, persistence, tracking
+
+    d = np.array([[0.0, 1.0], [0.2, 0.5]])
+    return [
+        (lambda: persistence.plot_diagram(np.zeros((3, 3))),
+         r"^diagram must have shape \(k, 2\) \(birth, death\), got shape \(3, 3\)$"),
+        (lambda: persistence.plot_diagram([[0.0, np.nan]]), r"^diagram must not contain NaN"),
+        (lambda: persistence.plot_diagram([[1.0, 0.0]]), r"^diagram deaths must not be below "
+                                                         r"births"),
+        (lambda: persistence.plot_skewed(np.zeros((2, 4))), r"^diagram must have shape \(k, 2\)"),
+        (lambda: persistence.plot_matching(d, d[:1], [[0, 5, 0.1]]),
+         r"^matching\[:, 1\] must hold indices of b \(0 to 0\) or -1, got 5.0 in row 0$"),
+        (lambda: persistence.plot_matching(d, d, [[0, 1]]),
+         r"^matching must have shape \(K, 3\), rows \[i, j, d\], got shape \(1, 2\)$"),
+        (lambda: persistence.plot_matched_diagrams(d, np.zeros(3), [[0, 0, 0.1]]),
+         r"^b must have shape \(k, 2\)"),
+        (lambda: association.plot_success_rates([]),
+         r"^summary must be a list of at least 1 dict, got list \[\]$"),
+        (lambda: association.plot_success_rates([{"tracker": "kinematic", "sigma_angle": 1e-4}]),
+         r"^summary must be dicts with the keys .*, got summary\[0\] without 'success_rate'"),
+        (lambda: association.plot_paired_difference([]),
+         r"^paired must be a list of at least 1 dict, got list \[\]$"),
+        (lambda: persistence.plot_partition(BinnedDiagram()),
+         r"This BinnedDiagram instance is not fitted yet"),
+        (lambda: persistence.plot_partition(None), r"^binner must be a fitted BinnedDiagram, "
+                                                   r"got NoneType None$"),
+        (lambda: tracking.plot_block_diagram([1, 2]),
+         r"^mht must be a MultipleHypothesisTracker \(e.g. make_tracker\(\)\), got list \[1, 2\]$"),
+    ]
+
+
+@pytest.mark.parametrize("k", range(13))
+def test_the_plot_helpers_refuse_what_they_cannot_draw(k):
+    # wrong-shape diagrams were reshaped and drawn, NaN drawn as nothing, a matching with a
+    # row out of range an IndexError; plot_success_rates([]) numpy's "zero-size array to
+    # reduction operation", an unfitted binner or a list an AttributeError
+    import matplotlib.pyplot as plt
+
+    call, match = _plot_calls()[k]
+    n_figures = len(plt.get_fignums())
+    with pytest.raises(ValueError, match=match):
+        call()
+    assert len(plt.get_fignums()) == n_figures  # refused before a figure is made

@@ -14,6 +14,7 @@ import math
 
 import numpy as np
 
+from topotrack._validation import ParameterError, check_records
 from topotrack.plotting import axis_label, new_axes
 
 __all__ = [
@@ -37,6 +38,13 @@ TRACKER_LABELS = {
 """Legend label of each tracker variant (others are shown by name)."""
 
 _MICRORADIAN = 1e6
+
+
+def _check_key(x):
+    if not isinstance(x, str) or not x:
+        raise ParameterError(f"x must be the name of the swept key (a non-empty str), got "
+                             f"{type(x).__name__} {x!r}")  # fmt: skip
+    return x
 
 
 def _x_label(x, x_scale):
@@ -94,6 +102,11 @@ def plot_success_rates(
     >>> [float(v) for v in ax.lines[0].get_xdata()]
     [100.0, 500.0]
     """
+    summary = check_records(summary, "summary", min_size=1, keys=(
+        "tracker", _check_key(x), "success_rate", "success_low", "success_high"))
+    if crossings:
+        crossings = check_records(crossings, "crossings", keys=(
+            "tracker", "threshold", "crossing", "crossing_low", "crossing_high"))
     ax = new_axes(ax)
     if x_scale is None:
         x_scale = _MICRORADIAN if x == "sigma_angle" else 1.0
@@ -195,6 +208,9 @@ def plot_paired_difference(
     >>> [t.get_text() for t in plot_paired_difference(rows).texts]
     ['p=0.004']
     """
+    paired = check_records(paired, "paired", min_size=1, keys=(
+        _check_key(x), "difference", "difference_low", "difference_high",
+        *(("mcnemar_p",) if annotate else ())))
     ax = new_axes(ax)
     if x_scale is None:
         x_scale = _MICRORADIAN if x == "sigma_angle" else 1.0

@@ -9,7 +9,8 @@ import matplotlib.ticker as mticker
 import numpy as np
 from matplotlib.colors import LogNorm
 
-from topotrack._validation import check_array, check_positive, check_record
+from topotrack._validation import ParameterError, check_array, check_positive, check_record
+from topotrack.features import check_diagram
 from topotrack.plotting import COLORS, axis_label, new_axes
 
 __all__ = [
@@ -116,8 +117,8 @@ def plot_diagram(
     Axes
     """
     check_positive(size, "size")
+    d = check_diagram(diagram)
     ax = new_axes(ax)
-    d = np.asarray(diagram, dtype=float).reshape(-1, 2)
     lo, hi = lim if lim is not None else _finite_range(d)
     ax.plot([lo, hi], [lo, hi], color=COLORS["diagonal"], lw=1, zorder=0)
     finite = np.isfinite(d[:, 1])
@@ -171,10 +172,10 @@ def plot_matching(a, b, matching, *, ax=None, color="#9467bd", label=None, lw=1.
     -------
     Axes
     """
+    a, b = check_diagram(a, name="a"), check_diagram(b, name="b")
+    matching = _check_matching(matching, len(a), len(b))
     ax = new_axes(ax)
-    a = np.asarray(a, dtype=float).reshape(-1, 2)
-    b = np.asarray(b, dtype=float).reshape(-1, 2)
-    for i, j, _ in np.asarray(matching, dtype=float).reshape(-1, 3):
+    for i, j, _ in matching:
         i, j = int(i), int(j)
         if i < 0 and j < 0:
             continue
@@ -227,6 +228,8 @@ def plot_matched_diagrams(
     Axes
         The main axes (the inset, if any, is ``ax.child_axes[0]``).
     """
+    a, b = check_diagram(a, name="a"), check_diagram(b, name="b")
+    _check_matching(matching, len(a), len(b))
     ax = new_axes(ax)
 
     def draw(target, ring, dot):
@@ -251,6 +254,29 @@ def plot_matched_diagrams(
     return ax
 
 
+def _check_matching(matching, n_a, n_b):
+    """``matching`` as a (K, 3) array of rows ``[i, j, d]``: ``i`` an index of ``a`` or -1,
+    ``j`` of ``b`` or -1 (whole numbers), ``d`` a distance >= 0 (``inf`` allowed)."""
+    m = check_array(matching, "matching", allow_inf=True)
+    if m.size == 0:
+        m = m.reshape(0, 3)
+    if m.ndim != 2 or m.shape[1] != 3:
+        raise ParameterError(f"matching must have shape (K, 3), rows [i, j, d], got shape "
+                             f"{m.shape}")  # fmt: skip
+    for col, n, side in ((0, n_a, "a"), (1, n_b, "b")):
+        idx = m[:, col]
+        bad = ~np.isfinite(idx) | (idx != np.round(idx)) | (idx < -1) | (idx >= n)
+        if bad.any():
+            k = int(np.argmax(bad))
+            raise ParameterError(f"matching[:, {col}] must hold indices of {side} (0 to {n - 1}) "
+                                 f"or -1, got {float(idx[k])!r} in row {k}")  # fmt: skip
+    if (m[:, 2] < 0).any() or np.isnan(m[:, 2]).any():
+        k = int(np.argmax(~(m[:, 2] >= 0)))
+        raise ParameterError(f"matching[:, 2] must hold distances >= 0, got {float(m[k, 2])!r} in "
+                             f"row {k}")  # fmt: skip
+    return m
+
+
 def plot_skewed(diagram, *, ax=None, label=None, color=None, marker="o", size=30, units=""):
     """Draw a diagram after the skew map: birth against lifetime (death - birth).
 
@@ -261,8 +287,8 @@ def plot_skewed(diagram, *, ax=None, label=None, color=None, marker="o", size=30
     from topotrack.features import skew
 
     check_positive(size, "size")
-    ax = new_axes(ax)
     s = skew(diagram)
+    ax = new_axes(ax)
     s = s[np.isfinite(s[:, 1])]
     ax.scatter(s[:, 0], s[:, 1], s=size, marker=marker, color=color, label=label)
     ax.axhline(0.0, color=COLORS["diagonal"], lw=1, zorder=0)
@@ -285,8 +311,16 @@ def plot_partition(binner, *, ax=None, diagram=None, counts=True, units="", colo
     -------
     Axes
     """
-    from topotrack.features import skew
+    from sklearn.utils.validation import check_is_fitted
 
+    from topotrack.features import BinnedDiagram, skew
+
+    if not isinstance(binner, BinnedDiagram):
+        raise ParameterError(f"binner must be a fitted BinnedDiagram, got "
+                             f"{type(binner).__name__} {binner!r}"[:200])  # fmt: skip
+    check_is_fitted(binner, ("alpha0_", "alpha1_", "beta_"))
+    if diagram is not None:
+        diagram = check_diagram(diagram)
     ax = new_axes(ax)
     a0, a1, beta = binner.alpha0_, binner.alpha1_, binner.beta_
     pts = skew(diagram) if diagram is not None else np.empty((0, 2))

@@ -10,6 +10,8 @@ import numpy as np
 from matplotlib.patches import FancyArrowPatch, FancyBboxPatch
 from matplotlib.path import Path
 
+from topotrack._validation import ParameterError
+
 from . import COLORS, axis_label, new_axes
 
 __all__ = [
@@ -53,6 +55,11 @@ def tracker_stages(mht):
         also ``behavior``, ``window``, ``classifier`` and the features: ``diagram`` and
         ``bins`` (persistence model) or ``summary`` (mean / max speed model).
     """
+    from topotrack.tracking import MultipleHypothesisTracker
+
+    if not isinstance(mht, MultipleHypothesisTracker):
+        raise ParameterError(f"mht must be a MultipleHypothesisTracker (e.g. make_tracker()), "
+                             f"got {type(mht).__name__} {mht!r}"[:200])  # fmt: skip
     s, det, m = mht.sensor, mht.sensor.detection, mht.motion
     slant = float(np.linalg.norm(s.platform_position(0.0) - np.array([*s.center, 0.0])))
     side = 2.0 * s.footprint_half_width / 1e3
