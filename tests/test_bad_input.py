@@ -730,3 +730,44 @@ def test_the_plot_helpers_refuse_what_they_cannot_draw(k):
     with pytest.raises(ValueError, match=match):
         call()
     assert len(plt.get_fignums()) == n_figures  # refused before a figure is made
+
+
+def _quiet_calls(tmp_path):
+    from topotrack.experiments.scenario import parse_tracker
+    from topotrack.experiments.splits import held_out_splits
+    from topotrack.reproduce import list_notebooks
+    from topotrack.simulation.drivers import draw_driver_params, vtype_xml
+
+    params = draw_driver_params(np.random.default_rng(0), [0])[0]
+    return [
+        # train_sizes=[6.7] trained on 6 samples
+        (lambda: held_out_splits(np.repeat([0, 1], 10), train_sizes=[6.7], test_size=0.5),
+         r"^train_sizes\[0\] must be an integer, got float 6.7$"),
+        # a zero-second behavior window parsed as a tracker
+        (lambda: parse_tracker("behavior-w0"),
+         r"^tracker's window \(-w<seconds>\) must be > 0 s, got 'behavior-w0'$"),
+        # a quote in the id ended the XML attribute: this one injected color="red"
+        (lambda: vtype_xml('t0" color="red', params),
+         r"^type_id must be a SUMO id of letters, digits and _ \. : - \(it is written into an "
+         r"XML attribute\), got 't0\" color=\"red'$"),
+        (lambda: vtype_xml("t0", {"speedFactor": 1.0}),
+         r"^params must hold the driver parameter 'accel'"),
+        # a missing (misspelt) folder looked like a folder without notebooks
+        (lambda: list_notebooks(tmp_path / "nope"),
+         r"^folder must be an existing folder, got '.*nope' \(no such folder\)$"),
+    ]
+
+
+@pytest.mark.parametrize("k", range(5))
+def test_odd_inputs_that_were_quietly_taken_are_refused(k, tmp_path):
+    call, match = _quiet_calls(tmp_path)[k]
+    with pytest.raises(ValueError, match=match):
+        call()
+
+
+def test_the_valid_neighbours_of_the_odd_inputs_still_work(tmp_path):
+    from topotrack.experiments.scenario import parse_tracker
+    from topotrack.reproduce import list_notebooks
+
+    assert parse_tracker("behavior-w0.5") == ("behavior", "persistence", 0.5)
+    assert list_notebooks(tmp_path) == []

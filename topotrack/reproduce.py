@@ -32,7 +32,7 @@ from pathlib import Path
 import yaml
 
 from topotrack import paths, report
-from topotrack._validation import check_path, check_positive
+from topotrack._validation import ParameterError, check_path, check_positive
 
 __all__ = [
     "DEFAULT_CELL_TIMEOUT",
@@ -102,8 +102,14 @@ class NotebookSpec:
 
 
 def list_notebooks(folder=None):
-    """All notebooks of ``folder`` (default ``notebooks/``) with a YAML file, in name order."""
-    folder = Path(paths.NOTEBOOKS_DIR if folder is None else folder)
+    """All notebooks of ``folder`` (default ``notebooks/``) with a YAML file, in name order.
+
+    A ``folder`` that does not exist is refused (a misspelt one would otherwise look empty).
+    """
+    folder = check_path(folder, "folder", default=paths.NOTEBOOKS_DIR)
+    if not folder.is_dir():
+        raise ParameterError(f"folder must be an existing folder, got {str(folder)!r} "
+                             f"({'a file' if folder.exists() else 'no such folder'})")
     return [
         NotebookSpec.from_path(p)
         for p in sorted(folder.glob("*.ipynb"))
@@ -113,7 +119,7 @@ def list_notebooks(folder=None):
 
 def find_notebook(name, folder=None):
     """The notebook named by a path, a stem (``01_persistence_tutorial``) or a prefix (``01``)."""
-    candidate = Path(name)
+    candidate = check_path(name, "name")
     if candidate.suffix == ".ipynb" and candidate.exists():
         return NotebookSpec.from_path(candidate)
     available = list_notebooks(folder)

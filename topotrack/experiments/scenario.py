@@ -118,6 +118,8 @@ def parse_tracker(name):
         return "kinematic", None, None
     features = m.group(2) or "persistence"
     window = float(m.group(3)) if m.group(3) else DEFAULT_WINDOW
+    if not window > 0:
+        raise ValueError(f"tracker's window (-w<seconds>) must be > 0 s, got {name!r}")
     return "behavior", features, window
 
 

@@ -7,7 +7,7 @@ from numbers import Integral, Real
 
 import numpy as np
 
-from topotrack._validation import check_integer, check_seed
+from topotrack._validation import ParameterError, check_integer, check_seed
 
 __all__ = ["HeldOutSplits", "held_out_splits"]
 
@@ -119,7 +119,13 @@ def held_out_splits(y, *, train_sizes, n_repeats=10, test_size=0.3, seed=0):
             f"got {n_test} test samples out of {n}"
         )
     check_integer(n_repeats, "n_repeats", minimum=1)
-    sizes = tuple(int(s) for s in np.atleast_1d(np.asarray(train_sizes)))
+    if isinstance(train_sizes, (str, bytes)):
+        raise ParameterError(f"train_sizes must be a sequence of integers, got {train_sizes!r}")
+    sizes = np.atleast_1d(np.asarray(train_sizes, dtype=object))
+    if sizes.ndim != 1:
+        raise ParameterError(f"train_sizes must be a 1-D sequence of integers, got shape "
+                             f"{sizes.shape}")  # fmt: skip
+    sizes = tuple(check_integer(s, f"train_sizes[{i}]") for i, s in enumerate(sizes))
     n_pool = n - n_test
     if not sizes or any(s < n_classes or s > n_pool for s in sizes):
         raise ValueError(

@@ -8,9 +8,17 @@ every parameter's class laws overlap, so that no single parameter gives the
 class away.
 """
 
+import re
+
 import numpy as np
 
-from topotrack._validation import check_generator
+from topotrack._validation import (
+    ParameterError,
+    check_bool,
+    check_generator,
+    check_positive,
+    check_real,
+)
 
 __all__ = [
     "DRIVER_CLASSES",
@@ -197,6 +205,9 @@ def draw_driver_params(rng, target, classes=None):
     return out
 
 
+_SUMO_ID = re.compile(r"[A-Za-z0-9_.:-]+")
+
+
 def vtype_xml(type_id, params, *, lane_change=True, sigma_step=SIGMA_STEP):
     """The SUMO ``<vType>`` element of one driver (a row of :func:`draw_driver_params`).
 
@@ -213,15 +224,24 @@ def vtype_xml(type_id, params, *, lane_change=True, sigma_step=SIGMA_STEP):
     >>> vtype_xml("t0", p[0]).startswith('<vType id="t0" carFollowModel="Krauss"')
     True
     """
+    if not isinstance(type_id, str) or not _SUMO_ID.fullmatch(type_id):
+        raise ParameterError(f"type_id must be a SUMO id of letters, digits and _ . : - (it is "
+                             f"written into an XML attribute), got {type_id!r}")  # fmt: skip
+    lane_change = check_bool(lane_change, "lane_change")
     attrs = [
         f'id="{type_id}"',
         'carFollowModel="Krauss"',
         'speedDev="0"',
         f'emergencyDecel="{EMERGENCY_DECEL!r}"',
-        f'sigmaStep="{float(sigma_step)!r}"',
+        f'sigmaStep="{check_positive(sigma_step, "sigma_step")!r}"',
     ]
     for name in DRIVER_PARAM_NAMES:
         if not lane_change and name.startswith("lc"):
             continue
-        attrs.append(f'{name}="{float(params[name])!r}"')
+        try:
+            value = params[name]
+        except (KeyError, ValueError, IndexError, TypeError) as err:
+            raise ParameterError(f"params must hold the driver parameter {name!r} (a row of "
+                                 f"draw_driver_params), got {type(params).__name__}") from err
+        attrs.append(f'{name}="{check_real(value, f"params[{name!r}]")!r}"')
     return "<vType " + " ".join(attrs) + "/>"
