@@ -11,9 +11,17 @@ How it works:
    (their constructor) and the public methods of an instance of each class that can be
    built.
 2. A **valid call** is made first, from example arguments chosen by parameter name
-   (:data:`EXAMPLES`: ``times`` a 1-D increasing array, ``diagram`` an (n, 2) array, ``seed``
-   0...) and each parameter's default. A name whose valid call fails or takes longer than
-   ``--call-timeout`` seconds is *not reached* and counted apart.
+   (:func:`examples`: ``times`` a 1-D increasing array, ``diagram`` an (n, 2) array, ``seed``
+   0...) and each parameter's default; where a name means something else in one function
+   (``X`` is diagrams for a binner, signals for :class:`SublevelDiagrams`) or has no
+   generic example (a fitted binner, a trial, a tracker), :data:`CALLS` gives that callable
+   its own arguments, built once from small real runs of the pipeline (:class:`Fixtures`:
+   twelve SUMO paths, their diagrams and models, one short intersection trial tracked...),
+   and :data:`INSTANCES` the (fitted) instance whose methods are called. A name whose valid
+   call fails, whose example cannot be built, or that takes longer than ``--call-timeout``
+   seconds (:data:`SLOW` for the ones that run SUMO) is *not reached*: counted apart and
+   listed at the end with the reason (this is how a name that is new, or whose example no
+   longer fits after a change of the API, shows up: the run goes on).
 3. Each parameter is then replaced, one at a time, by **bad values** derived from its
    valid value (:func:`mutations`): for a number NaN, +inf, -1, 0, 2.5 where an integer
    was, 1e300, the number as a string, a bool; for an array the array with a NaN, with an
@@ -35,9 +43,12 @@ How it works:
                   call of a compiled path includes its compilation).
 
 Per function at most ``--budget`` seconds are spent; calls left over are counted as
-``skipped``. Side effects are confined: the script runs in a temporary working folder and
-leaves out the names that write into the repository or run notebooks (:data:`LEFT_OUT`).
-The counts by module go to stdout, then the ``--show`` first non-clear outcomes of each kind.
+``skipped``. Side effects are confined: the script runs in a temporary working folder, every
+example path points into it, and it leaves out the names that write into the repository,
+run notebooks or fit the shipped models for an hour (:data:`LEFT_OUT`, with the reason).
+The counts by module go to stdout, then the ``--show`` first non-clear outcomes of each kind
+and every name not reached. ``--modules`` restricts the run to some modules (prefixes,
+comma-separated, e.g. ``--modules plotting,experiments.windows``).
 """
 
 from __future__ import annotations
@@ -67,11 +78,34 @@ INTERNAL = (IndexError, KeyError, ZeroDivisionError, AttributeError, UnboundLoca
 
 LEFT_OUT = {
     # write into the repository (data/, figures/, notebooks/, REPRODUCTION.md) or run notebooks
-    "topotrack.reproduce": {"reproduce", "refresh_outputs", "run_notebook"},
-    "topotrack.datasets": {"update_manifest_section", "write_behavior_dataset",
-                           "regenerate_behavior_dataset"},
-    "topotrack.report": {"write_reproduction_report"},
-    "topotrack.experiments.behavior_training": {"fit_behavior_models", "main"},
+    "topotrack.reproduce": {"reproduce": "runs every notebook", "refresh_outputs":
+                            "rewrites a committed notebook", "run_notebook": "runs a notebook",
+                            "NotebookFailed": "an exception type",
+                            "MissingFigures": "an exception type"},
+    "topotrack.datasets": {"update_manifest_section": "writes data/manifest.json",
+                           "write_behavior_dataset": "writes data/",
+                           "regenerate_behavior_dataset": "writes data/",
+                           "ChecksumError": "an exception type"},
+    "topotrack.report": {"write_reproduction_report": "writes REPRODUCTION.md"},
+    "topotrack.experiments.behavior_training": {
+        "fit_behavior_models": "fits the shipped models (an hour)",
+        "regenerate_behavior_models": "fits the shipped models and writes data/",
+        "main": "the command line"},
+}
+"""Names not called, with the reason (tests/test_bad_input.py covers their checks)."""
+
+SLOW = {  # seconds for the valid call and each bad one: these run SUMO or a tracker
+    label: 120.0 for label in (
+        "experiments.ablation.run_ablation", "experiments.association_study.clutter_sweep",
+        "experiments.association_study.detection_sweep",
+        "experiments.association_study.noise_sweep",
+        "experiments.behavior_training.pair_evidence",
+        "experiments.behavior_training.training_speeds",
+        "experiments.classifier_study.tracked_condition",
+        "experiments.intersection_trial.track_trial", "experiments.sweep.monte_carlo",
+        "experiments.windows.window_length_grid", "simulation.network.build_grid_network",
+        "simulation.run.generate_behavior_dataset", "plotting.tracking.plot_block_diagram",
+    )
 }
 
 
@@ -88,9 +122,45 @@ def _rng():
 
 
 def examples():
-    """Valid example arguments by parameter name (a guess per name, not per function)."""
-    from topotrack.tracking import AirborneEOSensor, ConstantVelocity, SpeedDetectionModel
+    """Valid example arguments by parameter name (a guess per name, not per function).
 
+    The tracker's names are looked up defensively (the tracker's API is being refactored):
+    an example that cannot be built is left out, and the names needing it are not reached.
+    """
+    table = _generic_examples()
+    try:
+        table.update(_tracker_examples())
+    except Exception as err:  # noqa: BLE001 - report and go on without them
+        print(f"tracker examples not built ({type(err).__name__}: {err}); the names needing "
+              f"them are not reached")
+    return table
+
+
+def _tracker_examples():
+    from types import SimpleNamespace as NS
+
+    from topotrack.tracking import (
+        AirborneEOSensor,
+        ConstantVelocity,
+        SpeedDetectionModel,
+        from_moments,
+    )
+
+    times = np.arange(0.0, 10.0, 0.5)
+    P = np.diag([25.0, 25.0, 4.0, 4.0])
+    results = [NS(time=float(t), tracks=[NS(track_id=1, state=np.array([10.0 * t, 0, 10, 0]),
+                                            confirmed=True)]) for t in times]  # fmt: skip
+    return {
+        "state": from_moments(np.zeros(4), P), "results": results,
+        "states": [from_moments(np.zeros(4), P)] * 2,
+        "sensor": AirborneEOSensor(), "motion": ConstantVelocity(),
+        "detection": SpeedDetectionModel(),
+        "transition": ConstantVelocity().transition(0.5), "noise_covariance":
+        ConstantVelocity().covariance(0.5),
+    }
+
+
+def _generic_examples():
     rng = _rng()
     times = np.arange(0.0, 10.0, 0.5)
     signal_ = 10.0 + np.cumsum(rng.normal(0, 0.5, 40))
@@ -104,18 +174,11 @@ def examples():
                 "correction_time": 0.0}
                for s in (1e-4, 3e-4) for k in range(6)
                for i, t in enumerate(("kinematic", "behavior"))]  # fmt: skip
-    from types import SimpleNamespace as NS
-
-    from topotrack.tracking import from_moments
-
-    results = [NS(time=float(t), tracks=[NS(track_id=1, state=np.array([10.0 * t, 0, 10, 0]),
-                                            confirmed=True)]) for t in times]  # fmt: skip
     return {
-        "state": from_moments(np.zeros(4), P), "results": results,
         "measurement_function": lambda x: np.asarray(x)[..., :2],
         "jacobian": lambda x: np.broadcast_to(np.eye(2, 4), np.shape(x)[:-1] + (2, 4)),
         "truth": np.zeros((1, times.size, 2)), "frames": [{1: np.zeros(2)}] * times.size,
-        "states": [from_moments(np.zeros(4), P)] * 2, "dts": np.full(3, 0.5),
+        "dts": np.full(3, 0.5),
         "times": times, "t": times, "frame_times": times[:6], "positions":
         np.column_stack([times * 10.0, times * 0.0]), "values": signal_, "signal": signal_,
         "signals": speeds, "speeds": speeds, "batch": speeds, "x": signal_, "X": speeds,
@@ -126,11 +189,9 @@ def examples():
         "length": 8, "step": 2, "window": 10.0, "frame_rate": 2.0, "n_samples": 20,
         "n_trials": 2, "n_runs": 2, "n_repeats": 2, "n_bins": 5, "n_boot": 20, "n_splits": 2,
         "n_paths": 4, "n_scenarios": 2, "records": records, "records_or_summary": records,
-        "rows": records, "sensor": AirborneEOSensor(), "motion": ConstantVelocity(),
-        "detection": SpeedDetectionModel(), "mean": np.zeros(4), "cov": P, "covariance": P,
+        "rows": records, "mean": np.zeros(4), "cov": P, "covariance": P,
         "means": np.zeros((3, 4)), "covariances": np.stack([P] * 3), "R": R, "z": np.zeros(4),
-        "transition": ConstantVelocity().transition(0.5), "noise_covariance":
-        ConstantVelocity().covariance(0.5), "measurement": np.array([np.pi, -0.6]),
+        "measurement": np.array([np.pi, -0.6]),
         "measurements": np.array([[np.pi, -0.6]]), "noise_cholesky": 1e-3 * np.eye(2),
         "measurement_matrix": np.eye(2, 4), "matches": np.array([[3, 4]] * 6),
         "t_intersection": 1.0, "t_before": 1.0, "t_after": 2.0, "dt": 0.5, "weight":
@@ -234,23 +295,39 @@ def _call(function, args, kwargs, timeout):
         signal.setitimer(signal.ITIMER_REAL, 0)
 
 
-def _valid_arguments(function, table):
-    """``(parameters, kwargs)`` for a valid call, or None if a required name has no example."""
+def _valid_arguments(function, table, override=None):
+    """``(parameters, kwargs)`` for a valid call, or a str saying which name has no example.
+
+    ``override`` (this callable's :data:`CALLS` entry) comes first, for required and
+    optional parameters alike (and for the keywords a ``**kwargs`` takes); then the
+    parameter's default; then the table by name.
+    """
+    override = override or {}
     try:
         sig = inspect.signature(function)
-    except (TypeError, ValueError):
-        return None
+    except (TypeError, ValueError) as err:
+        return f"no signature ({err})"
     params, kwargs = [], {}
+    named = set()
     for p in sig.parameters.values():
         if p.name == "self" or p.kind in (p.VAR_POSITIONAL, p.VAR_KEYWORD):
             continue
-        if p.default is not p.empty:
+        named.add(p.name)
+        if p.name in override:
+            kwargs[p.name] = override[p.name]
+            params.append((p.name, override[p.name]))
+        elif p.default is not p.empty:
             params.append((p.name, p.default))
-            continue
-        if p.name not in table:
-            return None
-        kwargs[p.name] = table[p.name]
-        params.append((p.name, table[p.name]))
+        elif p.name in table:
+            kwargs[p.name] = table[p.name]
+            params.append((p.name, table[p.name]))
+        else:
+            return f"no example for its argument {p.name!r}"
+    if any(p.kind == p.VAR_KEYWORD for p in sig.parameters.values()):
+        for name, value in override.items():
+            if name not in named:
+                kwargs[name] = value
+                params.append((name, value))
     return params, kwargs
 
 
@@ -266,16 +343,34 @@ def _same(a, b):
         return False
 
 
-def fuzz_callable(label, function, counts, examples_, timeout, budget, shown):
-    """Fuzz one callable; add its outcomes to ``counts``; return the valid result or None."""
-    found = _valid_arguments(function, examples_)
-    if found is None:
+def fuzz_callable(label, function, counts, examples_, timeout, budget, shown, unreached,
+                  fixtures):
+    """Fuzz one callable; add its outcomes to ``counts``; return the valid result or None.
+
+    A callable not reached is added to ``unreached`` with the reason.
+    """
+    timeout = SLOW.get(label, timeout)
+    override = None
+    if label in CALLS:
+        try:
+            override = CALLS[label](fixtures)
+        except Exception as err:  # noqa: BLE001 - an example that cannot be built
+            counts["not reached"] += 1
+            unreached.append((label, f"its example failed to build: {type(err).__name__}: "
+                                     f"{str(err)[:120]}"))
+            return None
+    found = _valid_arguments(function, examples_, override)
+    if isinstance(found, str):
         counts["not reached"] += 1
+        unreached.append((label, found))
         return None
     params, kwargs = found
     valid, err = _call(function, (), kwargs, timeout)
     if err is not None:
         counts["not reached"] += 1
+        what = "over the time limit" if isinstance(err, Hang) else \
+            f"{type(err).__name__}: {str(err)[:120]}"
+        unreached.append((label, f"its valid call failed: {what}"))
         return None
     counts["reached"] += 1
     valid_bad = _has_bad(valid)
@@ -315,12 +410,504 @@ def modules():
     return out
 
 
+# ------------------------------------------------------------- per-callable valid examples
+
+
+class Fixtures:
+    """Small real products of the pipeline, built on first use and kept (valid inputs).
+
+    Twelve SUMO paths of the shipped data set (six of each class, 60 samples), their
+    behavior functions, diagrams, a fitted binner and models, held-out splits and the
+    records and summaries of the learning curves, baselines, binning study, window study and
+    classifier study on them; synthetic trial records and their statistics; one short
+    intersection trial (seed 0, 4 s before and after green) tracked without and with the
+    behavior term. Every path points into the fuzz's temporary folder.
+    """
+
+    def __init__(self, tmp):
+        self.tmp = tmp
+        self._cache = {}
+
+    def __getattr__(self, name):
+        if name.startswith("_"):
+            raise AttributeError(name)
+        if name not in self._cache:
+            builder = getattr(type(self), f"_{name}", None)
+            if builder is None:
+                raise AttributeError(name)
+            self._cache[name] = builder(self)
+        return self._cache[name]
+
+    # the classifier data
+    def _data(self):
+        from topotrack.datasets import load_behavior_dataset
+
+        return load_behavior_dataset()
+
+    def _keep(self):
+        t = self.data.target
+        return np.sort(np.concatenate([np.flatnonzero(t == c)[:6] for c in (0, 1)]))
+
+    def _small_data(self):
+        from sklearn.utils import Bunch
+
+        d = self.data
+        fields = {k: d[k] for k in d if k not in ("params", "DESCR", "times", "target_names")}
+        return Bunch(**{k: v[self.keep] for k, v in fields.items()}, times=d.times,
+                     target_names=d.target_names, params=d.params, DESCR=d.DESCR)
+
+    def _y(self):
+        return self.data.target[self.keep]
+
+    def _behavior(self):
+        from topotrack.experiments.learning_curves import behavior_diagrams
+
+        return behavior_diagrams(self.data.positions[self.keep][:, :60], self.data.times[:60])
+
+    def _signals(self):
+        return self.behavior[0]
+
+    def _diagrams(self):
+        return self.behavior[1]
+
+    def _binner(self):
+        from topotrack.features import BinnedDiagram
+
+        return BinnedDiagram(r_v=4, r_h=4).fit(self.diagrams["speed"])
+
+    def _counts(self):
+        return np.asarray(self.binner.transform(self.diagrams["speed"]))
+
+    def _poisson(self):
+        from topotrack.models import PoissonNB
+
+        return PoissonNB().fit(self.counts, self.y)
+
+    def _fitted(self):
+        from topotrack.models import make_models
+
+        return {k: m.fit(self.counts, self.y) for k, m in make_models().items()}
+
+    def _splits(self):
+        from topotrack.experiments.splits import held_out_splits
+
+        return held_out_splits(self.y, train_sizes=[4, 6], n_repeats=2, test_size=4)
+
+    def _records(self):
+        from topotrack.experiments.learning_curves import learning_curves
+        from topotrack.features import BinnedDiagram
+
+        return learning_curves(self.diagrams, self.y, self.splits,
+                               binner=BinnedDiagram(r_v=4, r_h=4), keep_proba=True)
+
+    def _summary(self):
+        from topotrack.experiments.evaluation import summarize
+
+        return summarize(self.records)
+
+    def _baseline_summary(self):
+        from topotrack.experiments.baselines import baseline_curves
+        from topotrack.experiments.evaluation import summarize
+
+        return summarize(baseline_curves(self.signals, self.diagrams, self.y, self.splits))
+
+    def _curves(self):
+        from topotrack.experiments.calibration import reliability_curves
+
+        return reliability_curves(self.records, self.y[self.splits.test], n_bins=4)
+
+    def _study(self):
+        from topotrack.experiments.binning import binning_study
+
+        return binning_study(self.diagrams, self.y, train=self.splits.pool, n_splits=2,
+                             grid={"zero_row": [False, True], "r_v": [4], "r_h": [4]})
+
+    def _condition(self):
+        from topotrack.experiments.classifier_study import exact_condition
+
+        return exact_condition(self.data, self.keep, name="exact", label="exact positions")
+
+    def _study_rows(self):
+        from topotrack.experiments import classifier_study as cs
+
+        results = {"shipped": (self.summary, self.baseline_summary),
+                   "exact": cs.condition_results(self.condition, cs.largest_size(self.splits),
+                                                 r_v=4, r_h=4)}
+        return cs.study_table(results)
+
+    def _contrasts(self):
+        from topotrack.experiments.classifier_study import fit_contrasts
+
+        return fit_contrasts(self.diagrams["speed"], self.y, self.splits.pool, r_v=4, r_h=4)
+
+    def _agreement(self):
+        from topotrack.experiments.classifier_study import contrast_agreement
+
+        return {("shipped", "speed"): contrast_agreement(*self.contrasts)}
+
+    def _window_records(self):
+        from topotrack.experiments.windows import window_length_grid
+
+        return window_length_grid(self.signals["speed"], self.y, train_lengths=(5, 10),
+                                  n_runs=2, test_size=4)
+
+    def _window_summary(self):
+        from topotrack.experiments.windows import summarize_windows
+
+        return summarize_windows(self.window_records)
+
+    def _error_grid(self):
+        from topotrack.experiments.windows import error_grid
+
+        return error_grid(self.window_summary, "poisson")
+
+    # the stability figure
+    def _stability(self):
+        from topotrack.distances import bottleneck
+        from topotrack.experiments.stability import stability_curve
+        from topotrack.persistence import sublevel_diagram
+
+        f = 10.0 + np.cumsum(_rng().normal(0, 0.5, 40))
+        g = f + _rng().normal(0, 0.05, 40)
+        d_f, d_g = sublevel_diagram(f), sublevel_diagram(g)
+        _, matching = bottleneck(d_f, d_g, matching=True)
+        return stability_curve(f, [0.05, 0.1], n_trials=2), d_f, d_g, matching
+
+    # the Monte Carlo statistics, on synthetic trial records
+    def _trial_records(self):
+        return [{"sigma_angle": s, "tracker": t, "seed": k, "correct": bool((k + i) % 3),
+                 "idf1": 0.9, "id_switches": 0, "position_rmse": 1.0, "runtime": 0.1,
+                 "correction_time": 0.0, "features": "none" if t == "kinematic" else
+                 "persistence", "window": float("nan") if t == "kinematic" else 10.0}
+                for s in (1e-4, 3e-4) for k in range(6)
+                for i, t in enumerate(("kinematic", "behavior"))]  # fmt: skip
+
+    def _trial_summary(self):
+        from topotrack.experiments.statistics import summarize_trials
+
+        return summarize_trials(self.trial_records)
+
+    def _paired(self):
+        from topotrack.experiments.statistics import paired_comparison
+
+        return paired_comparison(self.trial_records)
+
+    def _ratio(self):
+        from topotrack.experiments.statistics import crossing_ratio
+
+        return crossing_ratio(self.trial_records, threshold=0.7, n_boot=20)
+
+    def _crossings(self):
+        from topotrack.experiments.statistics import threshold_crossing
+
+        return threshold_crossing(self.trial_records, level="sigma_angle", threshold=0.7,
+                                  n_boot=20)
+
+    # one short intersection trial and its runs
+    def _models(self):
+        from topotrack.datasets import load_behavior_models
+
+        return load_behavior_models()
+
+    def _trial(self):
+        from topotrack.experiments.intersection_trial import simulate_trial
+
+        return simulate_trial(0, lead_time=4.0, duration_after=4.0)
+
+    def _runs(self):
+        from topotrack.experiments.intersection_trial import track_trial
+
+        trial, keep, scans, sensor = self.trial
+        return {name: track_trial(trial, keep, scans, sensor, tracker=name, models=self.models)
+                for name in ("kinematic", "behavior")}
+
+    def _mht(self):
+        from topotrack.experiments.scenario import make_tracker
+
+        return make_tracker(self.trial[3], tracker="behavior", models=self.models)
+
+    def _claims(self):
+        from topotrack.report import Claim
+
+        return [Claim("fuzz.works", "Sec. I", "it works", "it does", "holds", "a note")]
+
+    def _claims_file(self):
+        from topotrack.report import write_claims
+
+        return write_claims(self.claims, "99", self.tmp)
+
+    def _net_file(self):
+        from topotrack.simulation.network import build_intersection_network
+
+        return build_intersection_network(self.tmp / "net")
+
+    def _file(self):
+        path = self.tmp / "fuzz-file.txt"
+        path.write_text("fuzz")
+        return path
+
+
+def _fields(obj):
+    import dataclasses
+
+    return {f.name: getattr(obj, f.name) for f in dataclasses.fields(obj)}
+
+
+def _t_mid(fx):
+    times = [r.time for r in fx.runs["kinematic"].results]
+    return float(times[len(times) // 2])
+
+
+CALLS = {
+    # the diagram core
+    "behavior.sample_times": lambda fx: {"kind": "speed"},
+    "behavior_model.BehaviorModel": lambda fx: _fields(next(iter(fx.models.models.values()))),
+    "behavior_model.BehaviorModels": lambda fx: {"models": list(fx.models.models.values()),
+                                                 "params": dict(fx.models.params)},
+    "behavior_model.fit_behavior_model": lambda fx: {"features": "summary"},
+    "features.BinnedDiagram.bin_indices": lambda fx: {"diagram": fx.diagrams["speed"][0]},
+    "features.BinnedDiagram.fit_transform": lambda fx: {"X": fx.diagrams["speed"]},
+    "features.BinnedDiagram.transform": lambda fx: {"X": fx.diagrams["speed"]},
+    "features.BinnedDiagram.to_images": lambda fx: {"counts": fx.counts},
+    "features.check_diagrams": lambda fx: {"X": fx.diagrams["speed"]},
+    "models.check_counts": lambda fx: {"X": fx.counts},
+    "models.class_log_likelihood": lambda fx: {"model": fx.poisson, "X": fx.counts},
+    "report.Claim": lambda fx: {"key": "fuzz.works", "section": "Sec. I", "paper": "it works",
+                                "measured": "it does", "verdict": "holds"},
+    "report.write_claims": lambda fx: {"claims": fx.claims, "notebook": "98",
+                                       "directory": str(fx.tmp)},
+    "report.read_claims": lambda fx: {"path": str(fx.claims_file)},
+    "report.claims_markdown": lambda fx: {"claims": fx.claims},
+    "reproduce.NotebookSpec": lambda fx: _fields(__import__(
+        "topotrack.reproduce", fromlist=["x"]).list_notebooks()[0]),
+    "reproduce.find_notebook": lambda fx: {"name": "01"},
+    "reproduce.strip_outputs": lambda fx: {"nb": __import__("nbformat").read(
+        str(__import__("topotrack.reproduce", fromlist=["x"]).list_notebooks()[0].path),
+        as_version=4)},
+    "reproduce.relative_paths": lambda fx: {"text": f"{fx.tmp}/x.png and /usr/lib/y"},
+    # simulation and data sets
+    "datasets.file_sha256": lambda fx: {"path": str(fx.file)},
+    "datasets.write_npz": lambda fx: {"path": str(fx.tmp / "fuzz.npz"),
+                                      "arrays": {"x": np.arange(3)}},
+    "datasets.read_manifest_section": lambda fx: {"key": "behavior_model"},
+    "datasets.verify_manifest_file": lambda fx: {"key": "behavior_model"},
+    "datasets.best_threshold_error": lambda fx: {"values": fx.signals["speed"].max(axis=1),
+                                                 "target": fx.y},
+    "datasets.max_speed_threshold_accuracy": lambda fx: {
+        "positions": fx.data.positions[fx.keep], "times": fx.data.times, "target": fx.y},
+    "datasets.driver_param_separability": lambda fx: {"data": fx.small_data},
+    "simulation.drivers.vtype_xml": lambda fx: {"type_id": "t0", "params": __import__(
+        "topotrack.simulation.drivers", fromlist=["x"]).draw_driver_params(_rng(), [0])[0]},
+    "simulation.intersection.IntersectionTrial": lambda fx: _fields(fx.trial[0]),
+    "simulation.network.build_grid_network": lambda fx: {"directory": str(fx.tmp),
+                                                         "n_junctions": 3},
+    "simulation.network.build_intersection_network": lambda fx: {"directory": str(fx.tmp)},
+    "simulation.run.generate_behavior_dataset": lambda fx: {"n_paths": 4, "n_samples": 5},
+    "simulation.run.write_sumo_config": lambda fx: {"path": str(fx.tmp / "fuzz.sumocfg"),
+                                                    "net_file": str(fx.net_file),
+                                                    "options": [("begin", "0")]},
+    # experiments
+    "experiments.ablation.ablation_table": lambda fx: {"records": fx.trial_records},
+    "experiments.ablation.run_ablation": lambda fx: {
+        "seeds": [0], "trackers": ("kinematic",), "lead_time": 4.0, "duration_after": 4.0},
+    "experiments.association_study.noise_sweep": lambda fx: {
+        "levels": [3e-4], "n_trials": 1, "trackers": ("kinematic",), "backend": "serial",
+        "use_cache": False, "progress": False},
+    "experiments.association_study.clutter_sweep": lambda fx: {
+        "clutter_rates": [1.0], "n_trials": 1, "trackers": ("kinematic",), "backend": "serial",
+        "use_cache": False, "progress": False},
+    "experiments.association_study.detection_sweep": lambda fx: {
+        "v_refs": [2.0], "n_trials": 1, "trackers": ("kinematic",), "backend": "serial",
+        "use_cache": False, "progress": False},
+    "experiments.baselines.PersistenceImages.fit_transform": lambda fx: {
+        "X": fx.diagrams["speed"]},
+    "experiments.baselines.PersistenceImages.transform": lambda fx: {"X": fx.diagrams["speed"]},
+    "experiments.baselines.StatisticsFeatures": lambda fx: {"signals": fx.signals},
+    "experiments.baselines.summary_statistics": lambda fx: {"signals": fx.signals},
+    "experiments.baselines.baseline_curves": lambda fx: {
+        "signals": fx.signals, "diagrams": fx.diagrams, "y": fx.y, "splits": fx.splits},
+    "experiments.behavior_training.pair_evidence": lambda fx: {
+        "models": fx.models, "n_scenarios": 2, "sigma_angles": (3e-4,)},
+    "experiments.behavior_training.training_speeds": lambda fx: {
+        "windows": [5.0], "sigma_angles": [3e-4], "data": fx.small_data},
+    "experiments.binning.best_partitions": lambda fx: {"records": fx.study},
+    "experiments.binning.binning_study": lambda fx: {
+        "diagrams": fx.diagrams, "y": fx.y, "train": fx.splits.pool, "n_splits": 2,
+        "grid": {"zero_row": [False, True], "r_v": [4], "r_h": [4]}},
+    "experiments.calibration.reliability_curves": lambda fx: {
+        "records": fx.records, "y_test": fx.y[fx.splits.test], "n_bins": 4},
+    "experiments.claims.association_claims": lambda fx: {
+        "summary": fx.trial_summary, "paired": fx.paired, "ratio": fx.ratio},
+    "experiments.claims.case_study_claims": lambda fx: {
+        "case": {"seed": 0, "n_searched": 1, **fx.runs}, "sigma_angle": 3e-4},
+    "experiments.claims.stability_claims": lambda fx: dict(zip(
+        ("table", "diagram", "noisy_diagram", "matching"), fx.stability, strict=True)),
+    "experiments.claims.window_claims": lambda fx: {"summary": fx.window_summary},
+    "experiments.classifier_study.StudyCondition": lambda fx: _fields(fx.condition),
+    "experiments.classifier_study.best_by_condition": lambda fx: {"rows": fx.study_rows},
+    "experiments.classifier_study.bin_contrasts": lambda fx: {"fitted": fx.fitted},
+    "experiments.classifier_study.claim_records": lambda fx: {
+        "rows": fx.study_rows, "agreement": fx.agreement},
+    "experiments.classifier_study.condition_results": lambda fx: {
+        "condition": fx.condition, "splits": __import__(
+            "topotrack.experiments.classifier_study", fromlist=["x"]).largest_size(fx.splits),
+        "r_v": 4, "r_h": 4},
+    "experiments.classifier_study.contrast_agreement": lambda fx: dict(zip(
+        ("contrasts", "occupied"), fx.contrasts, strict=True)),
+    "experiments.classifier_study.exact_condition": lambda fx: {
+        "data": fx.data, "keep": fx.keep, "name": "exact", "label": "exact positions"},
+    "experiments.classifier_study.fit_contrasts": lambda fx: {
+        "diagrams": fx.diagrams["speed"], "y": fx.y, "train": fx.splits.pool, "r_v": 4,
+        "r_h": 4},
+    "experiments.classifier_study.largest_size": lambda fx: {"splits": fx.splits},
+    "experiments.classifier_study.study_table": lambda fx: {
+        "results": {"shipped": (fx.summary, fx.baseline_summary)}},
+    "experiments.classifier_study.tracked_condition": lambda fx: {
+        "data": fx.small_data, "keep": np.arange(12), "sigma_angle": 3e-4},
+    "experiments.classifier_study.write_study_csv": lambda fx: {
+        "rows": fx.study_rows, "path": str(fx.tmp / "study.csv")},
+    "experiments.evaluation.evaluate": lambda fx: {
+        "featurize": __import__("topotrack.experiments.learning_curves", fromlist=["x"])
+        .BinnedFeatures({"speed": fx.diagrams["speed"]}),
+        "models": __import__("topotrack.models", fromlist=["x"]).make_models(), "y": fx.y,
+        "splits": fx.splits},
+    "experiments.evaluation.log_posterior": lambda fx: {"model": fx.poisson, "X": fx.counts},
+    "experiments.evaluation.seeded_clone": lambda fx: {"estimator": fx.fitted["logistic"],
+                                                       "seed": 0},
+    "experiments.evaluation.summarize": lambda fx: {"records": fx.records},
+    "experiments.intersection_trial.TrialRun": lambda fx: _fields(fx.runs["kinematic"]),
+    "experiments.intersection_trial.case_moments": lambda fx: {"trial": fx.trial[0],
+                                                               "runs": fx.runs},
+    "experiments.intersection_trial.stop_time": lambda fx: {"trial": fx.trial[0]},
+    "experiments.intersection_trial.track_trial": lambda fx: dict(zip(
+        ("trial", "keep", "scans", "sensor"), fx.trial, strict=True)),
+    "experiments.learning_curves.BinnedFeatures": lambda fx: {"diagrams": fx.diagrams},
+    "experiments.learning_curves.behavior_diagrams": lambda fx: {
+        "positions": fx.data.positions[fx.keep][:, :60], "times": fx.data.times[:60]},
+    "experiments.learning_curves.best_errors": lambda fx: {"records_or_summary": fx.summary},
+    "experiments.learning_curves.learning_curves": lambda fx: {
+        "diagrams": fx.diagrams, "y": fx.y, "splits": fx.splits},
+    "experiments.scenario.parse_tracker": lambda fx: {"name": "behavior-summary-w10"},
+    "experiments.scenario.tracker_components": lambda fx: {"mht": fx.mht},
+    "experiments.statistics.mcnemar_exact": lambda fx: {"b": 3, "c": 1},
+    "experiments.statistics.newcombe_paired_interval": lambda fx: {"a": 5, "b": 3, "c": 1,
+                                                                   "d": 2},
+    "experiments.sweep.monte_carlo": lambda fx: {
+        "trial": __import__("topotrack.experiments.intersection_trial", fromlist=["x"])
+        .run_intersection_trial, "grid": {"sigma_angle": [3e-4]}, "n_trials": 1,
+        "trial_kwargs": {"trackers": ("kinematic",), "lead_time": 4.0, "duration_after": 4.0},
+        "backend": "serial", "use_cache": False, "progress": False},
+    "experiments.windows.ErrorGrid": lambda fx: _fields(fx.error_grid),
+    "experiments.windows.error_grid": lambda fx: {"summary": fx.window_summary,
+                                                  "model": "poisson"},
+    "experiments.windows.summarize_windows": lambda fx: {"records": fx.window_records},
+    "experiments.windows.window_length_grid": lambda fx: {
+        "signals": fx.signals["speed"], "y": fx.y, "train_lengths": (5, 10), "n_runs": 2,
+        "test_size": 4},
+    # plotting
+    "plotting.save_figure": lambda fx: {"fig": __import__("matplotlib.pyplot").pyplot.figure(),
+                                        "name": "fuzz", "figure_dir": str(fx.tmp)},
+    "plotting.axis_label": lambda fx: {"quantity": "speed", "units": "m/s"},
+    "plotting.association.plot_fig26": lambda fx: {"summary": fx.trial_summary,
+                                                   "crossings": fx.crossings},
+    "plotting.association.plot_paired_difference": lambda fx: {"paired": fx.paired},
+    "plotting.association.plot_success_rates": lambda fx: {"summary": fx.trial_summary,
+                                                           "crossings": fx.crossings},
+    "plotting.classifier_figures.baselines_figure": lambda fx: {
+        "summary": fx.summary, "baseline_summary": fx.baseline_summary},
+    "plotting.classifier_figures.bin_means_figure": lambda fx: {
+        "counts": fx.counts, "y": fx.y, "c": 0, "binner": fx.binner,
+        "names": fx.data.target_names},
+    "plotting.classifier_figures.binning_study_figure": lambda fx: {
+        "study": fx.study, "n_folds": 2, "n_train": int(fx.splits.pool.size)},
+    "plotting.classifier_figures.calibration_figure": lambda fx: {"curves": fx.curves},
+    "plotting.classifier_figures.class_parameters_figure": lambda fx: {
+        "values": fx.fitted["poisson"].rate_, "binner": fx.binner,
+        "names": fx.data.target_names, "label": "rate"},
+    "plotting.classifier_figures.coefficients_figure": lambda fx: {
+        "coef": fx.fitted["logistic"].coef_[0], "binner": fx.binner},
+    "plotting.classifier_figures.diagrams_figure": lambda fx: {
+        "diagrams": fx.diagrams["speed"], "y": fx.y, "c": 0, "names": fx.data.target_names},
+    "plotting.classifier_figures.error_curve_figure": lambda fx: {"summary": fx.summary,
+                                                                  "features": "speed"},
+    "plotting.classifier_figures.profiles_figure": lambda fx: {
+        "times": fx.data.times[1:60], "signals": fx.signals["speed"], "y": fx.y,
+        "names": fx.data.target_names},
+    "plotting.classifier_figures.study_figure": lambda fx: {"rows": fx.study_rows},
+    "plotting.classifiers.feature_label": lambda fx: {"features": "speed"},
+    "plotting.classifiers.plot_baselines": lambda fx: {
+        "summary": fx.baseline_summary, "feature_sets": ["speed_stats", "speed_image"]},
+    "plotting.classifiers.plot_learning_curves": lambda fx: {"summary": fx.summary,
+                                                             "features": "speed"},
+    "plotting.classifiers.plot_profiles": lambda fx: {"times": fx.data.times[1:60],
+                                                      "signals": fx.signals["speed"]},
+    "plotting.classifiers.plot_reliability": lambda fx: {"curves": fx.curves,
+                                                         "features": "speed"},
+    "plotting.persistence.plot_function": lambda fx: {"times": np.arange(40.0),
+                                                      "values": fx.signals["speed"][0][:40]},
+    "plotting.persistence.plot_matching": lambda fx: dict(zip(
+        ("a", "b", "matching"), fx.stability[1:], strict=True)),
+    "plotting.persistence.plot_matched_diagrams": lambda fx: dict(zip(
+        ("a", "b", "matching"), fx.stability[1:], strict=True)),
+    "plotting.persistence.plot_partition": lambda fx: {"binner": fx.binner,
+                                                       "diagram": fx.diagrams["speed"][0]},
+    "plotting.persistence.plot_stability": lambda fx: {"table": fx.stability[0]},
+    "plotting.persistence.plot_bin_image": lambda fx: {
+        "image": fx.counts[0].reshape(fx.binner.feature_shape_), "binner": fx.binner},
+    "plotting.study.plot_study": lambda fx: {"rows": fx.study_rows},
+    "plotting.tracking.plot_block_diagram": lambda fx: {"mht": fx.mht},
+    "plotting.tracking.tracker_stages": lambda fx: {"mht": fx.mht},
+    "plotting.tracking.plot_p_speeder": lambda fx: {
+        "trial": fx.trial[0], "run": fx.runs["behavior"], "t": _t_mid(fx)},
+    "plotting.tracking.plot_tracks": lambda fx: {
+        "trial": fx.trial[0], "run": fx.runs["behavior"], "t": _t_mid(fx)},
+    "plotting.tracking.plot_scenario": lambda fx: {"trial": fx.trial[0], "sensor": fx.trial[3],
+                                                   "keep": fx.trial[1]},
+    "plotting.tracking.scenario_legend": lambda fx: {"trial": fx.trial[0]},
+    "plotting.tracking.track_colors": lambda fx: {"runs": list(fx.runs.values())},
+    "plotting.tracking.track_history": lambda fx: {
+        "node": next(n for nodes in fx.runs["behavior"].best_tracks[::-1] for n in nodes)},
+    "plotting.windows.plot_error_curve": lambda fx: {"summary": fx.window_summary},
+    "plotting.windows.plot_error_grid": lambda fx: {"grid": fx.error_grid},
+}
+"""Valid arguments of one callable (a function of :class:`Fixtures`), by label: where the
+generic name table has no example or the wrong one. The tracker (``tracking.*``) has none
+yet: its API is being refactored, and the names it lacks are listed as not reached."""
+
+INSTANCES = {
+    "features.BinnedDiagram": lambda fx: fx.binner,
+    "models.PoissonNB": lambda fx: fx.poisson,
+    "experiments.baselines.PersistenceImages": lambda fx: __import__(
+        "topotrack.experiments.baselines", fromlist=["x"]).PersistenceImages(
+            resolution=4).fit(fx.diagrams["speed"]),
+}
+"""The instance whose methods are fuzzed, where the constructor's (unfitted) one cannot
+answer them."""
+
+for _label in ("log_likelihood", "predict", "predict_joint_log_proba", "predict_log_proba",
+               "predict_proba"):
+    CALLS[f"models.PoissonNB.{_label}"] = lambda fx: {"X": fx.counts}
+CALLS["models.PoissonNB.score"] = lambda fx: {"X": fx.counts, "y": fx.y}
+CALLS["features.BinnedDiagram.get_feature_names_out"] = lambda fx: {}
+
+
+def _methods(instance):
+    """The public methods of an instance that are fuzzed (not scikit-learn's plumbing)."""
+    return [(attr, method) for attr, method in inspect.getmembers(instance, inspect.ismethod)
+            if not attr.startswith("_") and attr not in ("fit", "get_params", "set_params",
+                                                         "get_metadata_routing")
+            and not attr.startswith("set_")]  # fmt: skip
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--call-timeout", type=float, default=5.0, help="seconds per call")
     parser.add_argument("--budget", type=float, default=20.0, help="seconds per function")
     parser.add_argument("--show", type=int, default=5, help="examples of each outcome")
+    parser.add_argument("--modules", default="", help="only these modules (comma-separated "
+                                                      "prefixes, without 'topotrack.')")
     args = parser.parse_args(argv)
+    only = tuple(m.strip() for m in args.modules.split(",") if m.strip())
     import matplotlib
 
     matplotlib.use("Agg")
@@ -331,34 +918,47 @@ def main(argv=None):
     import topotrack
 
     print(f"topotrack from {Path(topotrack.__file__).parent}")
-    table, shown = {}, collections.defaultdict(list)
+    table, shown, unreached, left_out = {}, collections.defaultdict(list), [], []
     total_start = time.perf_counter()
     with tempfile.TemporaryDirectory(prefix="fuzz-api-") as tmp:
         cwd = os.getcwd()
         os.chdir(tmp)
+        fixtures = Fixtures(Path(tmp))
         try:
             for module in modules():
+                short = module.__name__.removeprefix("topotrack.")
+                if only and not short.startswith(only):
+                    continue
                 counts = collections.Counter()
                 for name in module.__all__:
                     obj = getattr(module, name, None)
                     if getattr(obj, "__module__", None) != module.__name__ or not callable(obj):
                         continue
-                    if name in LEFT_OUT.get(module.__name__, ()):
+                    label = f"{short}.{name}"
+                    if name in LEFT_OUT.get(module.__name__, {}):
                         counts["left out"] += 1
+                        left_out.append((label, LEFT_OUT[module.__name__][name]))
                         continue
-                    label = f"{module.__name__.removeprefix('topotrack.')}.{name}"
                     instance = fuzz_callable(label, obj, counts, examples_, args.call_timeout,
-                                             args.budget, shown)  # fmt: skip
+                                             args.budget, shown, unreached, fixtures)
                     plt.close("all")
-                    if inspect.isclass(obj) and instance is not None:
-                        for attr, method in inspect.getmembers(instance, inspect.ismethod):
-                            if attr.startswith("_") or attr in ("fit", "get_params",
-                                                                "set_params"):
-                                continue
-                            fuzz_callable(f"{label}.{attr}", method, counts, examples_,
-                                          args.call_timeout, args.budget, shown)  # fmt: skip
-                            plt.close("all")
-                table[module.__name__.removeprefix("topotrack.")] = counts
+                    if not inspect.isclass(obj):
+                        continue
+                    if label in INSTANCES:
+                        try:
+                            instance = INSTANCES[label](fixtures)
+                        except Exception as err:  # noqa: BLE001 - reported, the run goes on
+                            unreached.append((f"{label} (its methods)", f"no instance: "
+                                              f"{type(err).__name__}: {str(err)[:120]}"))
+                            instance = None
+                    if instance is None:
+                        continue
+                    for attr, method in _methods(instance):
+                        fuzz_callable(f"{label}.{attr}", method, counts, examples_,
+                                      args.call_timeout, args.budget, shown, unreached,
+                                      fixtures)  # fmt: skip
+                        plt.close("all")
+                table[short] = counts
         finally:
             os.chdir(cwd)
     columns = ("reached", "not reached", *KINDS, "skipped")
@@ -378,6 +978,14 @@ def main(argv=None):
             print(f"\n-- {kind} ({len(shown[kind])}), first {args.show}:")
             for line in shown[kind][: args.show]:
                 print("   " + line)
+    if unreached:
+        print(f"\n-- not reached ({len(unreached)}):")
+        for label, why in unreached:
+            print(f"   {label}: {why}")
+    if left_out:
+        print(f"\n-- left out ({len(left_out)}):")
+        for label, why in left_out:
+            print(f"   {label}: {why}")
     return 0
 
 
