@@ -27,7 +27,9 @@ How it works:
    was, 1e300, the number as a string, a bool; for an array the array with a NaN, with an
    inf, empty, with an extra axis, reversed (if increasing), as strings, as bools, as
    objects; for a bool the string ``"no"`` and 1; for a string an integer and ``""``.
-   A mutation equal to the valid value is skipped.
+   A mutation equal to the valid value, to the parameter's default (valid by definition:
+   ``grid=None`` is a function's default grid) or to a value :data:`KNOWN_VALID` for that
+   name (``n_jobs=-1``, every core) is skipped.
 4. Each bad call is classified:
 
    ``clear``      a ``ValueError``/``TypeError`` whose message names the parameter;
@@ -87,6 +89,7 @@ LEFT_OUT = {
                            "regenerate_behavior_dataset": "writes data/",
                            "ChecksumError": "an exception type"},
     "topotrack.report": {"write_reproduction_report": "writes REPRODUCTION.md"},
+    "topotrack.experiments.sweep": {"CacheWarning": "a warning type"},
     "topotrack.experiments.behavior_training": {
         "fit_behavior_models": "fits the shipped models (an hour)",
         "regenerate_behavior_models": "fits the shipped models and writes data/",
@@ -107,6 +110,12 @@ SLOW = {  # seconds for the valid call and each bad one: these run SUMO or a tra
         "simulation.run.generate_behavior_dataset", "plotting.tracking.plot_block_diagram",
     )
 }
+
+
+KNOWN_VALID = {"n_jobs": (-1,)}
+"""Values a mutation may produce that are valid for every parameter of that name (joblib's
+``n_jobs=-1`` is every core: on a loaded machine its workers take longer to start than the
+call timeout, which read as a hang)."""
 
 
 class Hang(Exception):
@@ -365,6 +374,11 @@ def fuzz_callable(label, function, counts, examples_, timeout, budget, shown, un
         unreached.append((label, found))
         return None
     params, kwargs = found
+    try:
+        defaults = {p.name: p.default for p in inspect.signature(function).parameters.values()
+                    if p.default is not p.empty}
+    except (TypeError, ValueError):
+        defaults = {}
     valid, err = _call(function, (), kwargs, timeout)
     if err is not None:
         counts["not reached"] += 1
@@ -377,7 +391,8 @@ def fuzz_callable(label, function, counts, examples_, timeout, budget, shown, un
     start = time.perf_counter()
     for pname, good in params:
         for what, bad in mutations(good):
-            if _same(bad, good):
+            if _same(bad, good) or (pname in defaults and _same(bad, defaults[pname])) or \
+                    any(_same(bad, v) for v in KNOWN_VALID.get(pname, ())):
                 continue
             if time.perf_counter() - start > budget:
                 counts["skipped"] += 1
@@ -451,10 +466,9 @@ class Fixtures:
     def _small_data(self):
         from sklearn.utils import Bunch
 
-        d = self.data
-        fields = {k: d[k] for k in d if k not in ("params", "DESCR", "times", "target_names")}
-        return Bunch(**{k: v[self.keep] for k, v in fields.items()}, times=d.times,
-                     target_names=d.target_names, params=d.params, DESCR=d.DESCR)
+        d, n = self.data, len(self.data.target)
+        return Bunch(**{k: (v[self.keep] if isinstance(v, np.ndarray) and len(v) == n
+                            and k != "times" else v) for k, v in d.items()})
 
     def _y(self):
         return self.data.target[self.keep]
@@ -521,6 +535,13 @@ class Fixtures:
 
         return binning_study(self.diagrams, self.y, train=self.splits.pool, n_splits=2,
                              grid={"zero_row": [False, True], "r_v": [4], "r_h": [4]})
+
+    def _quantile_study(self):
+        from topotrack.experiments.binning import binning_study
+
+        return binning_study(self.diagrams, self.y, train=self.splits.pool, n_splits=2,
+                             grid={"zero_row": [False, True], "lifetime_quantile": [0.5, 0.9],
+                                   "r_v": [4], "r_h": [4]})
 
     def _condition(self):
         from topotrack.experiments.classifier_study import exact_condition
@@ -621,6 +642,17 @@ class Fixtures:
         return {name: track_trial(trial, keep, scans, sensor, tracker=name, models=self.models)
                 for name in ("kinematic", "behavior")}
 
+    def _case_runs(self):
+        """The two runs made a case study: both swapped from green until the behavior
+        tracker's correction 2 s after it (what select_case_trial finds in a long trial)."""
+        import dataclasses
+        from types import SimpleNamespace as NS
+
+        swapped = NS(verdict="swapped", right=False)
+        return {name: dataclasses.replace(run, correction_time=2.0,
+                                          verdicts=[swapped] * len(run.results))
+                for name, run in self.runs.items()}
+
     def _mht(self):
         from topotrack.experiments.scenario import make_tracker
 
@@ -639,6 +671,7 @@ class Fixtures:
     def _net_file(self):
         from topotrack.simulation.network import build_intersection_network
 
+        (self.tmp / "net").mkdir(exist_ok=True)
         return build_intersection_network(self.tmp / "net")
 
     def _file(self):
@@ -665,11 +698,15 @@ CALLS = {
     "behavior_model.BehaviorModels": lambda fx: {"models": list(fx.models.models.values()),
                                                  "params": dict(fx.models.params)},
     "behavior_model.fit_behavior_model": lambda fx: {"features": "summary"},
+    "behavior_model.BehaviorModels.from_arrays": lambda fx: {"arrays": fx.models.to_arrays()},
     "features.BinnedDiagram.bin_indices": lambda fx: {"diagram": fx.diagrams["speed"][0]},
     "features.BinnedDiagram.fit_transform": lambda fx: {"X": fx.diagrams["speed"]},
     "features.BinnedDiagram.transform": lambda fx: {"X": fx.diagrams["speed"]},
     "features.BinnedDiagram.to_images": lambda fx: {"counts": fx.counts},
     "features.check_diagrams": lambda fx: {"X": fx.diagrams["speed"]},
+    "distances.check_matching": lambda fx: {"matching": fx.stability[3],
+                                            "n_a": len(fx.stability[1]),
+                                            "n_b": len(fx.stability[2])},
     "models.check_counts": lambda fx: {"X": fx.counts},
     "models.class_log_likelihood": lambda fx: {"model": fx.poisson, "X": fx.counts},
     "report.Claim": lambda fx: {"key": "fuzz.works", "section": "Sec. I", "paper": "it works",
@@ -681,6 +718,8 @@ CALLS = {
     "reproduce.NotebookSpec": lambda fx: _fields(__import__(
         "topotrack.reproduce", fromlist=["x"]).list_notebooks()[0]),
     "reproduce.find_notebook": lambda fx: {"name": "01"},
+    "reproduce.NotebookSpec.from_path": lambda fx: {"path": str(__import__(
+        "topotrack.reproduce", fromlist=["x"]).list_notebooks()[0].path)},
     "reproduce.strip_outputs": lambda fx: {"nb": __import__("nbformat").read(
         str(__import__("topotrack.reproduce", fromlist=["x"]).list_notebooks()[0].path),
         as_version=4)},
@@ -723,6 +762,7 @@ CALLS = {
         "X": fx.diagrams["speed"]},
     "experiments.baselines.PersistenceImages.transform": lambda fx: {"X": fx.diagrams["speed"]},
     "experiments.baselines.StatisticsFeatures": lambda fx: {"signals": fx.signals},
+    "experiments.baselines.ImageFeatures": lambda fx: {"diagrams": fx.diagrams},
     "experiments.baselines.summary_statistics": lambda fx: {"signals": fx.signals},
     "experiments.baselines.baseline_curves": lambda fx: {
         "signals": fx.signals, "diagrams": fx.diagrams, "y": fx.y, "splits": fx.splits},
@@ -777,7 +817,15 @@ CALLS = {
     "experiments.evaluation.summarize": lambda fx: {"records": fx.records},
     "experiments.intersection_trial.TrialRun": lambda fx: _fields(fx.runs["kinematic"]),
     "experiments.intersection_trial.case_moments": lambda fx: {"trial": fx.trial[0],
-                                                               "runs": fx.runs},
+                                                               "runs": fx.case_runs},
+    "experiments.behavior_training.training_filter": lambda fx: {
+        "xy": fx.data.positions[fx.keep][:3, :10, :2], "v_true": np.full((3, 10), 10.0),
+        "sensor": fx.trial[3], "motion": __import__("topotrack.experiments.scenario",
+                                                   fromlist=["x"]).default_motion(),
+        "rng": _rng()},
+    "experiments.windows.window_length_curve": lambda fx: {
+        "signals": fx.signals["speed"], "y": fx.y, "lengths": (5, 10), "n_runs": 2,
+        "test_size": 4},
     "experiments.intersection_trial.stop_time": lambda fx: {"trial": fx.trial[0]},
     "experiments.intersection_trial.track_trial": lambda fx: dict(zip(
         ("trial", "keep", "scans", "sensor"), fx.trial, strict=True)),
@@ -819,7 +867,7 @@ CALLS = {
         "counts": fx.counts, "y": fx.y, "c": 0, "binner": fx.binner,
         "names": fx.data.target_names},
     "plotting.classifier_figures.binning_study_figure": lambda fx: {
-        "study": fx.study, "n_folds": 2, "n_train": int(fx.splits.pool.size)},
+        "study": fx.quantile_study, "n_folds": 2, "n_train": int(fx.splits.pool.size)},
     "plotting.classifier_figures.calibration_figure": lambda fx: {"curves": fx.curves},
     "plotting.classifier_figures.class_parameters_figure": lambda fx: {
         "values": fx.fitted["poisson"].rate_, "binner": fx.binner,
@@ -836,7 +884,8 @@ CALLS = {
     "plotting.classifier_figures.study_figure": lambda fx: {"rows": fx.study_rows},
     "plotting.classifiers.feature_label": lambda fx: {"features": "speed"},
     "plotting.classifiers.plot_baselines": lambda fx: {
-        "summary": fx.baseline_summary, "feature_sets": ["speed_stats", "speed_image"]},
+        "summary": fx.baseline_summary, "feature_sets": [("speed_stats", "logistic"),
+                                                          ("speed_image", "logistic")]},
     "plotting.classifiers.plot_learning_curves": lambda fx: {"summary": fx.summary,
                                                              "features": "speed"},
     "plotting.classifiers.plot_profiles": lambda fx: {"times": fx.data.times[1:60],
@@ -877,6 +926,8 @@ yet: its API is being refactored, and the names it lacks are listed as not reach
 INSTANCES = {
     "features.BinnedDiagram": lambda fx: fx.binner,
     "models.PoissonNB": lambda fx: fx.poisson,
+    "behavior_model.BehaviorModel": lambda fx: fx.models.get(features="persistence",
+                                                             window=10.0),
     "experiments.baselines.PersistenceImages": lambda fx: __import__(
         "topotrack.experiments.baselines", fromlist=["x"]).PersistenceImages(
             resolution=4).fit(fx.diagrams["speed"]),
@@ -889,6 +940,9 @@ for _label in ("log_likelihood", "predict", "predict_joint_log_proba", "predict_
     CALLS[f"models.PoissonNB.{_label}"] = lambda fx: {"X": fx.counts}
 CALLS["models.PoissonNB.score"] = lambda fx: {"X": fx.counts, "y": fx.y}
 CALLS["features.BinnedDiagram.get_feature_names_out"] = lambda fx: {}
+for _label in ("log_likelihood", "predict_proba", "tempered_log_likelihood", "transform"):
+    CALLS[f"behavior_model.BehaviorModel.{_label}"] = lambda fx: {
+        "speeds": fx.signals["speed"][:, :21]}  # the 10 s model at 2 Hz: 21 speeds
 
 
 def _methods(instance):
