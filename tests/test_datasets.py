@@ -172,9 +172,9 @@ def test_best_threshold_error_equals_brute_force():
 
 
 def test_best_threshold_error_bad_input():
-    with pytest.raises(ValueError, match="values and target must be 1-D"):
+    with pytest.raises(ValueError, match=r"^target must have one label per value, shape \(2,\)"):
         datasets.best_threshold_error([1.0, 2.0], [0])
-    with pytest.raises(ValueError, match="values must be finite"):
+    with pytest.raises(ValueError, match=r"^values must hold finite numbers, got nan at index 1"):
         datasets.best_threshold_error([1.0, np.nan], [0, 1])
     with pytest.raises(ValueError, match="target must hold 0/1 labels"):
         datasets.best_threshold_error([1.0, 2.0], [0, 2])

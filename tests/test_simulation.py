@@ -108,9 +108,9 @@ def test_networks_are_reproducible(tmp_path):
 def test_network_bad_arguments(tmp_path):
     with pytest.raises(ValueError, match="n_junctions must be an integer >= 3, got 2"):
         build_grid_network(tmp_path, n_junctions=2)
-    with pytest.raises(ValueError, match="block_length must be a positive number, got -1"):
+    with pytest.raises(ValueError, match=r"^block_length must be a finite number > 0, got -1$"):
         build_grid_network(tmp_path, block_length=-1)
-    with pytest.raises(ValueError, match="approach_length must be a positive number"):
+    with pytest.raises(ValueError, match=r"^approach_length must be a finite number > 0, got 0$"):
         build_intersection_network(tmp_path, approach_length=0)
 
 

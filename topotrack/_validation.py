@@ -36,6 +36,7 @@ __all__ = [
     "check_bool",
     "check_generator",
     "check_increasing",
+    "check_instance",
     "check_integer",
     "check_integer_array",
     "check_json",
@@ -224,6 +225,22 @@ numpy.random.default_rng(seed)), got 0
         raise ParameterError(f"{name} must be a numpy.random.Generator (e.g. "
                              f"numpy.random.default_rng(seed)), got {_got(rng)}")  # fmt: skip
     return rng
+
+
+def check_instance(value, name, types, what):
+    """Return ``value`` if it is an instance of ``types``; ``what`` says what it must be
+    (where such an object comes from), e.g. ``"a HeldOutSplits (from held_out_splits)"``.
+
+    Examples
+    --------
+    >>> check_instance(None, "splits", tuple, "a tuple (from somewhere)")
+    Traceback (most recent call last):
+    ...
+    topotrack._validation.ParameterError: splits must be a tuple (from somewhere), got NoneType None
+    """
+    if not isinstance(value, types):
+        raise ParameterError(f"{name} must be {what}, got {_got(value)}")
+    return value
 
 
 def check_positive(value, name, *, allow_inf=False):

@@ -36,7 +36,9 @@ from topotrack._validation import (
     check_integer,
     check_json,
     check_positive,
+    check_real,
     check_record,
+    check_seed,
 )
 
 __all__ = ["FEATURE_KINDS", "BehaviorModel", "BehaviorModels", "fit_behavior_model"]
@@ -107,6 +109,24 @@ class BehaviorModel:
     binning: dict | None = None
     metrics: dict = field(default_factory=dict)
 
+    def __post_init__(self):
+        if self.features not in FEATURE_KINDS:
+            raise ParameterError(f"features must be one of {FEATURE_KINDS}, got "
+                                 f"{self.features!r}")  # fmt: skip
+        check_positive(self.window, "window")
+        check_positive(self.frame_rate, "frame_rate")
+        check_integer(self.n_samples, "n_samples", minimum=1)
+        check_array(self.coef, "coef", ndim=1, min_size=1)
+        check_real(self.intercept, "intercept")
+        check_positive(self.temperature, "temperature")
+        if self.features == "persistence":
+            check_record(self.binning, "binning", keys=("alpha0", "alpha1", "beta", "r_v",
+                                                        "r_h", "zero_row"))
+        elif self.binning is not None:
+            raise ParameterError(f"binning must be None for features={self.features!r}, got "
+                                 f"{self.binning!r}"[:200])  # fmt: skip
+        check_record(self.metrics, "metrics")
+
     @property
     def key(self):
         """``"<features>_w<window>"``, e.g. ``"persistence_w10"``."""
@@ -130,10 +150,10 @@ class BehaviorModel:
 
     def transform(self, speeds):
         """Feature vectors (n, n_features) of speed windows (n, ``n_samples``)."""
-        s = np.asarray(speeds, dtype=float)
+        s = check_array(speeds, "speeds", allow_nan=True, allow_inf=True)
         if s.ndim == 1:
             s = s[None, :]
-        if s.ndim != 2 or s.shape[1] != self.n_samples:
+        if s.ndim != 2 or s.shape[1] != self.n_samples or s.shape[0] == 0:
             raise ValueError(
                 f"speeds must have shape (n, {self.n_samples}) for the {self.key} model "
                 f"({self.window:g} s at {self.frame_rate:g} Hz), got {np.shape(speeds)}"
@@ -219,6 +239,9 @@ def fit_behavior_model(speeds, y, train, *, features, window, frame_rate, seed=0
     if features not in FEATURE_KINDS:
         raise ValueError(f"features must be one of {FEATURE_KINDS}, got {features!r}")
     speeds = check_array(speeds, "speeds", ndim=2)
+    if speeds.shape[0] < 2 or speeds.shape[1] < 1:
+        raise ParameterError(f"speeds must hold at least 2 windows (training and held-out) of "
+                             f"at least 1 speed, got shape {speeds.shape}")  # fmt: skip
     labels = check_array(y, "y", shape=(len(speeds),))
     if not np.all((labels == 0) | (labels == 1)):
         bad = float(labels[(labels != 0) & (labels != 1)][0])
@@ -237,7 +260,7 @@ def fit_behavior_model(speeds, y, train, *, features, window, frame_rate, seed=0
         )
     window = check_positive(window, "window")
     frame_rate = check_positive(frame_rate, "frame_rate")
-    check_integer(seed, "seed", minimum=0)
+    check_seed(seed, sklearn=True)
     r_v = check_integer(r_v, "r_v", minimum=1)
     r_h = check_integer(r_h, "r_h", minimum=1)
     logistic_alpha = check_positive(logistic_alpha, "logistic_alpha")
@@ -256,7 +279,15 @@ def fit_behavior_model(speeds, y, train, *, features, window, frame_rate, seed=0
     mu = X[train].mean(axis=0)
     sd = X[train].std(axis=0)
     sd[sd == 0] = 1.0
-    clf = logistic_regression(seed=seed, alpha=logistic_alpha).fit((X[train] - mu) / sd, y[train])
+    try:
+        clf = logistic_regression(seed=seed, alpha=logistic_alpha).fit((X[train] - mu) / sd,
+                                                                       y[train])
+    except ValueError as err:  # SGD's "Floating-point under-/overflow occurred at epoch ..."
+        if "overflow" not in str(err):
+            raise
+        raise ParameterError(f"logistic_alpha must be small enough for the SGD fit to stay "
+                             f"finite on standardized features, got {logistic_alpha!r} "
+                             f"({err})") from err
     coef = clf.coef_[0] / sd
     intercept = float(clf.intercept_[0] - np.sum(clf.coef_[0] * mu / sd))
     n_samples = speeds.shape[1]
@@ -300,7 +331,7 @@ class BehaviorModels:
 
     def get(self, *, features="persistence", window=10.0):
         """The model for ``features`` and ``window`` seconds; ValueError if none was fitted."""
-        key = f"{features}_w{float(window):g}"
+        key = f"{features}_w{check_positive(window, 'window'):g}"
         if key not in self.models:
             raise ValueError(
                 f"no behavior model for features={features!r}, window={window!r} s; the "
@@ -328,6 +359,7 @@ class BehaviorModels:
     @classmethod
     def from_arrays(cls, arrays):
         """Inverse of :meth:`to_arrays`."""
+        check_record(arrays, "arrays", keys=("meta",))
         try:
             meta = json.loads(str(np.asarray(arrays["meta"]).reshape(-1)[0]))
             models = [

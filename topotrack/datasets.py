@@ -30,7 +30,15 @@ import zipfile
 
 import numpy as np
 
-from topotrack._validation import ParameterError, check_json, check_path, check_record
+from topotrack._validation import (
+    ParameterError,
+    check_array,
+    check_increasing,
+    check_json,
+    check_labels,
+    check_path,
+    check_record,
+)
 
 __all__ = [
     "BEHAVIOR_FILE",
@@ -116,6 +124,7 @@ def write_npz(path, arrays):
     Examples
     --------
     >>> import tempfile
+    >>> from pathlib import Path
     >>> with tempfile.TemporaryDirectory() as d:
     ...     write_npz(Path(d) / "a.npz", {"x": np.arange(3)})
     ...     a = file_sha256(Path(d) / "a.npz")
@@ -123,7 +132,18 @@ def write_npz(path, arrays):
     ...     a == file_sha256(Path(d) / "b.npz")
     True
     """
-    _write_npz(check_path(path), arrays)
+    path = check_path(path)
+    if not isinstance(arrays, dict) or not arrays:
+        raise ParameterError(f"arrays must be a non-empty dict of name -> array, got "
+                             f"{type(arrays).__name__}")  # fmt: skip
+    for name, value in arrays.items():
+        if not isinstance(name, str) or not name:
+            raise ParameterError(f"arrays must be keyed by non-empty str names, got {name!r}")
+        if np.asarray(value).dtype.kind not in "biufcUS":
+            raise ParameterError(f"arrays[{name!r}] must hold numbers, bools or strings (no "
+                                 f"objects: the file is read without pickle), got dtype "
+                                 f"{np.asarray(value).dtype}")  # fmt: skip
+    _write_npz(path, arrays)
 
 
 def _read_manifest(folder):
@@ -139,6 +159,12 @@ def _write_manifest(folder, manifest):
     )
 
 
+def _check_key(key):
+    if not isinstance(key, str) or not key:
+        raise ParameterError(f"key must be a non-empty str, got {type(key).__name__} {key!r}")
+    return key
+
+
 def update_manifest_section(key, section, data_dir=None):
     """Set the top-level ``key`` of ``<data_dir>/manifest.json`` to ``section`` (a JSON dict).
 
@@ -147,8 +173,7 @@ def update_manifest_section(key, section, data_dir=None):
     section; :func:`write_behavior_dataset` keeps such sections.
     Returns the whole manifest.
     """
-    if not isinstance(key, str) or not key:
-        raise ParameterError(f"key must be a non-empty str, got {type(key).__name__} {key!r}")
+    key = _check_key(key)
     if key in _DATASET_KEYS:
         raise ValueError(f"key must not be one of the data set's own keys {_DATASET_KEYS}, "
                          f"got {key!r}")  # fmt: skip
@@ -163,6 +188,7 @@ def update_manifest_section(key, section, data_dir=None):
 
 def read_manifest_section(key, data_dir=None):
     """The top-level ``key`` of the manifest; ``FileNotFoundError`` if it is absent."""
+    key = _check_key(key)
     folder = data_folder(data_dir)
     manifest = _read_manifest(folder)
     if key not in manifest:
@@ -182,6 +208,7 @@ def verify_manifest_file(key, data_dir=None):
     Examples
     --------
     >>> import tempfile
+    >>> from pathlib import Path
     >>> with tempfile.TemporaryDirectory() as d:
     ...     _ = (Path(d) / "m.bin").write_bytes(b"abc")
     ...     _ = update_manifest_section("model", {"file": "m.bin", "sha256": file_sha256(
@@ -456,8 +483,13 @@ def max_speed_threshold_accuracy(positions, times, target):
     >>> max_speed_threshold_accuracy(p, t, np.array([0, 1]))
     1.0
     """
-    positions = np.asarray(positions, dtype=np.float64)
-    v = np.linalg.norm(np.diff(positions, axis=1), axis=2) / np.diff(np.asarray(times))
+    positions = check_array(positions, "positions", ndim=3)
+    times = check_increasing(times, "times", min_size=2)
+    if positions.shape[1] != times.size or positions.shape[2] not in (2, 3) or \
+            positions.shape[0] == 0:
+        raise ParameterError(f"positions must have shape (n_paths >= 1, {times.size}, 2 or 3) "
+                             f"for {times.size} times, got shape {positions.shape}")  # fmt: skip
+    v = np.linalg.norm(np.diff(positions, axis=1), axis=2) / np.diff(times)
     n_wrong = _fewest_threshold_errors(v.max(axis=1), target, direction="greater")
     return float((v.shape[0] - n_wrong) / v.shape[0])
 
@@ -496,18 +528,16 @@ def best_threshold_error(values, target, *, direction="both"):
     >>> best_threshold_error([1.0, 1.0], [0, 1])  # a tie cannot be cut
     0.5
     """
-    return float(_fewest_threshold_errors(values, target, direction=direction)
-                 / np.asarray(values).size)  # fmt: skip
+    n = check_array(values, "values", ndim=1).size
+    return float(_fewest_threshold_errors(values, target, direction=direction) / max(n, 1))
 
 
 def _fewest_threshold_errors(values, target, *, direction):
-    x = np.asarray(values, dtype=np.float64)
-    y = np.asarray(target)
-    if x.ndim != 1 or y.shape != x.shape or x.size == 0:
-        raise ValueError(f"values and target must be 1-D of one length >= 1, got shapes "
-                         f"{x.shape} and {y.shape}")  # fmt: skip
-    if not np.all(np.isfinite(x)):
-        raise ValueError("values must be finite")
+    x = check_array(values, "values", ndim=1, min_size=1)
+    y = check_labels(target, "target")
+    if y.shape != x.shape:
+        raise ParameterError(f"target must have one label per value, shape {x.shape}, got "
+                             f"shape {y.shape}")  # fmt: skip
     if not np.isin(y, (0, 1)).all():
         raise ValueError(f"target must hold 0/1 labels, got {np.unique(y)!r}")
     if direction not in ("both", "greater"):
@@ -538,6 +568,7 @@ def driver_param_separability(data):
         :func:`best_threshold_error` (both directions) of every field of
         ``data.driver_params``, in their order.
     """
+    data = check_record(data, "data", keys=("driver_params", "target"))
     params = data["driver_params"]
     return {name: best_threshold_error(params[name], data["target"])
             for name in params.dtype.names}  # fmt: skip

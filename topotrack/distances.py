@@ -37,13 +37,51 @@ from topotrack._matching import (
     lower_bound,
     reduced_costs,
 )
+from topotrack._validation import ParameterError, check_array, check_integer
 
-__all__ = ["bottleneck", "wasserstein"]
+__all__ = ["bottleneck", "check_matching", "wasserstein"]
 
 
 # --------------------------------------------------------------------------------------------
 # Validation and splitting
 # --------------------------------------------------------------------------------------------
+
+
+def check_matching(matching, n_a, n_b, *, name="matching"):
+    """``matching`` as a (K, 3) float array of rows ``[i, j, d]`` between diagrams of ``n_a``
+    and ``n_b`` points: ``i`` an index of ``a`` or -1, ``j`` of ``b`` or -1 (whole
+    numbers), ``d`` a distance >= 0 (``inf`` allowed): what :func:`bottleneck` and
+    :func:`wasserstein` return with ``matching=True``.
+
+    Examples
+    --------
+    >>> check_matching([[0, -1, 0.5]], 1, 0)
+    array([[ 0. , -1. ,  0.5]])
+    >>> check_matching([[0, 3, 0.5]], 1, 2)
+    Traceback (most recent call last):
+    ...
+    topotrack._validation.ParameterError: matching[:, 1] must hold indices of b (0 to 1) or -1, \
+got 3.0 in row 0
+    """
+    n_a, n_b = check_integer(n_a, "n_a", minimum=0), check_integer(n_b, "n_b", minimum=0)
+    m = check_array(matching, name, allow_inf=True)
+    if m.size == 0:
+        m = m.reshape(0, 3)
+    if m.ndim != 2 or m.shape[1] != 3:
+        raise ParameterError(f"{name} must have shape (K, 3), rows [i, j, d], got shape "
+                             f"{m.shape}")  # fmt: skip
+    for col, n, side in ((0, n_a, "a"), (1, n_b, "b")):
+        idx = m[:, col]
+        bad = ~np.isfinite(idx) | (idx != np.round(idx)) | (idx < -1) | (idx >= n)
+        if bad.any():
+            k = int(np.argmax(bad))
+            raise ParameterError(f"{name}[:, {col}] must hold indices of {side} (0 to {n - 1}) "
+                                 f"or -1, got {float(idx[k])!r} in row {k}")  # fmt: skip
+    if (m[:, 2] < 0).any() or np.isnan(m[:, 2]).any():
+        k = int(np.argmax(~(m[:, 2] >= 0)))
+        raise ParameterError(f"{name}[:, 2] must hold distances >= 0, got {float(m[k, 2])!r} in "
+                             f"row {k}")  # fmt: skip
+    return m
 
 
 def _as_diagram(a, name):

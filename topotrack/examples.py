@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from topotrack._validation import check_integer
+from topotrack._validation import check_integer, check_positive
 
 __all__ = ["FREEWAY_CONTROL_POINTS", "freeway_speed_profiles", "critical_points"]
 
@@ -73,8 +73,7 @@ def freeway_speed_profiles(*, n_samples=361, duration=360.0):
     True
     """
     check_integer(n_samples, "n_samples", minimum=2)
-    if not np.isfinite(duration) or duration <= 0:
-        raise ValueError(f"duration must be a positive finite number, got {duration!r}")
+    duration = check_positive(duration, "duration")
     times = np.linspace(0.0, duration, n_samples)
     profiles = {}
     for name, points in FREEWAY_CONTROL_POINTS.items():

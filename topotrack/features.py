@@ -33,7 +33,7 @@ from scipy import sparse
 from sklearn.base import BaseEstimator, TransformerMixin
 from sklearn.utils.validation import check_is_fitted
 
-from topotrack._validation import ParameterError
+from topotrack._validation import ParameterError, check_array
 
 __all__ = ["skew", "unskew", "SublevelDiagrams", "BinnedDiagram", "check_diagram", "check_diagrams"]
 
@@ -268,7 +268,7 @@ class SublevelDiagrams(TransformerMixin, BaseEstimator):
         from topotrack.persistence import sublevel_diagrams
 
         self._check_params()
-        return sublevel_diagrams(X, augmented=self.augmented, essential=self.essential)
+        return sublevel_diagrams(X, augmented=self.augmented, essential=self.essential, name="X")
 
     def _check_params(self):
         if not isinstance(self.augmented, bool | np.bool_):
@@ -592,6 +592,7 @@ class BinnedDiagram(TransformerMixin, BaseEstimator):
         """Reshape feature rows ``(n, r_v * r_h)`` to images ``(n, r_v, r_h)``."""
         check_is_fitted(self)
         counts = counts.toarray() if sparse.issparse(counts) else np.asarray(counts)
+        check_array(counts, "counts")  # real and finite (the dtype is kept)
         if counts.ndim != 2 or counts.shape[1] != self.n_features_out_:
             raise ValueError(
                 f"counts must have shape (n, {self.n_features_out_}) (r_v * r_h = "

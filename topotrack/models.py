@@ -32,7 +32,14 @@ from sklearn.utils._param_validation import Interval
 from sklearn.utils.multiclass import check_classification_targets
 from sklearn.utils.validation import check_is_fitted, validate_data
 
-from topotrack._validation import check_integer, check_positive, check_real, check_seed
+from topotrack._validation import (
+    ParameterError,
+    check_integer,
+    check_labels,
+    check_positive,
+    check_real,
+    check_seed,
+)
 
 __all__ = [
     "MODEL_NAMES",
@@ -258,9 +265,22 @@ class PoissonNB(ClassifierMixin, BaseEstimator):
 
     def _check_X(self, X):
         check_is_fitted(self)
-        X = validate_data(self, X, dtype=np.float64, reset=False)
+        try:
+            X = validate_data(self, X, dtype=np.float64, reset=False)
+        except ValueError as err:  # scikit-learn's words, with the argument named
+            raise ValueError(f"X must be a 2-D array of bin counts, one row per sample: "
+                             f"{err}") from err
         _check_count_values(X, "X")
         return X
+
+    def score(self, X, y, sample_weight=None):
+        """Mean accuracy on ``X`` against the labels ``y`` (scikit-learn's ``score``)."""
+        X = self._check_X(X)
+        y = check_labels(y)
+        if y.shape != (X.shape[0],):
+            raise ParameterError(f"y must hold one label per row of X ({X.shape[0]}), got "
+                                 f"shape {y.shape}")  # fmt: skip
+        return super().score(X, y, sample_weight=sample_weight)
 
     def log_likelihood(self, X):
         """Per-class log-likelihoods :math:`\\log p(\\mathbf{x} \\mid c)`, exact.
@@ -551,6 +571,9 @@ def class_log_likelihood(model, X, *, class_prior=None):
     >>> np.round(class_log_likelihood(models["multinomial"], [[1, 1]]), 3)
     array([[-1.52, -1.52]])
     """
+    if not (hasattr(model, "fit") and hasattr(model, "get_params")):
+        raise ParameterError(f"model must be a fitted scikit-learn classifier or pipeline, got "
+                             f"{type(model).__name__} {model!r}"[:200])  # fmt: skip
     if isinstance(model, Pipeline):
         if len(model.steps) > 1:
             X = model[:-1].transform(X)

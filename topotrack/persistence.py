@@ -351,7 +351,7 @@ def sublevel_diagram(values, *, augmented=False, essential="max"):
     return rows
 
 
-def sublevel_diagrams(batch, *, augmented=False, essential="max"):
+def sublevel_diagrams(batch, *, augmented=False, essential="max", name="batch"):
     r"""0-dimensional sublevel-set persistence diagrams of many signals.
 
     The same diagram as :func:`sublevel_diagram` for each signal, computed in one
@@ -367,6 +367,8 @@ def sublevel_diagrams(batch, *, augmented=False, essential="max"):
         See :func:`sublevel_diagram`.
     essential : {"max", "inf", "drop"}, default="max"
         See :func:`sublevel_diagram`.
+    name : str, default="batch"
+        The argument's name in error messages (a caller passes its own, e.g. ``"X"``).
 
     Returns
     -------
@@ -396,9 +398,9 @@ def sublevel_diagrams(batch, *, augmented=False, essential="max"):
     """
     aug, mode = _check_options(augmented, essential)
     if isinstance(batch, np.ndarray):
-        flat, offsets = _flatten_array(batch)
+        flat, offsets = _flatten_array(batch, name)
     else:
-        flat, offsets = _flatten_list(batch)
+        flat, offsets = _flatten_list(batch, name)
     if offsets.shape[0] == 1:
         return []
     rows, counts = _batch_pairs(flat, offsets, aug, mode)
@@ -406,37 +408,37 @@ def sublevel_diagrams(batch, *, augmented=False, essential="max"):
     return [rows[bounds[s] : bounds[s + 1]] for s in range(counts.shape[0])]
 
 
-def _flatten_array(batch):
+def _flatten_array(batch, name):
     if batch.dtype == object or not (
         np.issubdtype(batch.dtype, np.integer) or np.issubdtype(batch.dtype, np.floating)
     ):
-        raise TypeError(f"batch must hold real numbers; got dtype {batch.dtype}")
+        raise TypeError(f"{name} must hold real numbers; got dtype {batch.dtype}")
     if batch.ndim != 2:
         raise ValueError(
-            f"batch must be a 2-D array (one signal per row) or a list of 1-D arrays; "
+            f"{name} must be a 2-D array (one signal per row) or a list of 1-D arrays; "
             f"got an array of shape {batch.shape}"
         )
     n_signals, length = batch.shape
     if n_signals > 0 and length == 0:
-        raise ValueError(f"batch signals must hold at least one sample; got shape {batch.shape}")
+        raise ValueError(f"{name} signals must hold at least one sample; got shape {batch.shape}")
     flat = np.ascontiguousarray(batch, dtype=np.float64).reshape(-1)
-    _check_finite(flat.reshape(batch.shape), "batch")
+    _check_finite(flat.reshape(batch.shape), name)
     offsets = np.arange(n_signals + 1, dtype=np.int64) * length
     return flat, offsets
 
 
-def _flatten_list(batch):
+def _flatten_list(batch, name):
     if isinstance(batch, str | bytes) or isinstance(batch, numbers.Number):
         raise TypeError(
-            f"batch must be a 2-D array or a sequence of 1-D arrays; got {type(batch).__name__}"
+            f"{name} must be a 2-D array or a sequence of 1-D arrays; got {type(batch).__name__}"
         )
     try:
-        signals = [_as_signal(x, f"batch[{j}]") for j, x in enumerate(batch)]
+        signals = [_as_signal(x, f"{name}[{j}]") for j, x in enumerate(batch)]
     except TypeError as err:
-        if "batch[" in str(err):
+        if f"{name}[" in str(err):
             raise
         raise TypeError(
-            f"batch must be a 2-D array or a sequence of 1-D arrays; got {type(batch).__name__}"
+            f"{name} must be a 2-D array or a sequence of 1-D arrays; got {type(batch).__name__}"
         ) from err
     lengths = np.array([x.shape[0] for x in signals], dtype=np.int64)
     offsets = np.concatenate(([0], np.cumsum(lengths))).astype(np.int64)

@@ -118,7 +118,7 @@ def _check_notebook(notebook):
 
 
 def _check_claims(claims):
-    if isinstance(claims, (str, bytes, Claim)):
+    if isinstance(claims, (str, bytes, Claim)) or not hasattr(claims, "__iter__"):
         raise TypeError(f"claims must be a sequence of Claim, got {type(claims).__name__}")
     claims = list(claims)
     if not claims:

@@ -315,6 +315,14 @@ def relative_paths(text, prefixes=None):
     >>> relative_paths("PosixPath('/srv/repo'), /srv/repos", [("/srv/repo/", "")])
     "PosixPath('.'), /srv/repos"
     """
+    if not isinstance(text, str):
+        raise ParameterError(f"text must be a str, got {type(text).__name__} {text!r}"[:200])
+    if prefixes is not None:
+        prefixes = list(prefixes) if not isinstance(prefixes, (str, bytes)) else [prefixes]
+        if not all(isinstance(p, (tuple, list)) and len(p) == 2 and all(
+                isinstance(x, str) for x in p) for p in prefixes):
+            raise ParameterError(f"prefixes must be (prefix, replacement) pairs of str, got "
+                                 f"{prefixes!r}"[:200])  # fmt: skip
     for prefix, replacement in machine_prefixes() if prefixes is None else prefixes:
         text = text.replace(prefix, replacement)
         # the folder itself, not followed by more of a name: /srv/repo -> "."
@@ -340,6 +348,9 @@ def strip_outputs(nb):
     relative (:func:`relative_paths`), so a committed notebook shows no path of
     the machine that ran it.
     """
+    if not (hasattr(nb, "metadata") and hasattr(nb, "cells")):
+        raise ParameterError(f"nb must be a notebook (nbformat.NotebookNode), got "
+                             f"{type(nb).__name__}")  # fmt: skip
     prefixes = machine_prefixes()
     for key in ("papermill", "widgets"):
         nb.metadata.pop(key, None)

@@ -5,8 +5,9 @@ folder of the caller's choice; the files are reproducible byte for byte (SUMO's
 dated header comment is removed).
 """
 
+import re
 
-from topotrack._validation import check_integer, check_path
+from topotrack._validation import ParameterError, check_integer, check_path, check_positive
 
 from ._sumo import run_tool, strip_header
 
@@ -14,12 +15,6 @@ __all__ = ["build_grid_network", "build_intersection_network", "INTERSECTION_TLS
 
 INTERSECTION_TLS = "C"
 """Id of the traffic light (and junction) at the centre of the intersection network."""
-
-
-def _positive(name, value):
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or not value > 0:
-        raise ValueError(f"{name} must be a positive number, got {value!r}")
-    return float(value)
 
 
 def build_grid_network(
@@ -53,10 +48,14 @@ def build_grid_network(
         The network file.
     """
     n = check_integer(n_junctions, "n_junctions", minimum=3)
-    length = _positive("block_length", block_length)
+    length = check_positive(block_length, "block_length")
     lanes = check_integer(lanes, "lanes", minimum=1)
-    speed = _positive("speed", speed)
-    out = check_path(directory, "directory") / f"{name}.net.xml"
+    speed = check_positive(speed, "speed")
+    if not isinstance(name, str) or not re.fullmatch(r"[A-Za-z0-9_.-]+", name):
+        raise ParameterError(f"name must be a plain file name stem, got {name!r}")
+    directory = check_path(directory, "directory")
+    directory.mkdir(parents=True, exist_ok=True)
+    out = directory / f"{name}.net.xml"
     run_tool(
         "netgenerate",
         [
@@ -89,11 +88,14 @@ def build_intersection_network(
     pathlib.Path
         The network file ``<directory>/<name>.net.xml``.
     """
-    a = _positive("approach_length", approach_length)
-    e = _positive("exit_length", exit_length)
+    a = check_positive(approach_length, "approach_length")
+    e = check_positive(exit_length, "exit_length")
     lanes = check_integer(lanes, "lanes", minimum=1)
-    speed = _positive("speed", speed)
+    speed = check_positive(speed, "speed")
+    if not isinstance(name, str) or not re.fullmatch(r"[A-Za-z0-9_.-]+", name):
+        raise ParameterError(f"name must be a plain file name stem, got {name!r}")
     directory = check_path(directory, "directory")
+    directory.mkdir(parents=True, exist_ok=True)
     nodes = directory / f"{name}.nod.xml"
     edges = directory / f"{name}.edg.xml"
     ends = {"W": (-a, 0.0), "E": (e, 0.0), "N": (0.0, e), "S": (0.0, -e)}

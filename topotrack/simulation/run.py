@@ -19,11 +19,18 @@ The recipe, end to end (every random choice drawn from one ``seed``):
    ``getPosition3D`` is recorded, and after its last sample it is removed.
 """
 
+import re
 from pathlib import Path
 
 import numpy as np
 
-from topotrack._validation import check_integer, check_n_jobs, check_path, check_seed
+from topotrack._validation import (
+    ParameterError,
+    check_integer,
+    check_n_jobs,
+    check_path,
+    check_seed,
+)
 
 from ._sumo import LIBSUMO_LOCK, scratch_folder, sumo_binary, sumo_home, sumo_version
 from .drivers import CLASS_NAMES, DRIVER_VARIANTS, draw_driver_params, vtype_xml
@@ -86,6 +93,13 @@ def behavior_sumo_options(step_length=STEP_LENGTH):
 def write_sumo_config(path, net_file, options):
     """Write a ``.sumocfg`` naming ``net_file`` (relative to it) and ``options``."""
     path, net_file = check_path(path), check_path(net_file, "net_file")
+    options = list(options) if isinstance(options, (list, tuple)) else options
+    if not isinstance(options, list) or not all(
+            isinstance(o, (tuple, list)) and len(o) == 2 and isinstance(o[0], str)
+            and re.fullmatch(r"[A-Za-z0-9_.-]+", o[0]) and not set('"<>&') & set(str(o[1]))
+            for o in options):
+        raise ParameterError(f"options must be (name, value) pairs of SUMO options (plain "
+                             f"names, values without quotes or <>&), got {options!r}"[:200])
     lines = [
         '<?xml version="1.0" encoding="UTF-8"?>',
         "<configuration>",
