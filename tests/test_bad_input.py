@@ -508,7 +508,8 @@ def _path_calls(tmp_path):
         ("path", lambda p: reproduce.NotebookSpec.from_path(p)),
         ("figure_dir", lambda p: reproduce.reproduce(figure_dir=p)),
         ("build_dir", lambda p: reproduce.reproduce(build_dir=p)),
-        ("figure_dir", lambda p: save_figure(None, "x", p)),
+        ("figure_dir", lambda p: save_figure(__import__("matplotlib.figure").figure.Figure(),
+                                             "x", p)),
         ("cache_dir", lambda p: monte_carlo(run_intersection_trial, grid={"sigma_angle": [1e-4]},
                                             n_trials=1, cache_dir=p, progress=False)),
         ("csv_path", lambda p: monte_carlo(run_intersection_trial, grid={"sigma_angle": [1e-4]},
@@ -771,3 +772,95 @@ def test_the_valid_neighbours_of_the_odd_inputs_still_work(tmp_path):
 
     assert parse_tracker("behavior-w0.5") == ("behavior", "persistence", 0.5)
     assert list_notebooks(tmp_path) == []
+
+
+# ----------------------------------- what the extended fuzz reached (benchmarks/fuzz_api.py)
+
+
+def _tiny():
+    """Twelve short signals of two classes, their diagrams, splits and a fitted binner."""
+    from topotrack.experiments.splits import held_out_splits
+    from topotrack.features import BinnedDiagram
+    from topotrack.persistence import sublevel_diagrams
+
+    rng = np.random.default_rng(0)
+    y = np.arange(12) % 2
+    signals = 10.0 + np.cumsum(rng.normal(0, 1 + y[:, None], (12, 30)), axis=1)
+    diagrams = sublevel_diagrams(signals, augmented=True)
+    binner = BinnedDiagram(r_v=3, r_h=3).fit(diagrams)
+    return NS(y=y, signals=signals, diagrams=diagrams, binner=binner,
+              counts=np.asarray(binner.transform(diagrams)),
+              splits=held_out_splits(y, train_sizes=[4], n_repeats=1, test_size=4))
+
+
+def _reached_calls():
+    from topotrack import distances
+    from topotrack.experiments import claims, classifier_study, intersection_trial, statistics
+    from topotrack.experiments.baselines import summary_statistics
+    from topotrack.experiments.behavior_training import pair_evidence
+    from topotrack.experiments.evaluation import evaluate
+    from topotrack.experiments.learning_curves import BinnedFeatures, learning_curves
+    from topotrack.models import PoissonNB, class_log_likelihood
+    from topotrack.plotting import classifier_figures, persistence, tracking, windows
+    from topotrack.reproduce import relative_paths, strip_outputs
+
+    t = _tiny()
+    rows = [{"sigma_angle": s, "tracker": k, "seed": i, "correct": bool(i % 2)}
+            for s in (1e-4, 3e-4) for i in range(4) for k in ("kinematic", "behavior")]
+    fitted = PoissonNB().fit(t.counts, t.y)
+    return [
+        # an object of the wrong kind: was an AttributeError deep inside
+        (lambda: evaluate(BinnedFeatures({"f": t.diagrams}), {"poisson": PoissonNB()}, t.y,
+                          None), r"^splits must be a HeldOutSplits \(from held_out_splits\), "
+                                 r"got NoneType None$"),
+        (lambda: learning_curves({"f": t.diagrams}, t.y[:3], t.splits),
+         r"^y must hold a label for every sample the splits index \(at least 12\), got 3$"),
+        (lambda: summary_statistics(None), r"^signals must be a dict with the keys \[\], got "
+                                           r"NoneType None$"),
+        (lambda: classifier_study.largest_size(3.0), r"^splits must be a HeldOutSplits"),
+        (lambda: classifier_study.exact_condition(None, [0], name="x", label="x"),
+         r"^data must be a dict with the keys \['positions', 'target', 'times'\], got NoneType"),
+        (lambda: intersection_trial.stop_time(None), r"^trial must be an IntersectionTrial"),
+        (lambda: pair_evidence(None), r"^models must be a BehaviorModels"),
+        (lambda: persistence.plot_bin_image(np.zeros(9), None),
+         r"^binner must be a fitted BinnedDiagram, got NoneType None$"),
+        (lambda: classifier_figures.bin_means_figure(t.counts[:0], t.y, 0, t.binner,
+                                                     names=["normal", "aggressive"]),
+         r"^y must hold one label per path \(0\)|^y must hold one label per path"),
+        (lambda: tracking.plot_tracks(None, None, 0.0), r"^trial must be an IntersectionTrial"),
+        (lambda: tracking.track_history(3.0), r"^node must be a track node"),
+        (lambda: windows.plot_error_grid(None), r"^grid must be an ErrorGrid"),
+        (lambda: strip_outputs(None), r"^nb must be a notebook"),
+        (lambda: relative_paths(42), r"^text must be a str, got int 42$"),
+        (lambda: claims.case_study_claims(None, sigma_angle=3e-4), r"^case must be a dict"),
+        (lambda: claims.stability_claims({"noise": [0.1], "sup_norm": [0.1],
+                                          "bottleneck": [0.1], "wasserstein": [0.1]},
+                                         diagram=[[0.0, 1.0]], noisy_diagram=np.zeros((0, 2)),
+                                         matching=[[0, 1, 0.5]]),
+         r"^matching\[:, 1\] must hold indices of b"),
+        # errors of scikit-learn or NumPy that did not name the argument
+        (lambda: fitted.predict(np.zeros((0, 9))), r"^X must be a 2-D array of bin counts"),
+        (lambda: fitted.score(t.counts, t.y[:3]), r"^y must hold one label per row of X \(12\)"),
+        (lambda: class_log_likelihood(None, t.counts), r"^model must be a fitted scikit-learn "
+                                                       r"classifier"),
+        (lambda: distances.check_matching([[0, 0, 1.0]], "1", 1),
+         r"^n_a must be an integer >= 0"),
+        # answers without an error: NaN evidence from no window after green
+        (lambda: pair_evidence(__import__("topotrack.datasets", fromlist=["x"])
+                               .load_behavior_models(), update_interval=0),
+         r"^update_interval must be a finite number > 0, got 0$"),
+        # records of the Monte Carlo statistics read with a key that is not one
+        (lambda: statistics.summarize_trials(rows, outcome=42),
+         r"^outcome must be a record key \(a non-empty str\), got int 42$"),
+        (lambda: statistics.crossing_ratio(rows, treatment=""),
+         r"^treatment must be a record key \(a non-empty str\), got str ''$"),
+        (lambda: statistics.threshold_crossing(rows, threshold="0.5"),
+         r"^threshold must be a finite number in \(0, 1\], got str '0.5'$"),
+    ]
+
+
+@pytest.mark.parametrize("k", range(24))
+def test_what_the_extended_fuzz_reached_is_named(k):
+    call, match = _reached_calls()[k]
+    with pytest.raises(ValueError, match=match):
+        call()

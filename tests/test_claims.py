@@ -103,7 +103,7 @@ def test_zero_spread_holds_and_one_run_is_not_testable():
     ].verdict == "holds"
     rows = _summary({"poisson": grid}, std=float("nan"), n_runs=1)
     assert _by_key(claims.window_claims(rows))["window.std"].verdict == "not testable"
-    with pytest.raises(ValueError, match="summary must not be empty"):
+    with pytest.raises(ValueError, match=r"^summary must be a list of at least 1 dict, got list"):
         claims.window_claims([])
 
 

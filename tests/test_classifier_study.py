@@ -102,7 +102,7 @@ def test_tracked_condition_estimates_the_true_speeds(shipped):
     np.testing.assert_array_equal(low.y, shipped.target[keep])
     again = cs.tracked_condition(shipped, keep, sigma_angle=5e-5, seed=1)
     np.testing.assert_array_equal(again.signals["speed"], est)
-    with pytest.raises(ValueError, match="sigma_angle must be a positive angle"):
+    with pytest.raises(ValueError, match=r"^sigma_angle must be a finite number > 0, got 0.0$"):
         cs.tracked_condition(shipped, keep, sigma_angle=0.0)
     with pytest.raises(ValueError, match="burn_in must be shorter than the paths"):
         cs.tracked_condition(shipped, keep, sigma_angle=1e-4, burn_in=400.0)

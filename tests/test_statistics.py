@@ -130,7 +130,7 @@ def test_threshold_crossing_by_hand_and_censoring():
     assert out["mid"]["crossing"] == pytest.approx(2.5)
     again = statistics.threshold_crossing(table, n_boot=300, seed=1)
     assert again == statistics.threshold_crossing(table, n_boot=300, seed=1)
-    with pytest.raises(ValueError, match="threshold must be in"):
+    with pytest.raises(ValueError, match=r"^threshold must be a finite number in \(0, 1\], got "):
         statistics.threshold_crossing(table, threshold=0)
     with pytest.raises(ValueError, match="every tracker needs a record"):
         statistics.threshold_crossing(table[:-1])

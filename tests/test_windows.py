@@ -244,7 +244,8 @@ def test_error_grid_rejects_unknown_model_and_statistic():
         error_grid(rows, "x")
     with pytest.raises(ValueError, match="statistic must be a key"):
         error_grid(rows, "m", statistic="nope")
-    with pytest.raises(ValueError, match="records must not be empty"):
+    with pytest.raises(ValueError,
+                       match=r"^records must be a list of at least 1 dict, got list \[\]$"):
         summarize_windows([])
 
 

@@ -31,7 +31,7 @@ def run_ablation(seeds, *, sigma_angle=3e-4, trackers=ABLATION_TRACKERS, n_jobs=
     """
     from joblib import Parallel, delayed
 
-    from topotrack.experiments.intersection_trial import run_intersection_trial
+    from topotrack.experiments.intersection_trial import check_trackers, run_intersection_trial
 
     if isinstance(seeds, (str, bytes)) or not hasattr(seeds, "__iter__"):
         raise ParameterError(f"seeds must be a sequence of seeds, got {type(seeds).__name__} "
@@ -40,6 +40,7 @@ def run_ablation(seeds, *, sigma_angle=3e-4, trackers=ABLATION_TRACKERS, n_jobs=
     if not seeds:
         raise ParameterError("seeds must hold at least one seed, got none")
     n_jobs = check_n_jobs(n_jobs)
+    trackers = check_trackers(trackers)
     it = seeds
     if progress:
         from tqdm.auto import tqdm

@@ -18,7 +18,8 @@ grid={"sigma_angle": levels})`` -> ``run_intersection_trial(seed, sigma_angle=..
 
 from __future__ import annotations
 
-from topotrack.experiments.intersection_trial import run_intersection_trial
+from topotrack._validation import check_array, check_positive
+from topotrack.experiments.intersection_trial import check_trackers, run_intersection_trial
 from topotrack.experiments.sweep import monte_carlo
 from topotrack.tracking import SpeedDetectionModel
 
@@ -78,22 +79,30 @@ def noise_sweep(levels=PAPER_LEVELS, *, n_trials=100, trackers=("kinematic", "be
     list of dict
         One record per trial and tracker (see ``run_intersection_trial``).
     """
+    check_array(levels, "levels", ndim=1, min_size=1)
     return monte_carlo(run_intersection_trial, grid={"sigma_angle": [float(x) for x in levels]},
-                       n_trials=n_trials, trial_kwargs={"trackers": tuple(trackers)}, **run)
+                       n_trials=n_trials, trial_kwargs={"trackers": check_trackers(trackers)},
+                       **run)
 
 
 def clutter_sweep(clutter_rates, *, sigma_angle=300e-6, n_trials=40,
                   trackers=("kinematic", "behavior"), **run):
     """The paired trial at one noise level for each clutter rate (false alarms per frame)."""
+    check_array(clutter_rates, "clutter_rates", ndim=1, min_size=1)  # the values as given
     return monte_carlo(run_intersection_trial, grid={"clutter_rate": list(clutter_rates)},
-                       n_trials=n_trials, trial_kwargs={"trackers": tuple(trackers),
-                                                        "sigma_angle": float(sigma_angle)},
+                       n_trials=n_trials, trial_kwargs={"trackers": check_trackers(trackers),
+                                                        "sigma_angle": float(
+                                                            check_positive(sigma_angle,
+                                                                           "sigma_angle"))},
                        **run)  # fmt: skip
 
 
 def detection_sweep(v_refs, *, sigma_angle=300e-6, n_trials=40,
                     trackers=("kinematic", "behavior"), **run):
     """The paired trial at one noise level for each detection speed scale :math:`v_0` (m/s)."""
+    check_array(v_refs, "v_refs", ndim=1, min_size=1)  # the values as given
     return monte_carlo(detection_trial, grid={"v_ref": list(v_refs)}, n_trials=n_trials,
-                       trial_kwargs={"trackers": tuple(trackers),
-                                     "sigma_angle": float(sigma_angle)}, **run)  # fmt: skip
+                       trial_kwargs={"trackers": check_trackers(trackers),
+                                     "sigma_angle": float(check_positive(sigma_angle,
+                                                                         "sigma_angle"))},
+                       **run)  # fmt: skip

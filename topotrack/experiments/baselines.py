@@ -24,7 +24,7 @@ from sklearn.pipeline import Pipeline
 from sklearn.preprocessing import StandardScaler
 from sklearn.utils.validation import check_is_fitted
 
-from topotrack._validation import ParameterError, check_integer
+from topotrack._validation import ParameterError, check_integer, check_record
 from topotrack.experiments.evaluation import evaluate
 from topotrack.features import check_diagrams
 from topotrack.models import logistic_regression
@@ -63,6 +63,9 @@ def summary_statistics(signals):
     >>> names
     ['speed_max', 'speed_mean', 'speed_std']
     """
+    check_record(signals, "signals")
+    if not signals:
+        raise ParameterError("signals must map at least one behavior function to its signals")
     columns, names = [], []
     for kind, values in signals.items():
         rows = [np.asarray(v, dtype=np.float64) for v in values]
@@ -247,6 +250,10 @@ class ImageFeatures:
     """
 
     def __init__(self, diagrams, *, imager=None):
+        check_record(diagrams, "diagrams")
+        if not diagrams:
+            raise ParameterError("diagrams must map at least one behavior function to its "
+                                 "diagrams")
         self.diagrams = diagrams
         self.imager = PersistenceImages() if imager is None else imager
 

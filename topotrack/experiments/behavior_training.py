@@ -26,10 +26,14 @@ from topotrack import datasets
 from topotrack._validation import (
     ParameterError,
     check_array,
+    check_bool,
+    check_generator,
+    check_instance,
     check_integer,
     check_n_jobs,
     check_positive,
     check_real,
+    check_record,
     check_seed,
 )
 from topotrack.behavior_model import FEATURE_KINDS, BehaviorModels, fit_behavior_model
@@ -89,7 +93,23 @@ def training_filter(xy, v_true, sensor, motion, rng, initial_speed_sigma=10.0,
     confirmed track of the MHT does), so the classifiers learn from the estimates
     the tracker makes. With ``return_covariances`` also the covariances (N, K, 4, 4).
     """
+    xy = check_array(xy, "xy", shape=(None, None, 2))
     N, K, _ = xy.shape
+    if N == 0 or K == 0:
+        raise ParameterError(f"xy must hold at least one path of at least one frame, got shape "
+                             f"{xy.shape}")  # fmt: skip
+    v_true = check_array(v_true, "v_true", shape=(N, K), minimum=0.0)
+    if not all(hasattr(sensor, f) for f in ("frame_rate", "noise_cholesky", "measure_points",
+                                            "detection")):
+        raise ParameterError(f"sensor must be a sensor model such as AirborneEOSensor (e.g. "
+                             f"make_sensor()), got {type(sensor).__name__}")  # fmt: skip
+    if not all(hasattr(motion, f) for f in ("transition", "covariance")):
+        raise ParameterError(f"motion must be a motion model (transition(dt), covariance(dt)), "
+                             f"got {type(motion).__name__}")  # fmt: skip
+    check_generator(rng)
+    initial_speed_sigma = check_positive(initial_speed_sigma, "initial_speed_sigma")
+    check_integer(max_iterations, "max_iterations", minimum=1)
+    return_covariances = check_bool(return_covariances, "return_covariances")
     dt = np.full(N, 1.0 / sensor.frame_rate)
     L = sensor.noise_cholesky
     filt = TwoModeFilter(sensor=sensor, motion=motion, stopped_mode=stopped_mode,
@@ -171,12 +191,22 @@ def training_speeds(*, windows, sigma_angles, frame_rate=2.0, burn_in=10.0, seed
     windows, sigma_angles, frame_rate = _check_sampling(windows, sigma_angles, frame_rate)
     burn_in = check_real(burn_in, "burn_in", minimum=0.0)
     check_seed(seed)
-    data = datasets.load_behavior_dataset() if data is None else data
+    data = datasets.load_behavior_dataset() if data is None else check_record(
+        data, "data", keys=("positions", "times", "target"))
+    stopped_mode = check_bool(stopped_mode, "stopped_mode")
+    smoothing = check_bool(smoothing, "smoothing")
     motion = default_motion() if motion is None else motion
     stop = default_stopped_mode() if stopped_mode else None
     rng = np.random.default_rng(seed)
     times = np.asarray(data.times, dtype=float)
     seg_len = burn_in + max(windows)
+    if seg_len > times[-1] - times[0] + 1e-9:
+        raise ParameterError(f"burn_in + max(windows) = {seg_len:g} s must fit in a path of "
+                             f"{times[-1] - times[0]:g} s, got burn_in={burn_in!r}")  # fmt: skip
+    if seg_len * frame_rate > 100_000:
+        raise ParameterError(f"frame_rate must be at most {100_000 / seg_len:g} frames per "
+                             f"second for segments of {seg_len:g} s (100000 frames each), got "
+                             f"{frame_rate!r}")  # fmt: skip
     starts = np.arange(times[0], times[-1] - seg_len + 1e-9, seg_len)
     n_frames = int(round(seg_len * frame_rate)) + 1
     local = np.arange(n_frames) / frame_rate
@@ -378,6 +408,13 @@ def pair_evidence(models, *, n_scenarios=90, sigma_angles=(1e-4, 3e-4, 6e-4),
     n_windows, accuracy, log_loss, evidence_median, evidence_q25, evidence_q75, positive,
     learned_median, learned_q25, learned_q75, learned_positive).
     """
+    check_instance(models, "models", BehaviorModels,
+                   "a BehaviorModels (e.g. datasets.load_behavior_models())")
+    update_interval = check_positive(update_interval, "update_interval")
+    after = check_positive(after, "after")
+    if update_interval > after:
+        raise ParameterError(f"update_interval must be at most after = {after:g} s (a window "
+                             f"must end after green to be scored), got {update_interval!r}")
     by_window = {}
     for w in sorted({m.window for m in models.models.values()}):
         # windows as early as their length allows: the approach is the tracker's only

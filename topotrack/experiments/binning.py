@@ -245,7 +245,11 @@ def binning_study(
     """
     if not isinstance(diagrams, dict) or not diagrams:
         raise ValueError("diagrams must map at least one behavior function to its diagrams")
-    y = np.asarray(y)
+    y = check_labels(y)
+    n = {len(d) for d in diagrams.values()}
+    if y.ndim != 1 or n != {y.size}:
+        raise ParameterError(f"y must hold one label per diagram, shape ({sorted(n)[0]},), got "
+                             f"shape {y.shape}")  # fmt: skip
     train = np.asarray(train)
     if train.ndim != 1 or train.size == 0 or not np.issubdtype(train.dtype, np.integer):
         raise ValueError(f"train must be a non-empty 1-D array of indices; got {train!r}")

@@ -15,7 +15,7 @@ from collections import defaultdict
 
 import numpy as np
 
-from topotrack._validation import check_integer
+from topotrack._validation import check_integer, check_labels, check_records
 
 __all__ = ["reliability_curves"]
 
@@ -57,13 +57,15 @@ def reliability_curves(records, y_test, *, train_size=None, n_bins=10):
     >>> [(r["mean_predicted"], r["fraction_positive"]) for r in reliability_curves(recs, [0, 1])]
     [(0.1, 0.0), (0.9, 1.0)]
     """
-    y_test = np.asarray(y_test)
-    if not np.isin(y_test, (0, 1)).all():
+    y_test = check_labels(y_test, "y_test")
+    if y_test.ndim != 1 or not np.isin(y_test, (0, 1)).all():
         raise ValueError("y_test must hold 0/1 indicators of classes_[1]")
     check_integer(n_bins, "n_bins", minimum=1)
+    records = check_records(records)
     with_proba = [r for r in records if "proba" in r]
     if not with_proba:
         raise ValueError("records must come from evaluate(..., keep_proba=True); none has 'proba'")
+    check_records(with_proba, keys=("features", "model", "train_size"))
     size = max(r["train_size"] for r in with_proba) if train_size is None else train_size
     pooled = defaultdict(list)
     for r in with_proba:

@@ -16,7 +16,18 @@ from __future__ import annotations
 
 import numpy as np
 
+from topotrack._validation import (
+    check_array,
+    check_integer,
+    check_positive,
+    check_probability,
+    check_real,
+    check_record,
+    check_records,
+)
+from topotrack.distances import check_matching
 from topotrack.experiments.windows import error_grid
+from topotrack.features import check_diagram
 from topotrack.report import Claim
 
 __all__ = ["association_claims", "case_study_claims", "stability_claims", "window_claims"]
@@ -65,10 +76,12 @@ def stability_claims(table, *, diagram, noisy_diagram, matching, units="MPH"):
     which noise makes unbounded; the ratio :math:`W_2 / \\lVert f-g \\rVert_\\infty`
     over the noisy copies shows it.
     """
-    sup = np.asarray(table["sup_norm"], dtype=float)
-    d_b = np.asarray(table["bottleneck"], dtype=float)
-    w_2 = np.asarray(table["wasserstein"], dtype=float)
-    noise = np.asarray(table["noise"], dtype=float)
+    table = check_record(table, "table", keys=("noise", "sup_norm", "bottleneck", "wasserstein"))
+    sup, d_b, w_2, noise = (check_array(table[k], f"table[{k!r}]", ndim=1, minimum=0.0)
+                            for k in ("sup_norm", "bottleneck", "wasserstein", "noise"))
+    diagram = check_diagram(diagram, name="diagram")
+    noisy_diagram = check_diagram(noisy_diagram, name="noisy_diagram")
+    matching = check_matching(matching, len(diagram), len(noisy_diagram))
     if not (sup.shape == d_b.shape == w_2.shape == noise.shape) or sup.size == 0:
         raise ValueError("table must hold equally long, non-empty noise, sup_norm, bottleneck, "
                          "wasserstein columns")
@@ -112,9 +125,6 @@ def stability_claims(table, *, diagram, noisy_diagram, matching, units="MPH"):
             "the theorems for finite p need Lipschitz f, g, which noise is not",
         )
     )
-    diagram = np.asarray(diagram, dtype=float)
-    noisy_diagram = np.asarray(noisy_diagram, dtype=float)
-    matching = np.asarray(matching, dtype=float)
     life = noisy_diagram[:, 1] - noisy_diagram[:, 0]
     own = matching[(matching[:, 0] >= 0)]
     partners = own[:, 1].astype(int)
@@ -177,9 +187,10 @@ def window_claims(summary, *, tolerance=0.02, small=10):
         ``window.std``: the standard deviations over the runs; the paper's bound
         holds only if every one is below :math:`10^{-28}`.
     """
-    summary = list(summary)
-    if not summary:
-        raise ValueError("summary must not be empty")
+    summary = check_records(summary, "summary", min_size=1, keys=(
+        "model", "train_length", "test_length", "n_runs", "n_test", "error_mean", "error_std"))
+    tolerance = check_real(tolerance, "tolerance", minimum=0.0)
+    small = check_integer(small, "small", minimum=1)
     models = list(dict.fromkeys(r["model"] for r in summary))
     n_runs = min(r["n_runs"] for r in summary)
     n_test = summary[0]["n_test"]
@@ -310,6 +321,8 @@ def case_study_claims(case, *, sigma_angle):
     sigma_angle : float
         The case study's angle noise (radians).
     """
+    case = check_record(case, "case", keys=("seed", "kinematic", "behavior", "n_searched"))
+    sigma_angle = check_positive(sigma_angle, "sigma_angle")
     kin, beh = case.get("kinematic"), case.get("behavior")
     if kin is None:
         return [Claim(
@@ -358,6 +371,12 @@ def association_claims(summary, paired, ratio, *, threshold=0.7):
         if the ratio is at least 1.5 with its interval above 1, partly if the interval is
         above 1 only).
     """
+    summary = check_records(summary, "summary", keys=("n_trials",))
+    paired = check_records(paired, "paired", keys=(
+        "sigma_angle", "treatment_only", "baseline_only", "mcnemar_p", "difference",
+        "difference_low", "difference_high"))
+    ratio = check_record(ratio, "ratio", keys=("ratio", "ratio_low", "ratio_high"))
+    threshold = check_probability(threshold, "threshold", open_low=True, open_high=True)
     high = [r for r in paired if r["sigma_angle"] >= 250e-6 - 1e-12]
     if not high:
         raise ValueError("paired must hold levels from 250 microradians up")

@@ -27,14 +27,27 @@ from itertools import combinations
 import numpy as np
 from scipy import stats
 
-from topotrack._validation import ParameterError, check_path, check_records, check_table
+from topotrack._validation import (
+    ParameterError,
+    check_array,
+    check_instance,
+    check_integer_array,
+    check_labels,
+    check_path,
+    check_positive,
+    check_probability,
+    check_real,
+    check_record,
+    check_records,
+    check_table,
+)
 from topotrack.behavior import behavior_functions
 from topotrack.experiments.baselines import baseline_curves
 from topotrack.experiments.behavior_training import training_speeds
 from topotrack.experiments.evaluation import summarize
 from topotrack.experiments.learning_curves import BEHAVIOR_KINDS, learning_curves
 from topotrack.experiments.splits import HeldOutSplits
-from topotrack.features import BinnedDiagram
+from topotrack.features import BinnedDiagram, check_diagrams
 from topotrack.models import make_models
 from topotrack.persistence import sublevel_diagrams
 
@@ -93,6 +106,25 @@ class StudyCondition:
                 for kind, v in self.signals.items()}  # fmt: skip
 
 
+def _check_paths(data, keep):
+    """``(data, keep)``: a behavior data set (its positions, times, target) and indices of
+    its paths (integers, in range)."""
+    data = check_record(data, "data", keys=("positions", "times", "target"))
+    n = len(data["target"])
+    keep = check_integer_array(keep, "keep", ndim=1, minimum=0)
+    if keep.size == 0 or keep.max() >= n:
+        raise ParameterError(f"keep must hold at least one index of the data set's {n} paths, "
+                             f"got {keep.size} indices up to {keep.max(initial=-1)}")  # fmt: skip
+    return data, keep
+
+
+def _check_name(value, name):
+    if not isinstance(value, str) or not value:
+        raise ParameterError(f"{name} must be a non-empty str, got {type(value).__name__} "
+                             f"{value!r}")  # fmt: skip
+    return value
+
+
 def exact_condition(data, keep, *, name, label):
     """The study condition of exact SUMO positions: all three behavior functions.
 
@@ -105,7 +137,8 @@ def exact_condition(data, keep, *, name, label):
     name, label : str
         As in :class:`StudyCondition`.
     """
-    keep = np.asarray(keep)
+    data, keep = _check_paths(data, keep)
+    name, label = _check_name(name, "name"), _check_name(label, "label")
     signals = behavior_functions(data.positions[keep], data.times, kinds=BEHAVIOR_KINDS)
     return StudyCondition(name=name, label=label, signals=signals, y=np.asarray(data.target)[keep])
 
@@ -130,9 +163,9 @@ def tracked_condition(data, keep, *, sigma_angle, frame_rate=1.0, burn_in=10.0, 
     """
     from sklearn.utils import Bunch
 
-    if not sigma_angle > 0:
-        raise ValueError(f"sigma_angle must be a positive angle in radians, got {sigma_angle!r}")
-    keep = np.asarray(keep)
+    sigma_angle = check_positive(sigma_angle, "sigma_angle")
+    data, keep = _check_paths(data, keep)
+    burn_in = check_real(burn_in, "burn_in", minimum=0.0)
     times = np.asarray(data.times, dtype=float)
     window = float(times[-1] - times[0] - burn_in)
     if not window > 0:
@@ -155,6 +188,8 @@ def tracked_condition(data, keep, *, sigma_angle, frame_rate=1.0, burn_in=10.0, 
 
 def largest_size(splits):
     """``splits`` restricted to its largest training size (same test set, same subsets)."""
+    splits = check_instance(splits, "splits", HeldOutSplits,
+                            "a HeldOutSplits (from held_out_splits)")
     size = max(splits.train_sizes)
     return HeldOutSplits(
         test=splits.test, pool=splits.pool, train_sizes=(size,), n_repeats=splits.n_repeats,
@@ -174,6 +209,8 @@ def condition_results(condition, splits, *, r_v, r_h, seed=0, n_jobs=1):
     summary, baseline_summary : list of dict
         :func:`~topotrack.experiments.evaluation.summarize` rows of each.
     """
+    condition = check_instance(condition, "condition", StudyCondition,
+                               "a StudyCondition (from exact_condition or tracked_condition)")
     diagrams = condition.diagrams()
     records = learning_curves(diagrams, condition.y, splits,
                               binner=BinnedDiagram(r_v=r_v, r_h=r_h), seed=seed,
@@ -206,6 +243,13 @@ def study_table(results, *, train_size=None):
     """
     keys = ("features", "model", "train_size", "n_test", "n_repeats", "error_mean",
             "error_ci_low", "error_ci_high", "error_wilson_low", "error_wilson_high")  # fmt: skip
+    check_record(results, "results")
+    for name, pair in results.items():
+        if not (isinstance(pair, (tuple, list)) and len(pair) == 2):
+            raise ParameterError(f"results[{name!r}] must be a (summary, baseline_summary) "
+                                 f"pair, got {type(pair).__name__}")  # fmt: skip
+        for part, what in zip(pair, ("summary", "baseline_summary"), strict=True):
+            check_records(part, f"results[{name!r}] {what}", keys=keys)
     rows = []
     for name, (summary, baseline) in results.items():
         size = max(r["train_size"] for r in summary) if train_size is None else train_size
@@ -249,6 +293,8 @@ def _best(rows, condition, features=None):
 
 def best_by_condition(rows):
     """Per condition, the best binned-diagram row (function and model) of the study table."""
+    rows = check_records(rows, "rows", min_size=1, keys=("condition", "family", "features",
+                                                         "error_mean"))
     names = list(dict.fromkeys(r["condition"] for r in rows))
     return {name: _best(rows, name) for name in names}
 
@@ -278,6 +324,7 @@ def bin_contrasts(fitted):
     -------
     dict of str to (n_bins,) ndarray
     """
+    check_record(fitted, "fitted")
     missing = {"logistic", "poisson", "multinomial"} - set(fitted)
     if missing:
         raise ValueError(f"fitted must hold the three models, missing {sorted(missing)}")
@@ -299,10 +346,18 @@ def fit_contrasts(diagrams, y, train, *, r_v, r_h, seed=0):
     occupied : (n_bins,) ndarray of bool
         Bins holding at least one training count (only they carry any evidence).
     """
-    train = np.asarray(train)
+    diagrams = check_diagrams(diagrams, "diagrams")
+    y = check_labels(y)
+    if y.shape != (len(diagrams),):
+        raise ParameterError(f"y must hold one label per diagram, shape ({len(diagrams)},), "
+                             f"got shape {y.shape}")  # fmt: skip
+    train = check_integer_array(train, "train", ndim=1, minimum=0)
+    if train.size == 0 or train.max() >= len(diagrams):
+        raise ParameterError(f"train must hold at least one index of the {len(diagrams)} "
+                             f"diagrams, got {train.size} up to {train.max(initial=-1)}")
     binner = BinnedDiagram(r_v=r_v, r_h=r_h)
     X = np.asarray(binner.fit_transform([diagrams[i] for i in train]))
-    fitted = {k: m.fit(X, np.asarray(y)[train]) for k, m in make_models(seed=seed).items()}
+    fitted = {k: m.fit(X, y[train]) for k, m in make_models(seed=seed).items()}
     return bin_contrasts(fitted), X.sum(axis=0) > 0
 
 
@@ -334,6 +389,12 @@ def contrast_agreement(contrasts, occupied=None, *, confidence=0.95):
     >>> round(contrast_agreement(c)[0]["rho"], 6)
     1.0
     """
+    check_record(contrasts, "contrasts")
+    if len(contrasts) < 2:
+        raise ParameterError(f"contrasts must hold at least two models' contrasts, got "
+                             f"{sorted(contrasts)}")  # fmt: skip
+    contrasts = {k: check_array(v, f"contrasts[{k!r}]", ndim=1) for k, v in contrasts.items()}
+    confidence = check_probability(confidence, "confidence", open_low=True, open_high=True)
     names = list(contrasts)
     n_all = len(next(iter(contrasts.values())))
     mask = np.ones(n_all, dtype=bool) if occupied is None else np.asarray(occupied, dtype=bool)
@@ -400,6 +461,14 @@ def claim_records(rows, agreement, *, separability=None, rho_threshold=0.7, targ
         Keys ``key``, ``section``, ``paper``, ``measured``, ``verdict``, ``note`` (the
         fields of :class:`topotrack.report.Claim`).
     """
+    rows = check_records(rows, "rows", min_size=1, keys=(
+        "condition", "family", "features", "model", "error_mean", "error_wilson_low",
+        "error_wilson_high"))
+    check_record(agreement, "agreement")
+    if separability is not None:
+        check_record(separability, "separability")
+    rho_threshold = check_real(rho_threshold, "rho_threshold", minimum=-1.0, maximum=1.0)
+    target = check_probability(target, "target")
     conditions = list(dict.fromkeys(r["condition"] for r in rows))
     separability = separability or {}
 

@@ -21,7 +21,16 @@ from scipy.special import logsumexp
 from sklearn.base import clone
 from tqdm.auto import tqdm
 
-from topotrack._validation import check_n_jobs, check_probability, check_records, check_seed
+from topotrack._validation import (
+    ParameterError,
+    check_instance,
+    check_n_jobs,
+    check_probability,
+    check_record,
+    check_records,
+    check_seed,
+)
+from topotrack.experiments.splits import HeldOutSplits
 from topotrack.experiments.statistics import wilson_interval
 from topotrack.models import class_log_likelihood
 
@@ -98,6 +107,19 @@ def _run_task(featurize, models, y, train, test, seed, keep_proba):
     return records
 
 
+def check_models(models, name="models"):
+    """``models`` if it is a non-empty dict of name -> unfitted estimator (``fit`` and
+    ``get_params``, as :func:`sklearn.base.clone` needs)."""
+    check_record(models, name)
+    if not models:
+        raise ParameterError(f"{name} must name at least one model, got an empty dict")
+    for key, model in models.items():
+        if not (hasattr(model, "fit") and hasattr(model, "get_params")):
+            raise ParameterError(f"{name}[{key!r}] must be a scikit-learn estimator, got "
+                                 f"{type(model).__name__} {model!r}"[:200])  # fmt: skip
+    return models
+
+
 def evaluate(featurize, models, y, splits, *, seed=0, n_jobs=1, keep_proba=False, progress=False):
     """Test error, log-loss and Brier score of each model on each training subset.
 
@@ -148,7 +170,13 @@ def evaluate(featurize, models, y, splits, *, seed=0, n_jobs=1, keep_proba=False
     """
     seed = check_seed(seed, generator=False)
     n_jobs = check_n_jobs(n_jobs)
-    y = np.asarray(y)
+    if not callable(featurize):
+        raise ParameterError(f"featurize must be callable as featurize(train, test), got "
+                             f"{type(featurize).__name__} {featurize!r}"[:200])  # fmt: skip
+    check_models(models)
+    splits = check_instance(splits, "splits", HeldOutSplits,
+                            "a HeldOutSplits (from held_out_splits)")
+    y = splits.check_labels(y)
     tasks = splits.tasks()
     children = np.random.SeedSequence(seed).spawn(len(tasks))
     task_seeds = [int(c.generate_state(1)[0] % (2**31 - 1)) for c in children]

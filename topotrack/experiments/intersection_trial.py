@@ -83,6 +83,7 @@ from topotrack._validation import (
     check_path,
     check_positive,
     check_real,
+    check_record,
     check_seed,
 )
 from topotrack.datasets import load_behavior_models
@@ -99,6 +100,7 @@ __all__ = [
     "TrialRun",
     "association_right",
     "case_moments",
+    "check_trackers",
     "correction_time",
     "run_intersection_trial",
     "select_case_trial",
@@ -118,6 +120,15 @@ tracker; 3,000 scans (50 Hz over the same minute) took 63 s for the kinematic tr
 """
 
 
+def _check_trial(trial, fields=("times", "positions", "speeds", "t_intersection")):
+    """``trial`` if it has the fields of an :class:`~topotrack.simulation.IntersectionTrial`
+    that are read."""
+    if not all(hasattr(trial, f) for f in fields):
+        raise ParameterError(f"trial must be an IntersectionTrial (from simulate_trial or "
+                             f"intersection_scenario), got {type(trial).__name__}")  # fmt: skip
+    return trial
+
+
 def stop_time(trial, threshold=0.1):
     """The first truth time at which both vehicles are slower than ``threshold`` m/s.
 
@@ -127,6 +138,8 @@ def stop_time(trial, threshold=0.1):
     >>> stop_time(NS(times=np.arange(4.0), speeds=np.array([[5, 0, 0, 3], [5, 2, 0, 3.0]])))
     2.0
     """
+    _check_trial(trial, ("times", "speeds"))
+    threshold = check_positive(threshold, "threshold")
     slow = np.flatnonzero(np.all(np.asarray(trial.speeds) < threshold, axis=0))
     if slow.size == 0:
         raise ValueError(f"the vehicles are never both slower than {threshold!r} m/s")
@@ -327,6 +340,16 @@ def track_trial(trial, keep, scans, sensor, *, tracker="kinematic", max_hypothes
     """
     from topotrack.tracking.metrics import evaluate_tracking
 
+    _check_trial(trial)
+    n_times = len(trial.times)
+    keep = np.asarray(keep)
+    if keep.dtype != bool or keep.shape != (n_times,) or not keep.any():
+        raise ParameterError(f"keep must be a bool mask of the trial's {n_times} truth times, "
+                             f"not all False (from simulate_trial), got {keep.dtype} of shape "
+                             f"{keep.shape}")  # fmt: skip
+    if isinstance(scans, (str, bytes)) or not hasattr(scans, "__len__") or not len(scans):
+        raise ParameterError(f"scans must be a non-empty list of Scan (from simulate_trial), "
+                             f"got {type(scans).__name__}")  # fmt: skip
     mht = make_tracker(sensor if tracker_sensor is None else tracker_sensor, tracker=tracker,
                        max_hypotheses=max_hypotheses, update_interval=update_interval,
                        model_path=model_path, models=models, motion=motion,
@@ -444,7 +467,7 @@ def run_intersection_trial(
         ``duration_after``, ``update_interval``, ``window`` (NaN for
         kinematic), ``features``, ``scenario_knobs`` (a repr string).
     """
-    trackers = _check_trackers(trackers)
+    trackers = check_trackers(trackers)
     parsed = [parse_tracker(t) for t in trackers]
     if model_path is not None:
         model_path = check_path(model_path, "model_path")
@@ -483,8 +506,14 @@ def run_intersection_trial(
     return records
 
 
-def _check_trackers(trackers, *, exactly=None):
-    """``trackers`` as a tuple of tracker names (each one :func:`parse_tracker` reads)."""
+def check_trackers(trackers, *, exactly=None):
+    """``trackers`` as a tuple of tracker names (each one :func:`parse_tracker` reads).
+
+    Examples
+    --------
+    >>> check_trackers(["kinematic", "behavior-w10"])
+    ('kinematic', 'behavior-w10')
+    """
     if isinstance(trackers, str):
         raise ValueError(f"trackers must be a sequence of names, got the string {trackers!r}")
     try:
@@ -515,7 +544,7 @@ def select_case_trial(seeds, *, sigma_angle=3e-4, trackers=("kinematic", "behavi
     Returns ``(seed, trial, keep, scans, runs)`` with ``runs`` a dict tracker ->
     :class:`TrialRun`; raises ``ValueError`` if no seed qualifies.
     """
-    trackers = _check_trackers(trackers, exactly=2)
+    trackers = check_trackers(trackers, exactly=2)
     if models is None:
         models = load_behavior_models()
     passes = {k: trial_options.pop(k) for k in ("clutter_rate", "detection", "frame_rate",
@@ -557,6 +586,11 @@ def case_moments(trial, runs, *, trackers=("kinematic", "behavior"), before=3.0,
     trackers hold the swapped association (the rule of :func:`select_case_trial`
     guarantees one); ``fig25``: ``after`` seconds after that update.
     """
+    _check_trial(trial, ("times", "t_intersection"))
+    trackers = check_trackers(trackers, exactly=2)
+    check_record(runs, "runs", keys=tuple(trackers))
+    before = check_real(before, "before", minimum=0.0)
+    after = check_real(after, "after", minimum=0.0)
     first, second = (runs[name] for name in trackers)
     k = _both_swapped_before_fix(trial, first, second)
     if k is None:

@@ -12,6 +12,7 @@ from __future__ import annotations
 import numpy as np
 from sklearn.base import clone
 
+from topotrack._validation import check_record, check_records
 from topotrack.behavior import behavior_functions
 from topotrack.experiments.evaluation import evaluate, summarize
 from topotrack.features import BinnedDiagram
@@ -83,6 +84,7 @@ class BinnedFeatures:
     """
 
     def __init__(self, diagrams, *, binner=None, combined="combined"):
+        check_record(diagrams, "diagrams")
         if not diagrams:
             raise ValueError("diagrams must map at least one behavior function to its diagrams")
         lengths = {name: len(d) for name, d in diagrams.items()}
@@ -179,11 +181,10 @@ def best_errors(records_or_summary, *, train_size=None):
     list of dict
         One summary row per feature set (the best model's), in the order first seen.
     """
-    rows = list(records_or_summary)
-    if rows and "error_mean" not in rows[0]:
+    rows = check_records(records_or_summary, "records_or_summary", min_size=1)
+    if "error_mean" not in rows[0]:
         rows = summarize(rows)
-    if not rows:
-        raise ValueError("records_or_summary must not be empty")
+    check_records(rows, "records_or_summary", keys=("features", "train_size", "error_mean"))
     size = max(r["train_size"] for r in rows) if train_size is None else train_size
     at_size = [r for r in rows if r["train_size"] == size]
     if not at_size:

@@ -7,7 +7,7 @@ from numbers import Integral, Real
 
 import numpy as np
 
-from topotrack._validation import ParameterError, check_integer, check_seed
+from topotrack._validation import ParameterError, check_integer, check_labels, check_seed
 
 __all__ = ["HeldOutSplits", "held_out_splits"]
 
@@ -35,6 +35,18 @@ class HeldOutSplits:
     train_sizes: tuple
     n_repeats: int
     train: dict
+
+    def check_labels(self, y, name="y"):
+        """``y`` (the labels these splits index) as an array if every index is inside it."""
+        y = check_labels(y, name)
+        if y.ndim != 1:
+            raise ParameterError(f"{name} must be 1-D (one label per sample), got shape "
+                                 f"{y.shape}")  # fmt: skip
+        largest = max(int(self.test.max(initial=-1)), int(self.pool.max(initial=-1)))
+        if largest >= y.size:
+            raise ParameterError(f"{name} must hold a label for every sample the splits index "
+                                 f"(at least {largest + 1}), got {y.size}")  # fmt: skip
+        return y
 
     def tasks(self):
         """The ``(size, repeat)`` keys in a fixed order (size, then repeat)."""

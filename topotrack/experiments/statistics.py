@@ -21,7 +21,13 @@ from numbers import Integral
 import numpy as np
 from scipy import stats
 
-from topotrack._validation import check_integer, check_probability, check_seed
+from topotrack._validation import (
+    ParameterError,
+    check_integer,
+    check_probability,
+    check_records,
+    check_seed,
+)
 
 __all__ = [
     "mcnemar_exact",
@@ -60,11 +66,22 @@ def wilson_interval(rate, n, *, confidence=0.95):
     return np.array([min(centre - half, rate), max(centre + half, rate)])
 
 
+def _key(value, name):
+    """``value`` if it is a record key (a non-empty str)."""
+    if not isinstance(value, str) or not value:
+        raise ParameterError(f"{name} must be a record key (a non-empty str), got "
+                             f"{type(value).__name__} {value!r}")  # fmt: skip
+    return value
+
+
 def _by_keys(by):
+    if not isinstance(by, str) and not (hasattr(by, "__iter__") and not isinstance(by, bytes)):
+        raise ParameterError(f"by must be a record key or a sequence of them, got "
+                             f"{type(by).__name__} {by!r}")  # fmt: skip
     keys = (by,) if isinstance(by, str) else tuple(by)
     if not keys:
         raise ValueError("by must name at least one record key")
-    return keys
+    return tuple(_key(k, "by") for k in keys)
 
 
 def _field(record, key):
@@ -124,10 +141,9 @@ def summarize_trials(records, *, by="sigma_angle", outcome="correct", confidence
     (0.75, 0.301, 0.954)
     """
     keys = _by_keys(by)
-    if not 0 < confidence < 1:
-        raise ValueError(f"confidence must be in (0, 1); got {confidence!r}")
-    if not records:
-        raise ValueError("records must not be empty")
+    outcome = _key(outcome, "outcome")
+    confidence = check_probability(confidence, "confidence", open_low=True, open_high=True)
+    records = check_records(records, min_size=1)
     groups = {}
     for r in records:
         group = tuple(_field(r, k) for k in keys) + (_field(r, "tracker"),)
@@ -302,6 +318,10 @@ def paired_comparison(
     (1, 2, 0.25, 1.0)
     """
     keys = _by_keys(by)
+    baseline, treatment = _key(baseline, "baseline"), _key(treatment, "treatment")
+    outcome = _key(outcome, "outcome")
+    confidence = check_probability(confidence, "confidence", open_low=True, open_high=True)
+    records = check_records(records, min_size=1)
     out = []
     for level, units in _paired_outcomes(records, keys, baseline, treatment, outcome).items():
         table = np.zeros((2, 2), dtype=int)  # [baseline right?][treatment right?]
@@ -352,15 +372,11 @@ def _bootstrap_crossings(records, *, level, threshold, outcome, n_boot, confiden
     Returns ``(trackers, n_trials, point (n_trackers,), boot (n_trackers, n_boot))``; every
     replicate draws the same trial seeds for every tracker (a paired bootstrap).
     """
-    if not isinstance(level, str):
-        raise ValueError(f"level must be one record key; got {level!r}")
-    if not 0 < threshold <= 1:
-        raise ValueError(f"threshold must be in (0, 1]; got {threshold!r}")
+    level, outcome = _key(level, "level"), _key(outcome, "outcome")
+    threshold = check_probability(threshold, "threshold", open_low=True)
     n_boot = check_integer(n_boot, "n_boot", minimum=1)
-    if not 0 < confidence < 1:
-        raise ValueError(f"confidence must be in (0, 1); got {confidence!r}")
-    if not records:
-        raise ValueError("records must not be empty")
+    confidence = check_probability(confidence, "confidence", open_low=True, open_high=True)
+    records = check_records(records, min_size=1)
     trackers = list(dict.fromkeys(_field(r, "tracker") for r in records))
     xs = sorted({float(_field(r, level)) for r in records})
     if len(xs) < 2:
@@ -410,6 +426,7 @@ def crossing_ratio(records, *, treatment="behavior", baseline="kinematic", level
     >>> round(crossing_ratio(rows, n_boot=100)["ratio"], 3)  # 2.571 / 1.6
     1.607
     """
+    treatment, baseline = _key(treatment, "treatment"), _key(baseline, "baseline")
     trackers, n_units, point, boot = _bootstrap_crossings(
         records, level=level, threshold=threshold, outcome=outcome, n_boot=n_boot,
         confidence=confidence, seed=seed)

@@ -29,10 +29,12 @@ from sklearn.base import clone
 from tqdm.auto import tqdm
 
 from topotrack._validation import (
+    check_array,
     check_generator,
     check_integer,
     check_labels,
     check_n_jobs,
+    check_records,
     check_seed,
 )
 from topotrack.experiments.evaluation import evaluate
@@ -61,10 +63,10 @@ LONG_LENGTHS = (45, 60, 90, 120, 180)
 
 
 def _check_signals(signals, y):
-    signals = np.asarray(signals, dtype=float)
-    if signals.ndim != 2 or signals.shape[1] == 0:
+    signals = check_array(signals, "signals", allow_nan=True, allow_inf=True)
+    if signals.ndim != 2 or signals.shape[1] == 0 or signals.shape[0] == 0:
         raise ValueError(
-            f"signals must be a 2-D array (n_paths, n_values) with n_values >= 1; "
+            f"signals must be a 2-D array (n_paths, n_values) with both >= 1; "
             f"got shape {signals.shape}"
         )
     if not np.all(np.isfinite(signals)):
@@ -513,9 +515,8 @@ def summarize_windows(records):
     >>> rows[0]["error_mean"], round(rows[0]["error_std"], 4), rows[0]["n_runs"]
     (0.5, 0.3536, 2)
     """
-    records = list(records)
-    if not records:
-        raise ValueError("records must not be empty")
+    records = check_records(records, min_size=1, keys=("model", "train_length", "test_length",
+                                                       "n_test", "error", "log_loss"))
     groups = defaultdict(list)
     for r in records:
         groups[(r["model"], r["train_length"], r["test_length"])].append(r)
@@ -589,9 +590,10 @@ def error_grid(summary, model, *, statistic="error_mean"):
     >>> grid.train_lengths, grid.values.tolist()
     ((5, 10), [[5.5, 6.0], [10.5, 11.0]])
     """
-    rows = list(summary)
-    if rows and "error_mean" not in rows[0]:
+    rows = check_records(summary, "summary", min_size=1, keys=("model",))
+    if "error_mean" not in rows[0]:
         rows = summarize_windows(rows)
+    rows = check_records(rows, "summary", keys=("model", "train_length", "test_length"))
     models = list(dict.fromkeys(r["model"] for r in rows))
     if model not in models:
         raise ValueError(f"model must be one of {models}; got {model!r}")

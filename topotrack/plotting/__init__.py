@@ -17,7 +17,7 @@ import matplotlib as mpl
 import matplotlib.pyplot as plt
 
 from topotrack import paths
-from topotrack._validation import check_path
+from topotrack._validation import ParameterError, check_path
 
 __all__ = ["STYLE", "COLORS", "use_style", "style", "save_figure", "new_axes", "axis_label"]
 
@@ -96,6 +96,8 @@ def save_figure(fig, name, figure_dir=None, *, formats=("png",)):
     formats : tuple of str, default=("png",)
         File formats, each a matplotlib format name.
     """
+    if not hasattr(fig, "savefig"):
+        raise ParameterError(f"fig must be a matplotlib Figure, got {type(fig).__name__}")
     if not isinstance(name, str) or not name or "/" in name or "." in name:
         raise ValueError(f"name must be a plain file stem such as 'speeds', got {name!r}")
     if not formats:

@@ -14,7 +14,7 @@ import math
 
 import numpy as np
 
-from topotrack._validation import ParameterError, check_records
+from topotrack._validation import ParameterError, check_real, check_records
 from topotrack.plotting import axis_label, new_axes
 
 __all__ = [
@@ -104,6 +104,7 @@ def plot_success_rates(
     """
     summary = check_records(summary, "summary", min_size=1, keys=(
         "tracker", _check_key(x), "success_rate", "success_low", "success_high"))
+    dodge = check_real(dodge, "dodge", minimum=-1.0, maximum=1.0)
     if crossings:
         crossings = check_records(crossings, "crossings", keys=(
             "tracker", "threshold", "crossing", "crossing_low", "crossing_high"))

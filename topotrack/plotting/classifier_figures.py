@@ -23,8 +23,16 @@ from __future__ import annotations
 import matplotlib.pyplot as plt
 import numpy as np
 
+from topotrack._validation import (
+    ParameterError,
+    check_array,
+    check_integer,
+    check_labels,
+    check_records,
+)
 from topotrack.experiments import best_errors
 from topotrack.experiments.classifier_study import STUDY_FEATURES
+from topotrack.features import check_diagrams
 from topotrack.plotting import COLORS, axis_label
 from topotrack.plotting.classifiers import (
     MODEL_LABELS,
@@ -35,7 +43,7 @@ from topotrack.plotting.classifiers import (
     plot_profiles,
     plot_reliability,
 )
-from topotrack.plotting.persistence import plot_bin_image
+from topotrack.plotting.persistence import check_binner, plot_bin_image
 from topotrack.plotting.study import plot_study
 
 __all__ = [
@@ -63,14 +71,30 @@ BASELINE_FEATURES = ("speed_max", "speed_stats", "acceleration_stats", "turning_
 """The baselines of the ``baselines`` figure (logistic regression), top to bottom."""
 
 
-def _classes_of(y, classes, names):
-    y = np.asarray(y)
+def _classes_of(y, classes, names, n=None):
+    y = check_labels(y)
+    if y.ndim != 1 or (n is not None and y.size != n):
+        raise ParameterError(f"y must hold one label per path{f' ({n})' if n else ''}, got "
+                             f"shape {y.shape}")  # fmt: skip
+    _check_names(names)
+    if isinstance(classes, (str, bytes)) or not hasattr(classes, "__len__") or not len(classes):
+        raise ParameterError(f"classes must be a non-empty sequence of class labels, got "
+                             f"{classes!r}")  # fmt: skip
+    classes = [check_integer(c, f"classes[{i}]", minimum=0) for i, c in enumerate(classes)]
     missing = [c for c in classes if not np.any(y == c)]
     if missing:
         raise ValueError(f"classes {missing} have no sample in y (labels {np.unique(y).tolist()})")
     if max(classes) >= len(names):
         raise ValueError(f"names must name every class of {list(classes)}, got {list(names)}")
     return y
+
+
+def _check_names(names):
+    if isinstance(names, (str, bytes)) or not hasattr(names, "__len__") or not all(
+            isinstance(n, str) for n in names):
+        raise ParameterError(f"names must be the class names by label (data.target_names), got "
+                             f"{names!r}"[:200])  # fmt: skip
+    return names
 
 
 def profiles_figure(times, signals, y, *, names, classes=(0, 1), n_show=5, quantity="speed",
@@ -101,12 +125,13 @@ def profiles_figure(times, signals, y, *, names, classes=(0, 1), n_show=5, quant
     -------
     Figure
     """
-    signals = np.atleast_2d(np.asarray(signals, dtype=float))
-    times = np.asarray(times, dtype=float)
-    if times.shape != (signals.shape[1],):
+    signals = np.atleast_2d(check_array(signals, "signals"))
+    times = check_array(times, "times", ndim=1)
+    n_show = check_integer(n_show, "n_show", minimum=1)
+    if signals.ndim != 2 or times.shape != (signals.shape[1],):
         raise ValueError(f"times must have one entry per column of signals "
                          f"({signals.shape[1]}), got shape {times.shape}")  # fmt: skip
-    y = _classes_of(y, classes, names)
+    y = _classes_of(y, classes, names, n=signals.shape[0])
     shown = {c: signals[y == c][:n_show] for c in np.unique(y)}
     lo = min(float(s.min()) for s in shown.values())
     hi = max(float(s.max()) for s in shown.values())
@@ -125,7 +150,9 @@ def diagrams_figure(diagrams, y, c, *, names, n_show=5, lim=None, units="m/s"):
 
     ``lim`` is the axis range (pass the same to both classes' figures).
     """
-    y = _classes_of(y, (c,), names)
+    diagrams = check_diagrams(diagrams, "diagrams")
+    n_show = check_integer(n_show, "n_show", minimum=1)
+    y = _classes_of(y, (c,), names, n=len(diagrams))
     shown = [d for d, label in zip(diagrams, y, strict=True) if label == c][:n_show]
     fig, ax = plt.subplots(figsize=(4.6, 4.6))
     plot_diagrams(shown, ax=ax, color=COLORS[names[c]], lim=lim,
@@ -138,7 +165,13 @@ def bin_means_figure(counts, y, c, binner, *, names, quantity="speed", units="m/
 
     ``counts`` is ``binner.transform(diagrams)``, one row per path.
     """
-    y = _classes_of(y, (c,), names)
+    binner = check_binner(binner)
+    counts = check_array(np.asarray(counts), "counts", ndim=2, minimum=0.0)
+    if counts.shape[1] != int(np.prod(binner.feature_shape_)):
+        raise ParameterError(f"counts must have one column per bin of the binner "
+                             f"({int(np.prod(binner.feature_shape_))}), got shape "
+                             f"{counts.shape}")  # fmt: skip
+    y = _classes_of(y, (c,), names, n=counts.shape[0])
     fig, ax = plt.subplots(figsize=(5.6, 4.2))
     plot_bin_image(np.asarray(counts)[y == c].mean(axis=0), binner, ax=ax, units=units,
                    log_scale=True, colorbar_label="mean count per path",
@@ -175,6 +208,13 @@ def binning_study_figure(study, *, n_folds, n_train, kinds=("speed", "accelerati
     -------
     Figure
     """
+    study = check_records(study, "study", min_size=1, keys=(
+        "features", "model", "zero_row", "lifetime_quantile", "cv_error_mean", "cv_error_std"))
+    n_folds = check_integer(n_folds, "n_folds", minimum=2)
+    n_train = check_integer(n_train, "n_train", minimum=1)
+    for seq, what in ((kinds, "kinds"), (models, "models")):
+        if isinstance(seq, (str, bytes)) or not hasattr(seq, "__len__") or not len(seq):
+            raise ParameterError(f"{what} must be a non-empty sequence of names, got {seq!r}")
     fig, axes = plt.subplots(1, len(kinds), figsize=(14, 3.8), sharey=True, squeeze=False)
     for ax, kind in zip(axes[0], kinds, strict=True):
         for model in models:
@@ -205,6 +245,12 @@ def binning_study_figure(study, *, n_folds, n_train, kinds=("speed", "accelerati
 
 def coefficients_figure(coef, binner, *, units="m/s"):
     """The logistic coefficients on the bin grid (positive: evidence for aggressive)."""
+    binner = check_binner(binner)
+    coef = check_array(coef, "coef")
+    if coef.size != int(np.prod(binner.feature_shape_)):
+        raise ParameterError(f"coef must hold one coefficient per bin of the binner "
+                             f"({int(np.prod(binner.feature_shape_))}), got shape "
+                             f"{coef.shape}")  # fmt: skip
     fig, ax = plt.subplots(figsize=(5.6, 4.2))
     plot_bin_image(np.ravel(coef), binner, ax=ax, diverging=True, units=units,
                    colorbar_label="coefficient (aggressive +)", title="logistic regression")
@@ -217,8 +263,10 @@ def class_parameters_figure(values, binner, *, names, label, units="m/s"):
     ``values`` is ``(n_classes, n_bins)``: the Poisson rates or the multinomial
     probabilities; ``label`` names them on the colour bars.
     """
-    values = np.asarray(values, dtype=float)
-    if values.ndim != 2 or values.shape[0] != len(names):
+    binner = check_binner(binner)
+    _check_names(names)
+    values = check_array(values, "values", minimum=0.0)
+    if values.ndim != 2 or values.shape[0] != len(names) or not len(names):
         raise ValueError(f"values must have one row per class ({len(names)}), "
                          f"got shape {values.shape}")  # fmt: skip
     fig, axes = plt.subplots(1, len(names), figsize=(11, 4.2))
@@ -235,6 +283,11 @@ def baselines_figure(summary, baseline_summary):
     largest training size, :func:`~topotrack.experiments.best_errors`), then
     :data:`BASELINE_FEATURES` with logistic regression.
     """
+    keys = ("features", "model", "train_size", "error_mean", "error_wilson_low",
+            "error_wilson_high")
+    summary = check_records(summary, "summary", min_size=1, keys=keys)
+    baseline_summary = check_records(baseline_summary, "baseline_summary", min_size=1,
+                                     keys=keys)
     best = {r["features"]: r["model"] for r in best_errors(summary)}
     pairs = [(f, best[f]) for f in BINNED_FEATURES]
     pairs += [(f, "logistic") for f in BASELINE_FEATURES]
@@ -246,6 +299,11 @@ def baselines_figure(summary, baseline_summary):
 
 def calibration_figure(curves, features=BINNED_FEATURES):
     """Reliability curves of the three models, one panel per feature set (one legend)."""
+    if isinstance(features, str) or not hasattr(features, "__len__") or not len(features) or \
+            not all(isinstance(f, str) for f in features):
+        raise ParameterError(f"features must be a non-empty sequence of feature-set names, got "
+                             f"{features!r}")  # fmt: skip
+    check_records(curves, "curves", min_size=1)
     fig, axes = plt.subplots(1, len(features), figsize=(17, 4.2), squeeze=False)
     for ax, f in zip(axes[0], features, strict=True):
         plot_reliability(curves, f, ax=ax)
@@ -258,6 +316,7 @@ def study_figure(rows, *, title=None):
     Tick labels break the condition names in two lines (``"tracked\\n300 µrad"``) and say
     that the shipped and overlap conditions use the exact positions.
     """
+    rows = check_records(rows, "rows", min_size=1, keys=("condition",))
     names = list(dict.fromkeys(r["condition"] for r in rows))
     labels = {n: (f"{n}\n(exact positions)" if n in ("shipped", "overlap")
                   else n.replace("tracked ", "tracked\n")) for n in names}  # fmt: skip

@@ -13,7 +13,7 @@ import re
 import matplotlib.patches as mpatches
 import numpy as np
 
-from topotrack._validation import check_positive
+from topotrack._validation import ParameterError, check_array, check_positive, check_records
 from topotrack.features import check_diagrams
 from topotrack.plotting import COLORS, axis_label, new_axes
 from topotrack.plotting.persistence import plot_bin_image, plot_diagram
@@ -42,11 +42,13 @@ MODEL_LABELS = {
 """Legend labels of the three models."""
 
 
-def _rows_of(records, features, models, what):
+def _rows_of(records, features, models, what, keys=()):
     """The records of one feature set, and the models to draw (default: all of them, in order)."""
+    records = check_records(records, what, min_size=1, keys=("features",))
     rows = [r for r in records if r["features"] == features]
     if not rows:
         raise ValueError(f"features {features!r} is not in the {what}")
+    check_records(rows, what, keys=("model", *keys))
     if models is None:
         models = list(dict.fromkeys(r["model"] for r in rows))
     return rows, models
@@ -80,9 +82,12 @@ def plot_profiles(
     -------
     Axes
     """
+    times = check_array(times, "times", ndim=1, min_size=1)
+    signals = np.atleast_2d(check_array(signals, "signals"))
+    if signals.ndim != 2 or signals.shape[1] != times.size:
+        raise ParameterError(f"signals must have one row per path of {times.size} values (one "
+                             f"per time), got shape {signals.shape}")  # fmt: skip
     ax = new_axes(ax)
-    signals = np.atleast_2d(np.asarray(signals, dtype=float))
-    times = np.asarray(times, dtype=float)
     for k, row in enumerate(signals):
         ax.plot(times, row, color=color, lw=0.8, alpha=0.8, label=label if k == 0 else None)
     ax.set_xlabel(axis_label("time", time_units))
@@ -147,8 +152,9 @@ def plot_learning_curves(summary, features, *, ax=None, models=None, title=None)
     -------
     Axes
     """
+    rows, models = _rows_of(summary, features, models, "summary", keys=(
+        "train_size", "error_mean", "error_ci_low", "error_ci_high"))
     ax = new_axes(ax)
-    rows, models = _rows_of(summary, features, models, "summary")
     for model in models:
         mine = sorted((r for r in rows if r["model"] == model), key=lambda r: r["train_size"])
         sizes = np.array([r["train_size"] for r in mine])
@@ -189,6 +195,9 @@ def feature_label(features):
     >>> [feature_label(f) for f in ("speed_max", "combined_image", "turning_stats", "speed")]
     ['maximum speed', 'persistence images, all three', 'turning statistics', 'speed']
     """
+    if not isinstance(features, str):
+        raise ParameterError(f"features must be a feature-set id (str), got "
+                             f"{type(features).__name__} {features!r}")  # fmt: skip
     if features in FEATURE_LABELS:
         return FEATURE_LABELS[features]
     kind, _, what = features.rpartition("_")
@@ -247,6 +256,12 @@ def plot_baselines(
     -------
     Axes
     """
+    summary = check_records(summary, "summary", min_size=1, keys=(
+        "features", "model", "train_size", "error_mean", "error_wilson_low", "error_wilson_high"))
+    if isinstance(feature_sets, (str, bytes)) or not hasattr(feature_sets, "__iter__") or \
+            not all(isinstance(p, (tuple, list)) and len(p) == 2 for p in feature_sets):
+        raise ParameterError(f"feature_sets must be a sequence of (features, model) pairs, got "
+                             f"{feature_sets!r}"[:200])  # fmt: skip
     ax = new_axes(ax)
     size = max(r["train_size"] for r in summary) if train_size is None else train_size
     index = {(r["features"], r["model"]): r for r in summary if r["train_size"] == size}
@@ -326,8 +341,9 @@ def plot_reliability(curves, features, *, ax=None, models=None, legend=None, n_b
     -------
     Axes
     """
+    rows, models = _rows_of(curves, features, models, "curves", keys=(
+        "bin", "count", "mean_predicted", "fraction_positive"))
     ax = new_axes(ax)
-    rows, models = _rows_of(curves, features, models, "curves")
     k_bins = n_bins or max(10, 1 + max(int(r["bin"]) for r in rows))
     ax.plot([0, 1], [0, 1], color=COLORS["diagonal"], lw=1, ls="--", label="perfectly calibrated")
     counts = {m: {int(r["bin"]): int(r["count"]) for r in rows if r["model"] == m} for m in models}

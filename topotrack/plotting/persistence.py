@@ -10,6 +10,7 @@ import numpy as np
 from matplotlib.colors import LogNorm
 
 from topotrack._validation import ParameterError, check_array, check_positive, check_record
+from topotrack.distances import check_matching
 from topotrack.features import check_diagram
 from topotrack.plotting import COLORS, axis_label, new_axes
 
@@ -62,9 +63,9 @@ def plot_function(
     -------
     Axes
     """
+    times = check_array(times, "times", ndim=1, min_size=1)
+    values = check_array(values, "values", shape=times.shape)
     ax = new_axes(ax)
-    times = np.asarray(times, dtype=float)
-    values = np.asarray(values, dtype=float)
     (line,) = ax.plot(times, values, color=color, label=label)
     if critical is not None:
         minima, maxima = (np.asarray(c, dtype=int) for c in critical)
@@ -173,7 +174,7 @@ def plot_matching(a, b, matching, *, ax=None, color="#9467bd", label=None, lw=1.
     Axes
     """
     a, b = check_diagram(a, name="a"), check_diagram(b, name="b")
-    matching = _check_matching(matching, len(a), len(b))
+    matching = check_matching(matching, len(a), len(b))
     ax = new_axes(ax)
     for i, j, _ in matching:
         i, j = int(i), int(j)
@@ -229,7 +230,10 @@ def plot_matched_diagrams(
         The main axes (the inset, if any, is ``ax.child_axes[0]``).
     """
     a, b = check_diagram(a, name="a"), check_diagram(b, name="b")
-    _check_matching(matching, len(a), len(b))
+    check_matching(matching, len(a), len(b))
+    for pair, what in ((colors, "colors"), (labels, "labels")):
+        if not (isinstance(pair, (tuple, list)) and len(pair) == 2):
+            raise ParameterError(f"{what} must be a pair (for a, for b), got {pair!r}"[:200])
     ax = new_axes(ax)
 
     def draw(target, ring, dot):
@@ -252,29 +256,6 @@ def plot_matched_diagrams(
         inset.tick_params(labelsize=7)
         ax.indicate_inset_zoom(inset, edgecolor="0.3")
     return ax
-
-
-def _check_matching(matching, n_a, n_b):
-    """``matching`` as a (K, 3) array of rows ``[i, j, d]``: ``i`` an index of ``a`` or -1,
-    ``j`` of ``b`` or -1 (whole numbers), ``d`` a distance >= 0 (``inf`` allowed)."""
-    m = check_array(matching, "matching", allow_inf=True)
-    if m.size == 0:
-        m = m.reshape(0, 3)
-    if m.ndim != 2 or m.shape[1] != 3:
-        raise ParameterError(f"matching must have shape (K, 3), rows [i, j, d], got shape "
-                             f"{m.shape}")  # fmt: skip
-    for col, n, side in ((0, n_a, "a"), (1, n_b, "b")):
-        idx = m[:, col]
-        bad = ~np.isfinite(idx) | (idx != np.round(idx)) | (idx < -1) | (idx >= n)
-        if bad.any():
-            k = int(np.argmax(bad))
-            raise ParameterError(f"matching[:, {col}] must hold indices of {side} (0 to {n - 1}) "
-                                 f"or -1, got {float(idx[k])!r} in row {k}")  # fmt: skip
-    if (m[:, 2] < 0).any() or np.isnan(m[:, 2]).any():
-        k = int(np.argmax(~(m[:, 2] >= 0)))
-        raise ParameterError(f"matching[:, 2] must hold distances >= 0, got {float(m[k, 2])!r} in "
-                             f"row {k}")  # fmt: skip
-    return m
 
 
 def plot_skewed(diagram, *, ax=None, label=None, color=None, marker="o", size=30, units=""):
@@ -311,14 +292,9 @@ def plot_partition(binner, *, ax=None, diagram=None, counts=True, units="", colo
     -------
     Axes
     """
-    from sklearn.utils.validation import check_is_fitted
+    from topotrack.features import skew
 
-    from topotrack.features import BinnedDiagram, skew
-
-    if not isinstance(binner, BinnedDiagram):
-        raise ParameterError(f"binner must be a fitted BinnedDiagram, got "
-                             f"{type(binner).__name__} {binner!r}"[:200])  # fmt: skip
-    check_is_fitted(binner, ("alpha0_", "alpha1_", "beta_"))
+    binner = check_binner(binner)
     if diagram is not None:
         diagram = check_diagram(diagram)
     ax = new_axes(ax)
@@ -370,6 +346,19 @@ def plot_partition(binner, *, ax=None, diagram=None, counts=True, units="", colo
     ax.set_xlabel(axis_label("birth", units))
     ax.set_ylabel(axis_label("lifetime", units))
     return ax
+
+
+def check_binner(binner, name="binner"):
+    """``binner`` if it is a fitted :class:`~topotrack.features.BinnedDiagram`."""
+    from sklearn.utils.validation import check_is_fitted
+
+    from topotrack.features import BinnedDiagram
+
+    if not isinstance(binner, BinnedDiagram):
+        raise ParameterError(f"{name} must be a fitted BinnedDiagram, got "
+                             f"{type(binner).__name__} {binner!r}"[:200])  # fmt: skip
+    check_is_fitted(binner, ("alpha0_", "alpha1_", "beta_"))
+    return binner
 
 
 def plot_stability(table, *, ax=None, units="", distance="bottleneck"):
@@ -496,8 +485,14 @@ def plot_bin_image(
     -------
     Axes
     """
+    binner = check_binner(binner)
+    image = check_array(image, "image")
+    if image.size != int(np.prod(binner.feature_shape_)):
+        raise ParameterError(f"image must hold one value per bin of the binner, "
+                             f"{binner.feature_shape_[0]} x {binner.feature_shape_[1]}, got "
+                             f"shape {image.shape}")  # fmt: skip
     ax = new_axes(ax)
-    image = np.asarray(image, dtype=float).reshape(binner.feature_shape_)
+    image = image.reshape(binner.feature_shape_)
     kwargs = {"cmap": cmap}
     if diverging:
         bound = float(np.max(np.abs(image))) or 1.0

@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from topotrack._validation import check_records
 from topotrack.plotting import new_axes
 
 __all__ = ["FEATURE_COLORS", "plot_study"]
@@ -51,6 +52,9 @@ def plot_study(rows, *, ax=None, conditions=None, labels=None):
     with its error in percent. Baselines (logistic regression on standardized features) are
     drawn as black marks at their test error, right of the bars.
     """
+    rows = check_records(rows, "rows", min_size=1, keys=(
+        "condition", "family", "features", "model", "error_mean", "error_wilson_low",
+        "error_wilson_high"))
     ax = new_axes(ax, figsize=(10, 4.4))
     names = list(dict.fromkeys(r["condition"] for r in rows)) if conditions is None else list(
         conditions)  # fmt: skip

@@ -10,7 +10,7 @@ import numpy as np
 from matplotlib.patches import FancyArrowPatch, FancyBboxPatch
 from matplotlib.path import Path
 
-from topotrack._validation import ParameterError
+from topotrack._validation import ParameterError, check_array, check_positive, check_real
 
 from . import COLORS, axis_label, new_axes
 
@@ -311,6 +311,40 @@ def plot_block_diagram(mht, *, ax=None, title=None):
 _LANES = {0: "right", 1: "left"}
 
 
+_TRIAL_FIELDS = ("times", "positions", "speeds", "behavior", "behavior_names", "driver_params",
+                 "lanes", "turns", "roads", "t_intersection")
+
+
+def _check_trial(trial, keep=None):
+    """``(trial, keep)``: an intersection trial and a bool mask of its times (None: all)."""
+    if not all(hasattr(trial, f) for f in _TRIAL_FIELDS):
+        raise ParameterError(f"trial must be an IntersectionTrial (from simulate_trial or "
+                             f"intersection_scenario), got {type(trial).__name__}")  # fmt: skip
+    n = len(trial.times)
+    if keep is None:
+        return trial, np.ones(n, dtype=bool)
+    keep = np.asarray(keep)
+    if keep.dtype != bool or keep.shape != (n,) or not keep.any():
+        raise ParameterError(f"keep must be a bool mask of the trial's {n} times, not all "
+                             f"False, got {keep.dtype} of shape {keep.shape}")  # fmt: skip
+    return trial, keep
+
+
+def _check_run(run, name="run"):
+    if not all(hasattr(run, f) for f in ("tracker", "results", "best_tracks")) or \
+            not len(run.results):
+        raise ParameterError(f"{name} must be a TrialRun (from track_trial), got "
+                             f"{type(run).__name__}")  # fmt: skip
+    return run
+
+
+def _check_limits(lim, name):
+    lim = check_array(lim, name, shape=(2,))
+    if not lim[0] < lim[1]:
+        raise ParameterError(f"{name} must be (low, high) with low < high, got {tuple(lim)}")
+    return lim
+
+
 def _exit_words(turn, end):
     """``"straight on, leaves east"`` from a turn and the path's last (east, north) point."""
     way = ("east" if end[0] > 0 else "west") if abs(end[0]) >= abs(end[1]) else (
@@ -326,7 +360,7 @@ def scenario_legend(trial, keep=None):
     the speed limit) and largest acceleration; last the stop: both cars' distance when the
     light turns green, and when.
     """
-    keep = np.ones(len(trial.times), dtype=bool) if keep is None else keep
+    trial, keep = _check_trial(trial, keep)
     k = int(np.argmin(np.abs(trial.times - trial.t_intersection)))
     out = []
     for i in range(2):
@@ -352,8 +386,12 @@ def plot_scenario(trial, sensor, *, ax=None, keep=None, radius=80.0):
     labelled with its slant range and elevation, and an inset (upper right, over the empty
     quadrant) draws its orbit and line of sight in km.
     """
+    trial, keep = _check_trial(trial, keep)
+    if not all(hasattr(sensor, f) for f in ("platform_position", "center", "orbit_radius")):
+        raise ParameterError(f"sensor must be an AirborneEOSensor (e.g. make_sensor()), got "
+                             f"{type(sensor).__name__}")  # fmt: skip
+    radius = check_positive(radius, "radius")
     ax = new_axes(ax, figsize=(6.4, 7.4))
-    keep = np.ones(len(trial.times), dtype=bool) if keep is None else keep
     words = scenario_legend(trial, keep)
     for road in trial.roads:
         ax.plot(road[:, 0], road[:, 1], color="0.75", lw=1.0, zorder=1)
@@ -406,6 +444,9 @@ def plot_scenario(trial, sensor, *, ax=None, keep=None, radius=80.0):
 
 def track_history(node):
     """``(times, states)`` of a track node's whole parent chain, oldest first."""
+    if not all(hasattr(node, f) for f in ("time", "mean", "parent")):
+        raise ParameterError(f"node must be a track node (time, mean, parent; e.g. of "
+                             f"TrialRun.best_tracks), got {type(node).__name__}")  # fmt: skip
     times, states = [], []
     while node is not None:
         times.append(node.time)
@@ -416,6 +457,9 @@ def track_history(node):
 
 def track_colors(runs):
     """``{track_id: colour}`` for the confirmed tracks of ``runs``, in order of appearance."""
+    if isinstance(runs, (str, bytes)) or not hasattr(runs, "__iter__"):
+        raise ParameterError(f"runs must be a sequence of TrialRun, got {type(runs).__name__}")
+    runs = [_check_run(r, f"runs[{i}]") for i, r in enumerate(runs)]
     ids = []
     for run in runs:
         for tracks in run.best_tracks:
@@ -432,8 +476,11 @@ def plot_tracks(trial, run, t, *, ax=None, keep=None, colors=None, xlim=(-50.0, 
     Each track is drawn over its whole history as that hypothesis sees it, so
     a later correction of an old association shows.
     """
+    trial, keep = _check_trial(trial, keep)
+    run = _check_run(run)
+    t = check_real(t, "t")
+    xlim, ylim = _check_limits(xlim, "xlim"), _check_limits(ylim, "ylim")
     ax = new_axes(ax, figsize=(5.0, 4.5))
-    keep = np.ones(len(trial.times), dtype=bool) if keep is None else keep
     colors = track_colors([run]) if colors is None else colors
     times = np.array([r.time for r in run.results])
     k = int(np.searchsorted(times, t - 1e-9))
@@ -469,6 +516,9 @@ def plot_p_speeder(trial, run, t, *, ax=None, colors=None, title=None):
     Without a behavior term it is 0.5 for every track (as in the paper): one line, labelled
     so. A solid vertical line marks the moment ``t``, a dashed one the green light.
     """
+    trial, _ = _check_trial(trial)
+    run = _check_run(run)
+    t = check_real(t, "t")
     ax = new_axes(ax, figsize=(5.0, 3.0))
     colors = track_colors([run]) if colors is None else colors
     times = np.array([r.time for r in run.results])

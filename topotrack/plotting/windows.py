@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from topotrack._validation import ParameterError, check_instance, check_real, check_records
 from topotrack.plotting import COLORS, new_axes
 from topotrack.plotting.classifiers import MODEL_LABELS, MODEL_MARKERS
 
@@ -65,6 +66,12 @@ def plot_error_grid(
     >>> [t.get_text() for t in ax.texts]  # percent; the cell that was not run stays blank
     ['30.0', '20.0', '31.0']
     """
+    from topotrack.experiments.windows import ErrorGrid
+
+    grid = check_instance(grid, "grid", ErrorGrid, "an ErrorGrid (from error_grid)")
+    if not isinstance(fmt, str):
+        raise ParameterError(f"fmt must be a format string such as '{{:.1f}}', got "
+                             f"{type(fmt).__name__} {fmt!r}")  # fmt: skip
     ax = new_axes(ax)
     values = 100.0 * np.asarray(grid.values, dtype=float)
     image = ax.imshow(values, cmap=cmap, vmin=vmin, vmax=vmax, aspect="auto")
@@ -133,6 +140,9 @@ def plot_error_curve(summary, *, ax=None, models=None, log_x=True, dodge=0.012):
     >>> ax.get_lines()[0].get_ydata().tolist()
     [40.0, 30.0]
     """
+    summary = check_records(summary, "summary", min_size=1, keys=(
+        "model", "train_length", "test_length", "error_mean", "error_std"))
+    dodge = check_real(dodge, "dodge", minimum=-1.0, maximum=1.0)
     ax = new_axes(ax)
     rows = [r for r in summary if r["train_length"] == r["test_length"]]
     if not rows:
