@@ -827,6 +827,8 @@ CALLS = {
         "signals": fx.signals["speed"], "y": fx.y, "lengths": (5, 10), "n_runs": 2,
         "test_size": 4},
     "experiments.intersection_trial.stop_time": lambda fx: {"trial": fx.trial[0]},
+    "experiments.intersection_trial.check_trackers": lambda fx: {
+        "trackers": ("kinematic", "behavior-w10")},
     "experiments.intersection_trial.track_trial": lambda fx: dict(zip(
         ("trial", "keep", "scans", "sensor"), fx.trial, strict=True)),
     "experiments.learning_curves.BinnedFeatures": lambda fx: {"diagrams": fx.diagrams},

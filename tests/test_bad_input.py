@@ -864,3 +864,23 @@ def test_what_the_extended_fuzz_reached_is_named(k):
     call, match = _reached_calls()[k]
     with pytest.raises(ValueError, match=match):
         call()
+
+
+def test_a_flag_is_true_or_false_not_a_truthy_string():
+    # verify="no" verified, tempered="no" tempered, progress="no" showed a bar: a str is truthy
+    from topotrack.datasets import load_behavior_dataset, load_behavior_models
+    from topotrack.experiments.stability import stability_curve
+
+    model = load_behavior_models().get()
+    for call, name in (
+        (lambda: load_behavior_dataset(verify="no"), "verify"),
+        (lambda: load_behavior_models(verify="no"), "verify"),
+        (lambda: model.log_likelihood(np.zeros((1, model.n_samples)), tempered="no"),
+         "tempered"),
+    ):
+        with pytest.raises(ValueError, match=rf"^{name} must be True or False, got str 'no'$"):
+            call()
+    # and a string is not a number: "1.0" was parsed
+    with pytest.raises(ValueError, match=r"^values must hold real numbers, got an array of "
+                                         r"dtype <U3$"):
+        stability_curve(["1.0", "2.0", "1.5"], [0.1])

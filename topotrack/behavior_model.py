@@ -33,6 +33,7 @@ from scipy.special import logsumexp
 from topotrack._validation import (
     ParameterError,
     check_array,
+    check_bool,
     check_integer,
     check_json,
     check_positive,
@@ -177,6 +178,7 @@ class BehaviorModel:
         """
         from topotrack.models import class_log_likelihood
 
+        tempered = check_bool(tempered, "tempered")
         ll = class_log_likelihood(self._pipeline, self.transform(speeds))
         return self.temperature * ll if tempered else ll
 

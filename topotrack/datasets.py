@@ -33,6 +33,7 @@ import numpy as np
 from topotrack._validation import (
     ParameterError,
     check_array,
+    check_bool,
     check_increasing,
     check_json,
     check_labels,
@@ -391,6 +392,8 @@ def load_behavior_dataset(data_dir=None, *, verify=True, variant="shipped"):
 
     from .simulation.run import describe
 
+    verify = check_bool(verify, "verify")
+
     spec = _variant(variant)
     folder = data_folder(data_dir)
     hint = _regen_hint(data_dir, variant)
@@ -453,7 +456,7 @@ def load_behavior_models(data_dir=None, *, verify=True):
     from topotrack.behavior_model import BehaviorModels
 
     folder = data_folder(data_dir)
-    if verify:
+    if check_bool(verify, "verify"):
         path, raw = verify_manifest_file(BEHAVIOR_MODEL_KEY, folder)
     else:
         path = folder / BEHAVIOR_MODEL_FILE

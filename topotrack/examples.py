@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from topotrack._validation import check_integer, check_positive
+from topotrack._validation import check_array, check_integer, check_positive
 
 __all__ = ["FREEWAY_CONTROL_POINTS", "freeway_speed_profiles", "critical_points"]
 
@@ -98,7 +98,7 @@ def critical_points(values):
     >>> critical_points([3.0, 1.0, 2.0, 2.0, 0.0, 4.0])
     (array([1, 4]), array([0, 2, 5]))
     """
-    x = np.asarray(values, dtype=float)
+    x = check_array(values, "values", allow_nan=True, allow_inf=True)
     if x.ndim != 1 or x.size == 0:
         raise ValueError(f"values must be a non-empty 1-D array, got shape {x.shape}")
     if not np.isfinite(x).all():

@@ -11,7 +11,13 @@ from __future__ import annotations
 
 import numpy as np
 
-from topotrack._validation import ParameterError, check_n_jobs, check_records, check_seed
+from topotrack._validation import (
+    ParameterError,
+    check_bool,
+    check_n_jobs,
+    check_records,
+    check_seed,
+)
 
 __all__ = ["ABLATION_TRACKERS", "ablation_table", "run_ablation"]
 
@@ -41,6 +47,7 @@ def run_ablation(seeds, *, sigma_angle=3e-4, trackers=ABLATION_TRACKERS, n_jobs=
         raise ParameterError("seeds must hold at least one seed, got none")
     n_jobs = check_n_jobs(n_jobs)
     trackers = check_trackers(trackers)
+    progress = check_bool(progress, "progress")
     it = seeds
     if progress:
         from tqdm.auto import tqdm

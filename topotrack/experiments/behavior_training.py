@@ -308,6 +308,8 @@ def intersection_speeds(*, n_scenarios, windows, sigma_angles, frame_rate=2.0, l
     min_age = check_real(min_age, "min_age", minimum=0.0)
     check_seed(seed)
     check_n_jobs(n_jobs)
+    stopped_mode = check_bool(stopped_mode, "stopped_mode")
+    smoothing = check_bool(smoothing, "smoothing")
     n_frames = int(round((lead + after) * frame_rate)) + 1
     if n_frames > 100_000:
         raise ParameterError(

@@ -23,6 +23,7 @@ from tqdm.auto import tqdm
 
 from topotrack._validation import (
     ParameterError,
+    check_bool,
     check_instance,
     check_n_jobs,
     check_probability,
@@ -170,6 +171,7 @@ def evaluate(featurize, models, y, splits, *, seed=0, n_jobs=1, keep_proba=False
     """
     seed = check_seed(seed, generator=False)
     n_jobs = check_n_jobs(n_jobs)
+    keep_proba, progress = check_bool(keep_proba, "keep_proba"), check_bool(progress, "progress")
     if not callable(featurize):
         raise ParameterError(f"featurize must be callable as featurize(train, test), got "
                              f"{type(featurize).__name__} {featurize!r}"[:200])  # fmt: skip

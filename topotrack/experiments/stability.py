@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from topotrack._validation import check_integer, check_seed
+from topotrack._validation import check_array, check_integer, check_seed
 from topotrack.distances import bottleneck, wasserstein
 from topotrack.persistence import sublevel_diagram
 
@@ -51,8 +51,8 @@ def stability_curve(values, noise_levels, *, n_trials=5, seed=0, p=2):
     >>> bool(np.all(t["bottleneck"] <= t["sup_norm"] + 1e-12))
     True
     """
-    values = np.asarray(values, dtype=float)
-    levels = np.asarray(noise_levels, dtype=float)
+    values = check_array(values, "values", ndim=1, min_size=1)
+    levels = check_array(noise_levels, "noise_levels", allow_nan=True, allow_inf=True)
     if levels.ndim != 1 or levels.size == 0:
         raise ValueError(f"noise_levels must be a non-empty 1-D sequence, got {noise_levels!r}")
     if not np.all(np.isfinite(levels)) or np.any(levels < 0):

@@ -39,7 +39,7 @@ import numpy as np
 from tqdm.auto import tqdm
 
 from topotrack import paths
-from topotrack._validation import check_n_jobs, check_path, check_seed, check_table
+from topotrack._validation import check_bool, check_n_jobs, check_path, check_seed, check_table
 
 __all__ = [
     "BACKENDS",
@@ -198,6 +198,8 @@ def monte_carlo(
     if backend not in BACKENDS:
         raise ValueError(f"backend must be one of {BACKENDS}; got {backend!r}")
     n_jobs = check_n_jobs(n_jobs)
+    use_cache, progress = check_bool(use_cache, "use_cache"), check_bool(progress, "progress")
+    processes = check_bool(processes, "processes")
     if not isinstance(timeout, Real) or not timeout > 0:
         raise ValueError(f"timeout must be a positive number of seconds; got {timeout!r}")
     if scheduler is not None and backend != "dask":

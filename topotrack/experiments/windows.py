@@ -30,6 +30,7 @@ from tqdm.auto import tqdm
 
 from topotrack._validation import (
     check_array,
+    check_bool,
     check_generator,
     check_integer,
     check_labels,
@@ -264,6 +265,7 @@ def _study(
 ):
     check_integer(n_runs, "n_runs", minimum=1)
     check_n_jobs(n_jobs)
+    check_bool(progress, "progress")
     n = y.size
     n_classes = np.unique(y).size
     n_test = _n_test(n, test_size)
