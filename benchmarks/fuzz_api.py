@@ -1,6 +1,7 @@
 """Fuzz of the public API: every name in every module's ``__all__``, called with bad input.
 
-Run ``PYTHONPATH=. python benchmarks/fuzz_api.py [--call-timeout 5] [--budget 20] [--show K]``
+Run ``PYTHONPATH=. python benchmarks/fuzz_api.py [--call-timeout 5] [--budget 20] [--show K]
+[--modules M,...]``
 from the repository root (``PYTHONPATH`` picks the checkout to measure: point it at another
 worktree to measure that one).
 
