@@ -7,6 +7,7 @@ The cache, timeout and scratch-folder faults are tested beside their modules
 the outcomes of bad calls over the whole public API.
 """
 
+import re
 from types import SimpleNamespace as NS
 
 import numpy as np
@@ -250,7 +251,8 @@ def test_a_trial_at_an_absurd_frame_rate_is_refused_at_once():
         ({"frame_rate": -1.0}, r"^frame_rate must be a finite number > 0, got -1.0$"),
         ({"sigma_angles": []}, r"^sigma_angles must hold at least 1 value, got shape \(0,\)$"),
         ({"n_scenarios": 0}, r"^n_scenarios must be an integer >= 1, got 0$"),
-        ({"seed": 2.5}, r"^seed must be an integer >= 0, got float 2.5$"),
+        ({"seed": 2.5}, r"^seed must be an integer >= 0, None or a numpy.random Generator, "
+                        r"BitGenerator or SeedSequence, got float 2.5$"),
         ({"every": 0.0}, r"^every must be a finite number > 0, got 0.0$"),
         ({"every": 0.1}, r"^every must round to at least one frame"),
         ({"windows": [np.nan]}, r"^windows must hold finite numbers, got nan at index 0$"),
@@ -492,3 +494,468 @@ def test_plot_diagrams_refuses_no_diagrams():
 
     with pytest.raises(ValueError, match=r"^diagrams must contain at least one diagram"):
         plot_diagrams([])
+
+
+# ------------------------------------------------- issue 26: the parts the first fuzz missed
+
+
+def _seed_calls():
+    from topotrack.experiments.ablation import run_ablation
+    from topotrack.experiments.intersection_trial import simulate_trial
+    from topotrack.experiments.sweep import trial_seeds
+    from topotrack.models import logistic_regression, make_models
+    from topotrack.simulation import generate_behavior_dataset
+
+    return {
+        "trial_seeds": lambda s: trial_seeds(s, 2),
+        "simulate_trial": lambda s: simulate_trial(s, lead_time=4.0, duration_after=4.0),
+        "run_ablation": lambda s: run_ablation([s]),
+        "generate_behavior_dataset": lambda s: generate_behavior_dataset(4, 5, seed=s),
+        "logistic_regression": lambda s: logistic_regression(seed=s),
+        "make_models": lambda s: make_models(seed=s),
+    }
+
+
+@pytest.mark.parametrize("where", sorted(_seed_calls()))
+@pytest.mark.parametrize(("seed", "got"), [(-1, "-1"), ("a", "str 'a'"), (1.5, "float 1.5"),
+                                           (True, "bool True")])
+def test_one_seed_rule_everywhere(where, seed, got):
+    # the sweep, the trial and the data set had rules of their own ("non-negative integer"),
+    # run_ablation read 1.5 as seed 1, logistic_regression took any seed until fit
+    name = "seeds[0]" if where == "run_ablation" else "seed"
+    rule = r"an integer in \[0, 2\*\*32 - 1\] \(a scikit-learn random_state\)" if where in (
+        "logistic_regression", "make_models") else "an integer >= 0"
+    with pytest.raises(ValueError, match=rf"^{re.escape(name)} must be {rule}, got "
+                                         rf"{re.escape(got)}$"):
+        _seed_calls()[where](seed)
+
+
+def test_a_generator_is_a_seed_only_where_nothing_records_it():
+    from topotrack._validation import check_seed
+    from topotrack.experiments.sweep import trial_seeds
+
+    rng = np.random.default_rng(0)
+    assert check_seed(rng) is rng
+    with pytest.raises(ValueError, match=r"^seed must be an integer >= 0, got Generator"):
+        trial_seeds(rng, 2)
+    with pytest.raises(ValueError, match=r"^seed must be .* \(a scikit-learn random_state\), "
+                                         r"got 4294967296$"):
+        __import__("topotrack.models", fromlist=["x"]).logistic_regression(seed=2**32)
+
+
+@pytest.mark.parametrize("n_jobs", [0, 2.5, "2", True])
+def test_one_n_jobs_rule_everywhere(n_jobs):
+    # monte_carlo said "a positive integer or -1", generate_behavior_dataset "an integer >= 1",
+    # run_ablation and evaluate passed anything on to joblib
+    from topotrack.experiments.ablation import run_ablation
+    from topotrack.experiments.intersection_trial import run_intersection_trial
+    from topotrack.experiments.sweep import monte_carlo
+    from topotrack.simulation import generate_behavior_dataset
+
+    for call in (
+        lambda: monte_carlo(run_intersection_trial, grid={"sigma_angle": [1e-4]}, n_trials=1,
+                            n_jobs=n_jobs, use_cache=False, progress=False),
+        lambda: generate_behavior_dataset(4, 5, n_jobs=n_jobs),
+        lambda: run_ablation([0], n_jobs=n_jobs),
+    ):
+        with pytest.raises(ValueError, match=r"^n_jobs must be a nonzero integer or None, got "):
+            call()
+
+
+def _path_calls(tmp_path):
+    from topotrack import datasets, paths, report, reproduce
+    from topotrack.experiments.intersection_trial import run_intersection_trial
+    from topotrack.experiments.sweep import monte_carlo
+    from topotrack.plotting import save_figure
+    from topotrack.simulation.network import build_intersection_network
+    from topotrack.simulation.run import write_sumo_config
+
+    return [
+        ("data_dir", lambda p: datasets.load_behavior_dataset(p)),
+        ("data_dir", lambda p: datasets.load_behavior_models(p)),
+        ("data_dir", lambda p: datasets.read_manifest_section("x", p)),
+        ("path", lambda p: datasets.file_sha256(p)),
+        ("path", lambda p: datasets.write_npz(p, {"x": np.arange(3)})),
+        ("directory", lambda p: paths.output_dir(p)),
+        ("directory", lambda p: report.claims_files(p)),
+        ("path", lambda p: report.read_claims(p)),
+        ("target", lambda p: report.write_reproduction_report(tmp_path, p)),
+        ("path", lambda p: reproduce.NotebookSpec.from_path(p)),
+        ("figure_dir", lambda p: reproduce.reproduce(figure_dir=p)),
+        ("build_dir", lambda p: reproduce.reproduce(build_dir=p)),
+        ("figure_dir", lambda p: save_figure(__import__("matplotlib.figure").figure.Figure(),
+                                             "x", p)),
+        ("cache_dir", lambda p: monte_carlo(run_intersection_trial, grid={"sigma_angle": [1e-4]},
+                                            n_trials=1, cache_dir=p, progress=False)),
+        ("csv_path", lambda p: monte_carlo(run_intersection_trial, grid={"sigma_angle": [1e-4]},
+                                           n_trials=1, csv_path=p, progress=False)),
+        ("model_path", lambda p: run_intersection_trial(0, model_path=p)),
+        ("directory", lambda p: build_intersection_network(p)),
+        ("net_file", lambda p: write_sumo_config(tmp_path / "x.sumocfg", p, [])),
+    ]
+
+
+@pytest.mark.parametrize("k", range(18))
+@pytest.mark.parametrize(("bad", "rule"), [(42, r"a file path \(str or os.PathLike\), got 42"),
+                                           ("", r"a non-empty file path, got str ''")])
+def test_every_path_parameter_names_a_bad_path(k, bad, rule, tmp_path):
+    # each leaked pathlib's "argument should be a str or an os.PathLike object ..., not 'int'"
+    # (or used the current folder for "")
+    name, call = _path_calls(tmp_path)[k]
+    with pytest.raises(ValueError, match=rf"^{name} must be {rule}$"):
+        call(bad)
+
+
+def _record_calls():
+    from topotrack.datasets import write_behavior_dataset
+    from topotrack.experiments.ablation import ablation_table
+    from topotrack.experiments.binning import best_partitions
+    from topotrack.experiments.evaluation import summarize
+    from topotrack.plotting.persistence import plot_stability
+
+    eval_rec = {"features": "f", "model": "m", "train_size": 4, "n_test": 10, "error": 0.1,
+                "log_loss": 0.3}
+    trial = {"tracker": "kinematic", "seed": 0, "correct": True, "features": "none",
+             "window": np.nan, "correction_time": 1.0, "idf1": 1.0, "runtime": 0.1}
+    return [
+        (lambda: summarize([eval_rec, {k: v for k, v in eval_rec.items() if k != "log_loss"}]),
+         r"^records must be dicts with the keys \['error', 'features', 'log_loss', 'model', "
+         r"'n_test', 'train_size'\], got records\[1\] without 'log_loss'"),
+        (lambda: summarize([{**eval_rec, "brier": 0.1}, eval_rec]),
+         r"^records must be dicts with the keys \['brier'\], got records\[1\] without 'brier'"),
+        (lambda: best_partitions([{"features": "f", "model": "m", "r_v": 5,
+                                   "cv_error_mean": 0.2}, {"features": "f", "model": "m",
+                                                           "cv_error_mean": 0.3}]),
+         r"^records must be dicts with the keys \['cv_error_mean', 'r_v'\], got records\[1\] "
+         r"without 'r_v'"),
+        (lambda: ablation_table([{k: v for k, v in trial.items() if k != "runtime"}]),
+         r"^records must be dicts with the keys \[.*'runtime'.*\], got records\[0\] without "
+         r"'runtime'"),
+        (lambda: write_behavior_dataset({"positions": np.zeros((1, 2, 3))}),
+         r"^data must be a dict with the keys \[.*\], got data without 'times', 'target'"),
+        (lambda: plot_stability({"sup_norm": np.zeros(3)}),
+         r"^table must be a dict with the keys \['bottleneck', 'sup_norm'\], got table without "
+         r"'bottleneck'"),
+        (lambda: plot_stability({"sup_norm": np.zeros(3), "bottleneck": np.zeros(2)}),
+         r"^table\['bottleneck'\] must have shape \(3,\), got shape \(2,\)$"),
+    ]
+
+
+@pytest.mark.parametrize("k", range(7))
+def test_a_record_without_a_field_is_named(k):
+    # each was a KeyError ('log_loss', 'brier', 'r_v', 'runtime', 'times', 'bottleneck'), or
+    # for stability tables of two lengths a scatter of mismatched arrays
+    call, match = _record_calls()[k]
+    with pytest.raises(ValueError, match=match):
+        call()
+
+
+def test_a_numpy_array_in_a_table_field_is_named_not_leaked_from_json(tmp_path):
+    # each was json's "Object of type ndarray is not JSON serializable" (or, for the CSV
+    # writers, the array's str "[0. 0.]" in a cell, and np.float64(0.5) as "np.float64(0.5)")
+    from topotrack.behavior_model import BehaviorModels
+    from topotrack.datasets import update_manifest_section
+    from topotrack.experiments.classifier_study import write_study_csv
+    from topotrack.experiments.sweep import table_digest, write_csv
+
+    rows = [{"seed": 0, "proba": np.zeros(2)}]
+    cell = r"must hold one scalar \(str, number, bool or None\) per field, got array\(\[0., 0.\]\)"
+    with pytest.raises(ValueError, match=rf"^records {cell} at records\[0\]\['proba'\]$"):
+        table_digest(rows)
+    with pytest.raises(ValueError, match=rf"^records {cell} at records\[0\]\['proba'\]$"):
+        write_csv(rows, tmp_path / "t.csv")
+    with pytest.raises(ValueError, match=rf"^rows {cell} at rows\[0\]\['proba'\]$"):
+        write_study_csv(rows, tmp_path / "s.csv")
+    json_rule = r"must hold JSON data \(dicts with str keys, lists, str, int, float, bool, None\)"
+    with pytest.raises(ValueError, match=rf"^section {json_rule}, got array\(\[0, 1\]\) at "
+                                         r"section\['grid'\]$"):
+        update_manifest_section("fuzz", {"grid": np.arange(2)}, tmp_path)
+    assert not (tmp_path / "manifest.json").exists()
+    with pytest.raises(ValueError, match=rf"^params {json_rule}, got array"):
+        BehaviorModels([], {"windows": np.array([5.0, 10.0])})
+    # a NumPy scalar is its number: the same digest and the same CSV as the plain one
+    assert table_digest([{"a": np.int64(3), "b": np.float64(0.5)}]) == table_digest(
+        [{"a": 3, "b": 0.5}])
+    assert write_csv([{"b": np.float64(0.5)}], tmp_path / "n.csv").read_text() == "b\n0.5\n"
+
+
+@pytest.mark.parametrize(
+    ("times", "kind", "match"),
+    [
+        ([0.0, np.nan, 2.0], "speed", r"^times must hold finite numbers, got nan at index 1$"),
+        ([2.0, 1.0, 0.0], "turning", r"^times must be strictly increasing, got 1.0 after 2.0 "
+                                     r"at index 1$"),
+        ([0.0, 1.0, 1.0], "acceleration", r"^times must be strictly increasing, got 1.0 after "
+                                          r"1.0 at index 2$"),
+        ([0.0, 1.0], "turning", r"^times must hold at least 3 values, got shape \(2,\)$"),
+        (["0", "1"], "speed", r"^times must hold real numbers, got an array of dtype <U1$"),
+    ],
+)
+def test_sample_times_refuses_times_no_track_has(times, kind, match):
+    # NaN, reversed and repeated times gave sample times (NaN, decreasing, repeated) without
+    # a word, two times an empty turning grid, strings were parsed as numbers
+    from topotrack.behavior import sample_times
+
+    with pytest.raises(ValueError, match=match):
+        sample_times(times, kind)
+
+
+def test_behavior_functions_of_no_tracks_is_an_empty_batch():
+    # was an IndexError (the shared grid was checked against positions[0])
+    from topotrack.behavior import behavior_functions
+
+    out = behavior_functions(np.zeros((0, 5, 2)), np.arange(5.0))
+    assert {k: v.shape for k, v in out.items()} == {"speed": (0, 4), "acceleration": (0, 3),
+                                                    "turning": (0, 3)}
+    with pytest.raises(ValueError, match=r"^times must be strictly increasing, got 0.0 after "
+                                         r"1.0 at index 1$"):
+        behavior_functions(np.zeros((0, 2, 2)), [1.0, 0.0])
+    with pytest.raises(ValueError, match=r"^positions must hold real numbers, got an array of "
+                                         r"dtype <U32$"):
+        behavior_functions(np.zeros((2, 5, 2)).astype(str), np.arange(5.0))
+
+
+def test_a_constant_velocity_step_too_long_for_a_float_covariance_is_named():
+    # ConstantVelocity().covariance(1e300) was an OverflowError from dt**3
+    from topotrack.tracking.damped import DampedVelocity
+
+    for model in (ConstantVelocity(), DampedVelocity(time_constant=1e200)):
+        with pytest.raises(ValueError, match=r"^dt must be short enough for a finite process "
+                                             r"noise covariance .*dt <= [\d.]+e\+102 s at "
+                                             r"noise_intensity=(1.0|20.0)\), got 1e\+300$"):
+            model.covariance(1e300)
+    # as long as the covariance is a float it is computed, whatever the order of the product
+    assert ConstantVelocity(noise_intensity=1e-300).covariance(1e150)[0, 0] == pytest.approx(
+        1e150 / 3.0)
+    with pytest.raises(ValueError, match=r"^noise_intensity must be a finite number > 0, got "
+                                         r"str '2'$"):
+        ConstantVelocity(noise_intensity="2")  # was read as 2.0
+
+
+@pytest.mark.parametrize("tau", [1e120, 1e300, np.inf])
+def test_a_very_long_time_constant_is_constant_velocity(tau):
+    # 1e120 and 1e300 divided by zero (1/tau cubed underflows); inf was refused
+    from topotrack.tracking.damped import DampedVelocity
+
+    cv, damped = ConstantVelocity(noise_intensity=20.0), DampedVelocity(time_constant=tau)
+    for dt in (0.0, 0.5, 7.0):
+        np.testing.assert_array_equal(damped.transition(dt), cv.transition(dt))
+        np.testing.assert_array_equal(damped.covariance(dt), cv.covariance(dt))
+
+
+@pytest.mark.parametrize("tau", [1e-120, 1e-200, 1e-320])
+def test_a_very_short_time_constant_is_its_own_limit(tau):
+    # b**3 and b**2 of b = 1 / tau overflowed (an OverflowError), 1 / 1e-320 is inf (NaN)
+    from topotrack.tracking.damped import DampedVelocity
+
+    q, dt = 20.0, 0.5
+    F, Q = (DampedVelocity(time_constant=tau, noise_intensity=q).transition(dt),
+            DampedVelocity(time_constant=tau, noise_intensity=q).covariance(dt))
+    # the velocity is forgotten within the step: x += tau v, v -> 0; Q -> q diag(tau^2 dt, tau/2)
+    np.testing.assert_array_equal(F[2:, 2:], 0.0)
+    assert F[0, 2] == pytest.approx(tau, rel=1e-12) and F[0, 0] == 1.0
+    assert Q[2, 2] == pytest.approx(q * tau / 2, rel=1e-12)
+    assert Q[0, 2] == pytest.approx(q * tau**2 / 2, rel=1e-12, abs=0.0) if tau > 1e-150 else \
+        Q[0, 2] == 0.0
+    assert Q[0, 0] == pytest.approx(q * tau**2 * (dt - 1.5 * tau), rel=1e-12, abs=0.0) \
+        if tau > 1e-150 else Q[0, 0] == 0.0
+
+
+def _plot_calls():
+    from topotrack.features import BinnedDiagram
+    from topotrack.plotting import association, persistence, tracking
+
+    d = np.array([[0.0, 1.0], [0.2, 0.5]])
+    return [
+        (lambda: persistence.plot_diagram(np.zeros((3, 3))),
+         r"^diagram must have shape \(k, 2\) \(birth, death\), got shape \(3, 3\)$"),
+        (lambda: persistence.plot_diagram([[0.0, np.nan]]), r"^diagram must not contain NaN"),
+        (lambda: persistence.plot_diagram([[1.0, 0.0]]), r"^diagram deaths must not be below "
+                                                         r"births"),
+        (lambda: persistence.plot_skewed(np.zeros((2, 4))), r"^diagram must have shape \(k, 2\)"),
+        (lambda: persistence.plot_matching(d, d[:1], [[0, 5, 0.1]]),
+         r"^matching\[:, 1\] must hold indices of b \(0 to 0\) or -1, got 5.0 in row 0$"),
+        (lambda: persistence.plot_matching(d, d, [[0, 1]]),
+         r"^matching must have shape \(K, 3\), rows \[i, j, d\], got shape \(1, 2\)$"),
+        (lambda: persistence.plot_matched_diagrams(d, np.zeros(3), [[0, 0, 0.1]]),
+         r"^b must have shape \(k, 2\)"),
+        (lambda: association.plot_success_rates([]),
+         r"^summary must be a list of at least 1 dict, got list \[\]$"),
+        (lambda: association.plot_success_rates([{"tracker": "kinematic", "sigma_angle": 1e-4}]),
+         r"^summary must be dicts with the keys .*, got summary\[0\] without 'success_rate'"),
+        (lambda: association.plot_paired_difference([]),
+         r"^paired must be a list of at least 1 dict, got list \[\]$"),
+        (lambda: persistence.plot_partition(BinnedDiagram()),
+         r"This BinnedDiagram instance is not fitted yet"),
+        (lambda: persistence.plot_partition(None), r"^binner must be a fitted BinnedDiagram, "
+                                                   r"got NoneType None$"),
+        (lambda: tracking.plot_block_diagram([1, 2]),
+         r"^mht must be a MultipleHypothesisTracker \(e.g. make_tracker\(\)\), got list \[1, 2\]$"),
+    ]
+
+
+@pytest.mark.parametrize("k", range(13))
+def test_the_plot_helpers_refuse_what_they_cannot_draw(k):
+    # wrong-shape diagrams were reshaped and drawn, NaN drawn as nothing, a matching with a
+    # row out of range an IndexError; plot_success_rates([]) numpy's "zero-size array to
+    # reduction operation", an unfitted binner or a list an AttributeError
+    import matplotlib.pyplot as plt
+
+    call, match = _plot_calls()[k]
+    n_figures = len(plt.get_fignums())
+    with pytest.raises(ValueError, match=match):
+        call()
+    assert len(plt.get_fignums()) == n_figures  # refused before a figure is made
+
+
+def _quiet_calls(tmp_path):
+    from topotrack.experiments.scenario import parse_tracker
+    from topotrack.experiments.splits import held_out_splits
+    from topotrack.reproduce import list_notebooks
+    from topotrack.simulation.drivers import draw_driver_params, vtype_xml
+
+    params = draw_driver_params(np.random.default_rng(0), [0])[0]
+    return [
+        # train_sizes=[6.7] trained on 6 samples
+        (lambda: held_out_splits(np.repeat([0, 1], 10), train_sizes=[6.7], test_size=0.5),
+         r"^train_sizes\[0\] must be an integer, got float 6.7$"),
+        # a zero-second behavior window parsed as a tracker
+        (lambda: parse_tracker("behavior-w0"),
+         r"^tracker's window \(-w<seconds>\) must be > 0 s, got 'behavior-w0'$"),
+        # a quote in the id ended the XML attribute: this one injected color="red"
+        (lambda: vtype_xml('t0" color="red', params),
+         r"^type_id must be a SUMO id of letters, digits and _ \. : - \(it is written into an "
+         r"XML attribute\), got 't0\" color=\"red'$"),
+        (lambda: vtype_xml("t0", {"speedFactor": 1.0}),
+         r"^params must hold the driver parameter 'accel'"),
+        # a missing (misspelt) folder looked like a folder without notebooks
+        (lambda: list_notebooks(tmp_path / "nope"),
+         r"^folder must be an existing folder, got '.*nope' \(no such folder\)$"),
+    ]
+
+
+@pytest.mark.parametrize("k", range(5))
+def test_odd_inputs_that_were_quietly_taken_are_refused(k, tmp_path):
+    call, match = _quiet_calls(tmp_path)[k]
+    with pytest.raises(ValueError, match=match):
+        call()
+
+
+def test_the_valid_neighbours_of_the_odd_inputs_still_work(tmp_path):
+    from topotrack.experiments.scenario import parse_tracker
+    from topotrack.reproduce import list_notebooks
+
+    assert parse_tracker("behavior-w0.5") == ("behavior", "persistence", 0.5)
+    assert list_notebooks(tmp_path) == []
+
+
+# ----------------------------------- what the extended fuzz reached (benchmarks/fuzz_api.py)
+
+
+def _tiny():
+    """Twelve short signals of two classes, their diagrams, splits and a fitted binner."""
+    from topotrack.experiments.splits import held_out_splits
+    from topotrack.features import BinnedDiagram
+    from topotrack.persistence import sublevel_diagrams
+
+    rng = np.random.default_rng(0)
+    y = np.arange(12) % 2
+    signals = 10.0 + np.cumsum(rng.normal(0, 1 + y[:, None], (12, 30)), axis=1)
+    diagrams = sublevel_diagrams(signals, augmented=True)
+    binner = BinnedDiagram(r_v=3, r_h=3).fit(diagrams)
+    return NS(y=y, signals=signals, diagrams=diagrams, binner=binner,
+              counts=np.asarray(binner.transform(diagrams)),
+              splits=held_out_splits(y, train_sizes=[4], n_repeats=1, test_size=4))
+
+
+def _reached_calls():
+    from topotrack import distances
+    from topotrack.experiments import claims, classifier_study, intersection_trial, statistics
+    from topotrack.experiments.baselines import summary_statistics
+    from topotrack.experiments.behavior_training import pair_evidence
+    from topotrack.experiments.evaluation import evaluate
+    from topotrack.experiments.learning_curves import BinnedFeatures, learning_curves
+    from topotrack.models import PoissonNB, class_log_likelihood
+    from topotrack.plotting import classifier_figures, persistence, tracking, windows
+    from topotrack.reproduce import relative_paths, strip_outputs
+
+    t = _tiny()
+    rows = [{"sigma_angle": s, "tracker": k, "seed": i, "correct": bool(i % 2)}
+            for s in (1e-4, 3e-4) for i in range(4) for k in ("kinematic", "behavior")]
+    fitted = PoissonNB().fit(t.counts, t.y)
+    return [
+        # an object of the wrong kind: was an AttributeError deep inside
+        (lambda: evaluate(BinnedFeatures({"f": t.diagrams}), {"poisson": PoissonNB()}, t.y,
+                          None), r"^splits must be a HeldOutSplits \(from held_out_splits\), "
+                                 r"got NoneType None$"),
+        (lambda: learning_curves({"f": t.diagrams}, t.y[:3], t.splits),
+         r"^y must hold a label for every sample the splits index \(at least 12\), got 3$"),
+        (lambda: summary_statistics(None), r"^signals must be a dict with the keys \[\], got "
+                                           r"NoneType None$"),
+        (lambda: classifier_study.largest_size(3.0), r"^splits must be a HeldOutSplits"),
+        (lambda: classifier_study.exact_condition(None, [0], name="x", label="x"),
+         r"^data must be a dict with the keys \['positions', 'target', 'times'\], got NoneType"),
+        (lambda: intersection_trial.stop_time(None), r"^trial must be an IntersectionTrial"),
+        (lambda: pair_evidence(None), r"^models must be a BehaviorModels"),
+        (lambda: persistence.plot_bin_image(np.zeros(9), None),
+         r"^binner must be a fitted BinnedDiagram, got NoneType None$"),
+        (lambda: classifier_figures.bin_means_figure(t.counts[:0], t.y, 0, t.binner,
+                                                     names=["normal", "aggressive"]),
+         r"^y must hold one label per path \(0\)|^y must hold one label per path"),
+        (lambda: tracking.plot_tracks(None, None, 0.0), r"^trial must be an IntersectionTrial"),
+        (lambda: tracking.track_history(3.0), r"^node must be a track node"),
+        (lambda: windows.plot_error_grid(None), r"^grid must be an ErrorGrid"),
+        (lambda: strip_outputs(None), r"^nb must be a notebook"),
+        (lambda: relative_paths(42), r"^text must be a str, got int 42$"),
+        (lambda: claims.case_study_claims(None, sigma_angle=3e-4), r"^case must be a dict"),
+        (lambda: claims.stability_claims({"noise": [0.1], "sup_norm": [0.1],
+                                          "bottleneck": [0.1], "wasserstein": [0.1]},
+                                         diagram=[[0.0, 1.0]], noisy_diagram=np.zeros((0, 2)),
+                                         matching=[[0, 1, 0.5]]),
+         r"^matching\[:, 1\] must hold indices of b"),
+        # errors of scikit-learn or NumPy that did not name the argument
+        (lambda: fitted.predict(np.zeros((0, 9))), r"^X must be a 2-D array of bin counts"),
+        (lambda: fitted.score(t.counts, t.y[:3]), r"^y must hold one label per row of X \(12\)"),
+        (lambda: class_log_likelihood(None, t.counts), r"^model must be a fitted scikit-learn "
+                                                       r"classifier"),
+        (lambda: distances.check_matching([[0, 0, 1.0]], "1", 1),
+         r"^n_a must be an integer >= 0"),
+        # answers without an error: NaN evidence from no window after green
+        (lambda: pair_evidence(__import__("topotrack.datasets", fromlist=["x"])
+                               .load_behavior_models(), update_interval=0),
+         r"^update_interval must be a finite number > 0, got 0$"),
+        # records of the Monte Carlo statistics read with a key that is not one
+        (lambda: statistics.summarize_trials(rows, outcome=42),
+         r"^outcome must be a record key \(a non-empty str\), got int 42$"),
+        (lambda: statistics.crossing_ratio(rows, treatment=""),
+         r"^treatment must be a record key \(a non-empty str\), got str ''$"),
+        (lambda: statistics.threshold_crossing(rows, threshold="0.5"),
+         r"^threshold must be a finite number in \(0, 1\], got str '0.5'$"),
+    ]
+
+
+@pytest.mark.parametrize("k", range(24))
+def test_what_the_extended_fuzz_reached_is_named(k):
+    call, match = _reached_calls()[k]
+    with pytest.raises(ValueError, match=match):
+        call()
+
+
+def test_a_flag_is_true_or_false_not_a_truthy_string():
+    # verify="no" verified, tempered="no" tempered, progress="no" showed a bar: a str is truthy
+    from topotrack.datasets import load_behavior_dataset, load_behavior_models
+    from topotrack.experiments.stability import stability_curve
+
+    model = load_behavior_models().get()
+    for call, name in (
+        (lambda: load_behavior_dataset(verify="no"), "verify"),
+        (lambda: load_behavior_models(verify="no"), "verify"),
+        (lambda: model.log_likelihood(np.zeros((1, model.n_samples)), tempered="no"),
+         "tempered"),
+    ):
+        with pytest.raises(ValueError, match=rf"^{name} must be True or False, got str 'no'$"):
+            call()
+    # and a string is not a number: "1.0" was parsed
+    with pytest.raises(ValueError, match=r"^values must hold real numbers, got an array of "
+                                         r"dtype <U3$"):
+        stability_curve(["1.0", "2.0", "1.5"], [0.1])

@@ -25,6 +25,7 @@ from __future__ import annotations
 import functools
 import numbers
 import os
+from collections.abc import Mapping
 from pathlib import Path
 
 import numpy as np
@@ -33,18 +34,23 @@ __all__ = [
     "ParameterError",
     "check_array",
     "check_bool",
+    "check_generator",
     "check_increasing",
+    "check_instance",
     "check_integer",
     "check_integer_array",
+    "check_json",
     "check_labels",
     "check_n_jobs",
     "check_path",
     "check_positive",
     "check_probability",
     "check_real",
+    "check_record",
     "check_records",
     "check_seed",
     "check_spd",
+    "check_table",
     "check_triangular",
 ]
 
@@ -160,23 +166,81 @@ def check_real(value, name, *, minimum=None, maximum=None, open_minimum=False,
     return x
 
 
-def check_seed(seed, name="seed"):
-    """Return ``seed`` if :func:`numpy.random.default_rng` may take it: an integer >= 0, None,
-    a ``Generator``, ``BitGenerator`` or ``SeedSequence`` (a float, bool or str is refused).
+def check_seed(seed, name="seed", *, generator=True, sklearn=False):
+    """Return ``seed`` if it is a seed: the project's one rule for every ``seed`` argument.
+
+    A seed is an integer >= 0 (a bool, float or str is refused, not read as one). Where a
+    function draws from a generator (``generator=True``, for
+    :func:`numpy.random.default_rng`), ``None`` (fresh entropy), a ``Generator``, a
+    ``BitGenerator`` or a ``SeedSequence`` is taken as well; where the seed is recorded or
+    spawns the children that make a parallel run equal to a serial one
+    (``generator=False``), only the integer is. A scikit-learn ``random_state``
+    (``sklearn=True``, implies ``generator=False``) must also be below :math:`2^{32}`, as
+    :class:`numpy.random.RandomState` requires.
 
     Examples
     --------
     >>> check_seed(7)
     7
-    >>> check_seed(2.5)
+    >>> check_seed(2.5, generator=False)
     Traceback (most recent call last):
     ...
     topotrack._validation.ParameterError: seed must be an integer >= 0, got float 2.5
+    >>> check_seed(-1)
+    Traceback (most recent call last):
+    ...
+    topotrack._validation.ParameterError: seed must be an integer >= 0, None or a numpy.random \
+Generator, BitGenerator or SeedSequence, got -1
     """
-    if seed is None or isinstance(seed, (np.random.Generator, np.random.BitGenerator,
-                                         np.random.SeedSequence)):
+    generator = generator and not sklearn
+    if generator and (seed is None or isinstance(seed, (np.random.Generator,
+                                                        np.random.BitGenerator,
+                                                        np.random.SeedSequence))):
         return seed
-    return check_integer(seed, name, minimum=0)
+    rule = "an integer in [0, 2**32 - 1] (a scikit-learn random_state)" if sklearn else \
+        "an integer >= 0" + (", None or a numpy.random Generator, BitGenerator or "
+                             "SeedSequence" if generator else "")
+    if isinstance(seed, (bool, np.bool_)) or not isinstance(seed, numbers.Integral):
+        got = f"{type(seed).__name__} {seed!r}" if isinstance(seed, numbers.Real) and not \
+            isinstance(seed, (bool, np.bool_)) else _got(seed)
+        raise ParameterError(f"{name} must be {rule}, got {got}")
+    if seed < 0 or (sklearn and seed >= 2**32):
+        raise ParameterError(f"{name} must be {rule}, got {int(seed)!r}")
+    return int(seed)
+
+
+def check_generator(rng, name="rng"):
+    """Return ``rng`` if it is a :class:`numpy.random.Generator` (a seed is refused: a
+    function that takes ``rng`` draws from the caller's stream, it does not start one).
+
+    Examples
+    --------
+    >>> check_generator(0)
+    Traceback (most recent call last):
+    ...
+    topotrack._validation.ParameterError: rng must be a numpy.random.Generator (e.g. \
+numpy.random.default_rng(seed)), got 0
+    """
+    if not isinstance(rng, np.random.Generator):
+        raise ParameterError(f"{name} must be a numpy.random.Generator (e.g. "
+                             f"numpy.random.default_rng(seed)), got {_got(rng)}")  # fmt: skip
+    return rng
+
+
+def check_instance(value, name, types, what):
+    """Return ``value`` if it is an instance of ``types``; ``what`` says what it must be
+    (where such an object comes from), e.g. ``"a HeldOutSplits (from held_out_splits)"``.
+
+    Examples
+    --------
+    >>> check_instance(None, "splits", tuple, "a tuple (from somewhere)")
+    Traceback (most recent call last):
+    ...
+    topotrack._validation.ParameterError: splits must be a tuple (from somewhere), got NoneType None
+    """
+    if not isinstance(value, types):
+        raise ParameterError(f"{name} must be {what}, got {_got(value)}")
+    return value
 
 
 def check_positive(value, name, *, allow_inf=False):
@@ -444,13 +508,18 @@ def check_triangular(value, name, *, lower=False, ndim=None, size=None):
     return arr
 
 
-def check_path(value, name="path"):
+def check_path(value, name="path", *, default=None):
     """Return ``value`` as a :class:`~pathlib.Path` if it is a non-empty str or path-like.
+
+    The one rule of every file and folder argument. With ``default``, ``None`` stands for
+    it (the argument's documented default folder); without, ``None`` is refused.
 
     Examples
     --------
     >>> check_path("table.csv")
     PosixPath('table.csv')
+    >>> check_path(None, "figure_dir", default="figures")
+    PosixPath('figures')
     >>> check_path(42)
     Traceback (most recent call last):
     ...
@@ -460,6 +529,8 @@ def check_path(value, name="path"):
     ...
     topotrack._validation.ParameterError: path must be a non-empty file path, got str ''
     """
+    if value is None and default is not None:
+        value = default
     if not isinstance(value, (str, os.PathLike)):
         raise ParameterError(f"{name} must be a file path (str or os.PathLike), got {_got(value)}")
     if os.fspath(value) == "":
@@ -467,8 +538,11 @@ def check_path(value, name="path"):
     return Path(value)
 
 
-def check_records(value, name="records", *, min_size=0):
+def check_records(value, name="records", *, min_size=0, keys=()):
     """Return ``value`` as a list if it is a sequence of dicts (at least ``min_size``).
+
+    Every dict must hold each of ``keys`` (the fields the caller reads); the first record
+    without one is named with what it lacks.
 
     Examples
     --------
@@ -482,6 +556,11 @@ def check_records(value, name="records", *, min_size=0):
     Traceback (most recent call last):
     ...
     topotrack._validation.ParameterError: records must be a list of dicts, got NoneType None
+    >>> check_records([{"seed": 0, "correct": True}, {"seed": 1}], keys=("seed", "correct"))
+    Traceback (most recent call last):
+    ...
+    topotrack._validation.ParameterError: records must be dicts with the keys ['correct', \
+'seed'], got records[1] without 'correct' (it has ['seed'])
     """
     rule = "a list of dicts" if not min_size else (
         f"a list of at least {min_size} dict{'s' * (min_size != 1)}")
@@ -494,7 +573,106 @@ def check_records(value, name="records", *, min_size=0):
     for i, r in enumerate(out):
         if not isinstance(r, dict):
             raise ParameterError(f"{name} must be {rule}, got {_got(r)} at index {i}")
+        _check_keys(r, name, keys, f"{name}[{i}]", "dicts")
     return out
+
+
+def _check_keys(record, name, keys, where, what):
+    missing = [k for k in keys if k not in record]
+    if missing:
+        have = sorted(map(str, record))
+        shown = have if len(have) <= 12 else [*have[:12], "..."]
+        raise ParameterError(
+            f"{name} must be {what} with the keys {sorted(map(str, keys))}, got {where} "
+            f"without {', '.join(map(repr, missing))} (it has {shown})"
+        )
+
+
+def check_record(value, name, *, keys=()):
+    """Return ``value`` if it is a dict (a mapping) holding each of ``keys``.
+
+    Examples
+    --------
+    >>> check_record({"sup_norm": [0.1]}, "table", keys=("sup_norm", "bottleneck"))
+    Traceback (most recent call last):
+    ...
+    topotrack._validation.ParameterError: table must be a dict with the keys ['bottleneck', \
+'sup_norm'], got table without 'bottleneck' (it has ['sup_norm'])
+    """
+    if not isinstance(value, Mapping):
+        raise ParameterError(f"{name} must be a dict with the keys {sorted(map(str, keys))}, "
+                             f"got {_got(value)}")  # fmt: skip
+    _check_keys(value, name, keys, name, "a dict")
+    return value
+
+
+_JSON_SCALARS = (str, int, float, bool, type(None))
+
+
+def check_table(value, name="records", *, min_size=0):
+    """Return ``value`` as a list of flat records: dicts whose every field is a scalar.
+
+    A field holds a str, int, float, bool or None; a NumPy scalar is read as the Python
+    number it holds (``np.int64(3)`` as ``3``: the same value, so a digest or a CSV cell
+    does not depend on where a number was computed). An array, list or dict in a field is
+    refused, with where it sits: a table cell holds one value.
+
+    Examples
+    --------
+    >>> check_table([{"seed": np.int64(3), "rate": 0.5}])
+    [{'seed': 3, 'rate': 0.5}]
+    >>> check_table([{"seed": 0, "proba": np.zeros(2)}])
+    Traceback (most recent call last):
+    ...
+    topotrack._validation.ParameterError: records must hold one scalar (str, number, bool or \
+None) per field, got array([0., 0.]) at records[0]['proba']
+    """
+    out = []
+    for i, r in enumerate(check_records(value, name, min_size=min_size)):
+        row = {}
+        for k, v in r.items():
+            if isinstance(v, np.generic) and v.dtype.kind in "biufU":
+                v = v.item()
+            elif not isinstance(v, _JSON_SCALARS):
+                raise ParameterError(f"{name} must hold one scalar (str, number, bool or None) "
+                                     f"per field, got {_got(v)} at {name}[{i}][{k!r}]")  # fmt: skip
+            row[k] = v
+        out.append(row)
+    return out
+
+
+
+
+def check_json(value, name):
+    """Return ``value`` if :func:`json.dumps` writes it as it is: dicts with str keys, lists,
+    tuples, str, int, float, bool and None, nested (a NumPy array, integer or bool is
+    refused, with where it sits, not converted; ``numpy.float64`` is a float).
+
+    Examples
+    --------
+    >>> check_json({"seed": 0, "grid": [1.0, 2.0]}, "params")
+    {'seed': 0, 'grid': [1.0, 2.0]}
+    >>> check_json({"grid": np.arange(2)}, "params")
+    Traceback (most recent call last):
+    ...
+    topotrack._validation.ParameterError: params must hold JSON data (dicts with str keys, \
+lists, str, int, float, bool, None), got array([0, 1]) at params['grid']
+    """
+    rule = "JSON data (dicts with str keys, lists, str, int, float, bool, None)"
+    stack = [(value, name)]
+    while stack:
+        item, where = stack.pop()
+        if isinstance(item, dict):
+            for k, v in item.items():
+                if not isinstance(k, str):
+                    raise ParameterError(f"{name} must hold {rule}, got the key {_got(k)} "
+                                         f"in {where}")  # fmt: skip
+                stack.append((v, f"{where}[{k!r}]"))
+        elif isinstance(item, (list, tuple)):
+            stack.extend((v, f"{where}[{i}]") for i, v in enumerate(item))
+        elif not isinstance(item, _JSON_SCALARS):
+            raise ParameterError(f"{name} must hold {rule}, got {_got(item)} at {where}")
+    return value
 
 
 def check_labels(value, name="y"):

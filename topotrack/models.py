@@ -32,6 +32,15 @@ from sklearn.utils._param_validation import Interval
 from sklearn.utils.multiclass import check_classification_targets
 from sklearn.utils.validation import check_is_fitted, validate_data
 
+from topotrack._validation import (
+    ParameterError,
+    check_integer,
+    check_labels,
+    check_positive,
+    check_real,
+    check_seed,
+)
+
 __all__ = [
     "MODEL_NAMES",
     "PoissonNB",
@@ -256,9 +265,22 @@ class PoissonNB(ClassifierMixin, BaseEstimator):
 
     def _check_X(self, X):
         check_is_fitted(self)
-        X = validate_data(self, X, dtype=np.float64, reset=False)
+        try:
+            X = validate_data(self, X, dtype=np.float64, reset=False)
+        except ValueError as err:  # scikit-learn's words, with the argument named
+            raise ValueError(f"X must be a 2-D array of bin counts, one row per sample: "
+                             f"{err}") from err
         _check_count_values(X, "X")
         return X
+
+    def score(self, X, y, sample_weight=None):
+        """Mean accuracy on ``X`` against the labels ``y`` (scikit-learn's ``score``)."""
+        X = self._check_X(X)
+        y = check_labels(y)
+        if y.shape != (X.shape[0],):
+            raise ParameterError(f"y must hold one label per row of X ({X.shape[0]}), got "
+                                 f"shape {y.shape}")  # fmt: skip
+        return super().score(X, y, sample_weight=sample_weight)
 
     def log_likelihood(self, X):
         """Per-class log-likelihoods :math:`\\log p(\\mathbf{x} \\mid c)`, exact.
@@ -388,6 +410,10 @@ def logistic_regression(*, seed=0, alpha=1e-3, max_iter=1000, tol=1e-3):
     >>> clf.predict([[0, 5], [5, 0]])
     array([0, 1])
     """
+    seed = check_seed(seed, sklearn=True)
+    alpha = check_positive(alpha, "alpha")
+    max_iter = check_integer(max_iter, "max_iter", minimum=1)
+    tol = None if tol is None else check_real(tol, "tol", minimum=0.0)
     return SGDClassifier(
         loss="log_loss",
         penalty="l2",
@@ -435,6 +461,7 @@ def multinomial(*, alpha=1.0):
     array([[0.125, 0.875],
            [0.75 , 0.25 ]])
     """
+    alpha = check_real(alpha, "alpha", minimum=0.0)
     return MultinomialNB(alpha=alpha, force_alpha=True)
 
 
@@ -462,6 +489,9 @@ def make_models(*, seed=0, poisson_alpha=0.1, multinomial_alpha=1.0, logistic_al
     >>> sorted(make_models())
     ['logistic', 'multinomial', 'poisson']
     """
+    poisson_alpha = check_positive(poisson_alpha, "poisson_alpha")
+    multinomial_alpha = check_real(multinomial_alpha, "multinomial_alpha", minimum=0.0)
+    logistic_alpha = check_positive(logistic_alpha, "logistic_alpha")
     return {
         "logistic": logistic_regression(seed=seed, alpha=logistic_alpha),
         "poisson": PoissonNB(alpha=poisson_alpha),
@@ -541,6 +571,9 @@ def class_log_likelihood(model, X, *, class_prior=None):
     >>> np.round(class_log_likelihood(models["multinomial"], [[1, 1]]), 3)
     array([[-1.52, -1.52]])
     """
+    if not (hasattr(model, "fit") and hasattr(model, "get_params")):
+        raise ParameterError(f"model must be a fitted scikit-learn classifier or pipeline, got "
+                             f"{type(model).__name__} {model!r}"[:200])  # fmt: skip
     if isinstance(model, Pipeline):
         if len(model.steps) > 1:
             X = model[:-1].transform(X)

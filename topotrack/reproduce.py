@@ -32,7 +32,7 @@ from pathlib import Path
 import yaml
 
 from topotrack import paths, report
-from topotrack._validation import check_positive
+from topotrack._validation import ParameterError, check_path, check_positive
 
 __all__ = [
     "DEFAULT_CELL_TIMEOUT",
@@ -83,7 +83,7 @@ class NotebookSpec:
 
     @classmethod
     def from_path(cls, path):
-        path = Path(path)
+        path = check_path(path)
         spec_file = path.with_suffix(".yaml")
         if not spec_file.exists():
             raise FileNotFoundError(
@@ -102,8 +102,14 @@ class NotebookSpec:
 
 
 def list_notebooks(folder=None):
-    """All notebooks of ``folder`` (default ``notebooks/``) with a YAML file, in name order."""
-    folder = Path(paths.NOTEBOOKS_DIR if folder is None else folder)
+    """All notebooks of ``folder`` (default ``notebooks/``) with a YAML file, in name order.
+
+    A ``folder`` that does not exist is refused (a misspelt one would otherwise look empty).
+    """
+    folder = check_path(folder, "folder", default=paths.NOTEBOOKS_DIR)
+    if not folder.is_dir():
+        raise ParameterError(f"folder must be an existing folder, got {str(folder)!r} "
+                             f"({'a file' if folder.exists() else 'no such folder'})")
     return [
         NotebookSpec.from_path(p)
         for p in sorted(folder.glob("*.ipynb"))
@@ -113,7 +119,7 @@ def list_notebooks(folder=None):
 
 def find_notebook(name, folder=None):
     """The notebook named by a path, a stem (``01_persistence_tutorial``) or a prefix (``01``)."""
-    candidate = Path(name)
+    candidate = check_path(name, "name")
     if candidate.suffix == ".ipynb" and candidate.exists():
         return NotebookSpec.from_path(candidate)
     available = list_notebooks(folder)
@@ -151,7 +157,7 @@ def run_notebook(spec, output_path, *, parameters=None, progress_bar=True,
                 f"{spec.name}: parameters {unknown} are not in the notebook's parameters cell "
                 f"(it declares {sorted(declared)})"
             )
-    output_path = Path(output_path)
+    output_path = check_path(output_path, "output_path")
     output_path.parent.mkdir(parents=True, exist_ok=True)
     try:
         papermill.execute_notebook(
@@ -220,8 +226,10 @@ def reproduce(
     root when ``figure_dir`` is ``figures/``, else ``figure_dir/REPRODUCTION.md``
     (so a trial run elsewhere never overwrites the committed report).
     """
-    figure_dir = Path(paths.FIGURES_DIR if figure_dir is None else figure_dir).resolve()
-    build_dir = Path(paths.BUILD_DIR / "notebooks" if build_dir is None else build_dir)
+    figure_dir = check_path(figure_dir, "figure_dir", default=paths.FIGURES_DIR).resolve()
+    build_dir = check_path(build_dir, "build_dir", default=paths.BUILD_DIR / "notebooks")
+    if notebook_dir is not None:
+        notebook_dir = check_path(notebook_dir, "notebook_dir")
     if names:
         specs = [find_notebook(n, notebook_dir) for n in names]
     else:
@@ -307,6 +315,14 @@ def relative_paths(text, prefixes=None):
     >>> relative_paths("PosixPath('/srv/repo'), /srv/repos", [("/srv/repo/", "")])
     "PosixPath('.'), /srv/repos"
     """
+    if not isinstance(text, str):
+        raise ParameterError(f"text must be a str, got {type(text).__name__} {text!r}"[:200])
+    if prefixes is not None:
+        prefixes = list(prefixes) if not isinstance(prefixes, (str, bytes)) else [prefixes]
+        if not all(isinstance(p, (tuple, list)) and len(p) == 2 and all(
+                isinstance(x, str) for x in p) for p in prefixes):
+            raise ParameterError(f"prefixes must be (prefix, replacement) pairs of str, got "
+                                 f"{prefixes!r}"[:200])  # fmt: skip
     for prefix, replacement in machine_prefixes() if prefixes is None else prefixes:
         text = text.replace(prefix, replacement)
         # the folder itself, not followed by more of a name: /srv/repo -> "."
@@ -332,6 +348,9 @@ def strip_outputs(nb):
     relative (:func:`relative_paths`), so a committed notebook shows no path of
     the machine that ran it.
     """
+    if not (hasattr(nb, "metadata") and hasattr(nb, "cells")):
+        raise ParameterError(f"nb must be a notebook (nbformat.NotebookNode), got "
+                             f"{type(nb).__name__}")  # fmt: skip
     prefixes = machine_prefixes()
     for key in ("papermill", "widgets"):
         nb.metadata.pop(key, None)

@@ -11,6 +11,14 @@ from __future__ import annotations
 
 import numpy as np
 
+from topotrack._validation import (
+    ParameterError,
+    check_bool,
+    check_n_jobs,
+    check_records,
+    check_seed,
+)
+
 __all__ = ["ABLATION_TRACKERS", "ablation_table", "run_ablation"]
 
 ABLATION_TRACKERS = (
@@ -29,11 +37,17 @@ def run_ablation(seeds, *, sigma_angle=3e-4, trackers=ABLATION_TRACKERS, n_jobs=
     """
     from joblib import Parallel, delayed
 
-    from topotrack.experiments.intersection_trial import run_intersection_trial
+    from topotrack.experiments.intersection_trial import check_trackers, run_intersection_trial
 
-    seeds = [int(s) for s in seeds]
+    if isinstance(seeds, (str, bytes)) or not hasattr(seeds, "__iter__"):
+        raise ParameterError(f"seeds must be a sequence of seeds, got {type(seeds).__name__} "
+                             f"{seeds!r}")  # fmt: skip
+    seeds = [check_seed(s, f"seeds[{i}]", generator=False) for i, s in enumerate(seeds)]
     if not seeds:
-        raise ValueError("seeds must hold at least one seed, got none")
+        raise ParameterError("seeds must hold at least one seed, got none")
+    n_jobs = check_n_jobs(n_jobs)
+    trackers = check_trackers(trackers)
+    progress = check_bool(progress, "progress")
     it = seeds
     if progress:
         from tqdm.auto import tqdm
@@ -72,9 +86,10 @@ def ablation_table(records):
 
     from topotrack.experiments.statistics import wilson_interval
 
+    records = check_records(records, min_size=1, keys=(
+        "tracker", "seed", "correct", "features", "window", "correction_time", "idf1",
+        "runtime"))
     df = pd.DataFrame(records)
-    if df.empty:
-        raise ValueError("records must hold at least one record, got none")
     base = df[df.tracker == "kinematic"].set_index("seed")["correct"]
     rows = []
     for name in dict.fromkeys(df.tracker):

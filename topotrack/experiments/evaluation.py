@@ -21,6 +21,17 @@ from scipy.special import logsumexp
 from sklearn.base import clone
 from tqdm.auto import tqdm
 
+from topotrack._validation import (
+    ParameterError,
+    check_bool,
+    check_instance,
+    check_n_jobs,
+    check_probability,
+    check_record,
+    check_records,
+    check_seed,
+)
+from topotrack.experiments.splits import HeldOutSplits
 from topotrack.experiments.statistics import wilson_interval
 from topotrack.models import class_log_likelihood
 
@@ -63,6 +74,7 @@ def log_posterior(model, X):
 
 def seeded_clone(estimator, seed):
     """Clone ``estimator`` and set every ``random_state`` in it (nested too) to ``seed``."""
+    seed = check_seed(seed, sklearn=True)
     est = clone(estimator)
     keys = [k for k in est.get_params(deep=True) if k.split("__")[-1] == "random_state"]
     if keys:
@@ -94,6 +106,19 @@ def _run_task(featurize, models, y, train, test, seed, keep_proba):
                     record["proba"] = p1
             records.append(record)
     return records
+
+
+def check_models(models, name="models"):
+    """``models`` if it is a non-empty dict of name -> unfitted estimator (``fit`` and
+    ``get_params``, as :func:`sklearn.base.clone` needs)."""
+    check_record(models, name)
+    if not models:
+        raise ParameterError(f"{name} must name at least one model, got an empty dict")
+    for key, model in models.items():
+        if not (hasattr(model, "fit") and hasattr(model, "get_params")):
+            raise ParameterError(f"{name}[{key!r}] must be a scikit-learn estimator, got "
+                                 f"{type(model).__name__} {model!r}"[:200])  # fmt: skip
+    return models
 
 
 def evaluate(featurize, models, y, splits, *, seed=0, n_jobs=1, keep_proba=False, progress=False):
@@ -144,7 +169,16 @@ def evaluate(featurize, models, y, splits, *, seed=0, n_jobs=1, keep_proba=False
         ``features``, ``model``, ``train_size``, ``repeat``, ``n_test``,
         ``error``, ``log_loss``, and for two classes ``brier`` (and ``proba``).
     """
-    y = np.asarray(y)
+    seed = check_seed(seed, generator=False)
+    n_jobs = check_n_jobs(n_jobs)
+    keep_proba, progress = check_bool(keep_proba, "keep_proba"), check_bool(progress, "progress")
+    if not callable(featurize):
+        raise ParameterError(f"featurize must be callable as featurize(train, test), got "
+                             f"{type(featurize).__name__} {featurize!r}"[:200])  # fmt: skip
+    check_models(models)
+    splits = check_instance(splits, "splits", HeldOutSplits,
+                            "a HeldOutSplits (from held_out_splits)")
+    y = splits.check_labels(y)
     tasks = splits.tasks()
     children = np.random.SeedSequence(seed).spawn(len(tasks))
     task_seeds = [int(c.generate_state(1)[0] % (2**31 - 1)) for c in children]
@@ -203,8 +237,12 @@ def summarize(records, *, confidence=0.95):
         ``log_loss_ci_low``, ``log_loss_ci_high`` and, if present,
         ``brier_mean``; in the order first seen.
     """
-    if not 0 < confidence < 1:
-        raise ValueError(f"confidence must be in (0, 1); got {confidence!r}")
+    confidence = check_probability(confidence, "confidence", open_low=True, open_high=True)
+    records = check_records(records, keys=("features", "model", "train_size", "n_test", "error",
+                                           "log_loss"))
+    with_brier = [r for r in records if "brier" in r]
+    if with_brier and len(with_brier) < len(records):
+        check_records(records, keys=("brier",))  # all or none: names the first without it
     groups = defaultdict(list)
     for r in records:
         groups[(r["features"], r["model"], r["train_size"])].append(r)

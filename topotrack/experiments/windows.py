@@ -28,7 +28,16 @@ from joblib import Parallel, delayed
 from sklearn.base import clone
 from tqdm.auto import tqdm
 
-from topotrack._validation import check_integer, check_labels, check_n_jobs, check_seed
+from topotrack._validation import (
+    check_array,
+    check_bool,
+    check_generator,
+    check_integer,
+    check_labels,
+    check_n_jobs,
+    check_records,
+    check_seed,
+)
 from topotrack.experiments.evaluation import evaluate
 from topotrack.experiments.splits import held_out_splits
 from topotrack.features import BinnedDiagram
@@ -55,10 +64,10 @@ LONG_LENGTHS = (45, 60, 90, 120, 180)
 
 
 def _check_signals(signals, y):
-    signals = np.asarray(signals, dtype=float)
-    if signals.ndim != 2 or signals.shape[1] == 0:
+    signals = check_array(signals, "signals", allow_nan=True, allow_inf=True)
+    if signals.ndim != 2 or signals.shape[1] == 0 or signals.shape[0] == 0:
         raise ValueError(
-            f"signals must be a 2-D array (n_paths, n_values) with n_values >= 1; "
+            f"signals must be a 2-D array (n_paths, n_values) with both >= 1; "
             f"got shape {signals.shape}"
         )
     if not np.all(np.isfinite(signals)):
@@ -137,8 +146,7 @@ def random_windows(signals, length, *, rng):
     True
     """
     signals, _ = _check_signals(signals, None)
-    if not isinstance(rng, np.random.Generator):
-        raise TypeError(f"rng must be a numpy.random.Generator; got {type(rng).__name__}")
+    check_generator(rng)
     n_paths, n_values = signals.shape
     length = _check_length(length, n_values, "length")
     starts = rng.integers(0, n_values - length + 1, size=n_paths)
@@ -257,6 +265,7 @@ def _study(
 ):
     check_integer(n_runs, "n_runs", minimum=1)
     check_n_jobs(n_jobs)
+    check_bool(progress, "progress")
     n = y.size
     n_classes = np.unique(y).size
     n_test = _n_test(n, test_size)
@@ -276,7 +285,7 @@ def _study(
     binner = BinnedDiagram() if binner is None else binner
     # Fail on bad splits here, before any worker starts (held_out_splits words the error).
     held_out_splits(y, train_sizes=[train_size], n_repeats=1, test_size=test_size, seed=seed)
-    children = np.random.SeedSequence(check_seed(seed)).spawn(n_runs)
+    children = np.random.SeedSequence(check_seed(seed, generator=False)).spawn(n_runs)
     jobs = (
         delayed(_run)(
             signals, y, pairs, child, test_size, int(train_size), models, binner, augmented,
@@ -508,9 +517,8 @@ def summarize_windows(records):
     >>> rows[0]["error_mean"], round(rows[0]["error_std"], 4), rows[0]["n_runs"]
     (0.5, 0.3536, 2)
     """
-    records = list(records)
-    if not records:
-        raise ValueError("records must not be empty")
+    records = check_records(records, min_size=1, keys=("model", "train_length", "test_length",
+                                                       "n_test", "error", "log_loss"))
     groups = defaultdict(list)
     for r in records:
         groups[(r["model"], r["train_length"], r["test_length"])].append(r)
@@ -584,9 +592,10 @@ def error_grid(summary, model, *, statistic="error_mean"):
     >>> grid.train_lengths, grid.values.tolist()
     ((5, 10), [[5.5, 6.0], [10.5, 11.0]])
     """
-    rows = list(summary)
-    if rows and "error_mean" not in rows[0]:
+    rows = check_records(summary, "summary", min_size=1, keys=("model",))
+    if "error_mean" not in rows[0]:
         rows = summarize_windows(rows)
+    rows = check_records(rows, "summary", keys=("model", "train_length", "test_length"))
     models = list(dict.fromkeys(r["model"] for r in rows))
     if model not in models:
         raise ValueError(f"model must be one of {models}; got {model!r}")

@@ -17,6 +17,7 @@ import matplotlib as mpl
 import matplotlib.pyplot as plt
 
 from topotrack import paths
+from topotrack._validation import ParameterError, check_path
 
 __all__ = ["STYLE", "COLORS", "use_style", "style", "save_figure", "new_axes", "axis_label"]
 
@@ -95,11 +96,13 @@ def save_figure(fig, name, figure_dir=None, *, formats=("png",)):
     formats : tuple of str, default=("png",)
         File formats, each a matplotlib format name.
     """
+    if not hasattr(fig, "savefig"):
+        raise ParameterError(f"fig must be a matplotlib Figure, got {type(fig).__name__}")
     if not isinstance(name, str) or not name or "/" in name or "." in name:
         raise ValueError(f"name must be a plain file stem such as 'speeds', got {name!r}")
     if not formats:
         raise ValueError("formats must name at least one file format, got an empty sequence")
-    folder = paths.output_dir(figure_dir)
+    folder = paths.output_dir(None if figure_dir is None else check_path(figure_dir, "figure_dir"))
     folder.mkdir(parents=True, exist_ok=True)
     written = []
     for fmt in formats:

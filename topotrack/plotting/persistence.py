@@ -9,7 +9,9 @@ import matplotlib.ticker as mticker
 import numpy as np
 from matplotlib.colors import LogNorm
 
-from topotrack._validation import check_positive
+from topotrack._validation import ParameterError, check_array, check_positive, check_record
+from topotrack.distances import check_matching
+from topotrack.features import check_diagram
 from topotrack.plotting import COLORS, axis_label, new_axes
 
 __all__ = [
@@ -61,9 +63,9 @@ def plot_function(
     -------
     Axes
     """
+    times = check_array(times, "times", ndim=1, min_size=1)
+    values = check_array(values, "values", shape=times.shape)
     ax = new_axes(ax)
-    times = np.asarray(times, dtype=float)
-    values = np.asarray(values, dtype=float)
     (line,) = ax.plot(times, values, color=color, label=label)
     if critical is not None:
         minima, maxima = (np.asarray(c, dtype=int) for c in critical)
@@ -116,8 +118,8 @@ def plot_diagram(
     Axes
     """
     check_positive(size, "size")
+    d = check_diagram(diagram)
     ax = new_axes(ax)
-    d = np.asarray(diagram, dtype=float).reshape(-1, 2)
     lo, hi = lim if lim is not None else _finite_range(d)
     ax.plot([lo, hi], [lo, hi], color=COLORS["diagonal"], lw=1, zorder=0)
     finite = np.isfinite(d[:, 1])
@@ -171,10 +173,10 @@ def plot_matching(a, b, matching, *, ax=None, color="#9467bd", label=None, lw=1.
     -------
     Axes
     """
+    a, b = check_diagram(a, name="a"), check_diagram(b, name="b")
+    matching = check_matching(matching, len(a), len(b))
     ax = new_axes(ax)
-    a = np.asarray(a, dtype=float).reshape(-1, 2)
-    b = np.asarray(b, dtype=float).reshape(-1, 2)
-    for i, j, _ in np.asarray(matching, dtype=float).reshape(-1, 3):
+    for i, j, _ in matching:
         i, j = int(i), int(j)
         if i < 0 and j < 0:
             continue
@@ -227,6 +229,11 @@ def plot_matched_diagrams(
     Axes
         The main axes (the inset, if any, is ``ax.child_axes[0]``).
     """
+    a, b = check_diagram(a, name="a"), check_diagram(b, name="b")
+    check_matching(matching, len(a), len(b))
+    for pair, what in ((colors, "colors"), (labels, "labels")):
+        if not (isinstance(pair, (tuple, list)) and len(pair) == 2):
+            raise ParameterError(f"{what} must be a pair (for a, for b), got {pair!r}"[:200])
     ax = new_axes(ax)
 
     def draw(target, ring, dot):
@@ -261,8 +268,8 @@ def plot_skewed(diagram, *, ax=None, label=None, color=None, marker="o", size=30
     from topotrack.features import skew
 
     check_positive(size, "size")
-    ax = new_axes(ax)
     s = skew(diagram)
+    ax = new_axes(ax)
     s = s[np.isfinite(s[:, 1])]
     ax.scatter(s[:, 0], s[:, 1], s=size, marker=marker, color=color, label=label)
     ax.axhline(0.0, color=COLORS["diagonal"], lw=1, zorder=0)
@@ -287,6 +294,9 @@ def plot_partition(binner, *, ax=None, diagram=None, counts=True, units="", colo
     """
     from topotrack.features import skew
 
+    binner = check_binner(binner)
+    if diagram is not None:
+        diagram = check_diagram(diagram)
     ax = new_axes(ax)
     a0, a1, beta = binner.alpha0_, binner.alpha1_, binner.beta_
     pts = skew(diagram) if diagram is not None else np.empty((0, 2))
@@ -338,6 +348,19 @@ def plot_partition(binner, *, ax=None, diagram=None, counts=True, units="", colo
     return ax
 
 
+def check_binner(binner, name="binner"):
+    """``binner`` if it is a fitted :class:`~topotrack.features.BinnedDiagram`."""
+    from sklearn.utils.validation import check_is_fitted
+
+    from topotrack.features import BinnedDiagram
+
+    if not isinstance(binner, BinnedDiagram):
+        raise ParameterError(f"{name} must be a fitted BinnedDiagram, got "
+                             f"{type(binner).__name__} {binner!r}"[:200])  # fmt: skip
+    check_is_fitted(binner, ("alpha0_", "alpha1_", "beta_"))
+    return binner
+
+
 def plot_stability(table, *, ax=None, units="", distance="bottleneck"):
     """One diagram distance against ``||f - g||_inf`` over noisy copies ``g`` of ``f``.
 
@@ -360,9 +383,10 @@ def plot_stability(table, *, ax=None, units="", distance="bottleneck"):
         raise ValueError(
             f"distance must be 'bottleneck' or 'wasserstein', got {distance!r}"
         )
+    table = check_record(table, "table", keys=("sup_norm", distance))
+    x = check_array(table["sup_norm"], "table['sup_norm']", ndim=1, minimum=0.0)
+    y = check_array(table[distance], f"table[{distance!r}]", shape=(x.size,), minimum=0.0)
     ax = new_axes(ax)
-    x = np.asarray(table["sup_norm"], dtype=float)
-    y = np.asarray(table[distance], dtype=float)
     top = float(max(np.max(x), np.max(y))) * 1.05 if x.size else 1.0
     sup = r"$\|f - g\|_\infty$"
     if distance == "bottleneck":
@@ -461,8 +485,14 @@ def plot_bin_image(
     -------
     Axes
     """
+    binner = check_binner(binner)
+    image = check_array(image, "image")
+    if image.size != int(np.prod(binner.feature_shape_)):
+        raise ParameterError(f"image must hold one value per bin of the binner, "
+                             f"{binner.feature_shape_[0]} x {binner.feature_shape_[1]}, got "
+                             f"shape {image.shape}")  # fmt: skip
     ax = new_axes(ax)
-    image = np.asarray(image, dtype=float).reshape(binner.feature_shape_)
+    image = image.reshape(binner.feature_shape_)
     kwargs = {"cmap": cmap}
     if diverging:
         bound = float(np.max(np.abs(image))) or 1.0

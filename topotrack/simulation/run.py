@@ -19,11 +19,18 @@ The recipe, end to end (every random choice drawn from one ``seed``):
    ``getPosition3D`` is recorded, and after its last sample it is removed.
 """
 
+import re
 from pathlib import Path
 
 import numpy as np
 
-from topotrack._validation import check_integer
+from topotrack._validation import (
+    ParameterError,
+    check_integer,
+    check_n_jobs,
+    check_path,
+    check_seed,
+)
 
 from ._sumo import LIBSUMO_LOCK, scratch_folder, sumo_binary, sumo_home, sumo_version
 from .drivers import CLASS_NAMES, DRIVER_VARIANTS, draw_driver_params, vtype_xml
@@ -85,6 +92,14 @@ def behavior_sumo_options(step_length=STEP_LENGTH):
 
 def write_sumo_config(path, net_file, options):
     """Write a ``.sumocfg`` naming ``net_file`` (relative to it) and ``options``."""
+    path, net_file = check_path(path), check_path(net_file, "net_file")
+    options = list(options) if isinstance(options, (list, tuple)) else options
+    if not isinstance(options, list) or not all(
+            isinstance(o, (tuple, list)) and len(o) == 2 and isinstance(o[0], str)
+            and re.fullmatch(r"[A-Za-z0-9_.-]+", o[0]) and not set('"<>&') & set(str(o[1]))
+            for o in options):
+        raise ParameterError(f"options must be (name, value) pairs of SUMO options (plain "
+                             f"names, values without quotes or <>&), got {options!r}"[:200])
     lines = [
         '<?xml version="1.0" encoding="UTF-8"?>',
         "<configuration>",
@@ -95,20 +110,8 @@ def write_sumo_config(path, net_file, options):
     ]
     lines += [f'        <{name} value="{value}"/>' for name, value in options]
     lines += ["    </processing>", "</configuration>", ""]
-    Path(path).write_text("\n".join(lines), encoding="utf-8")
-    return Path(path)
-
-
-def check_seed(seed):
-    """Validate a seed: a non-negative integer (what a manifest can record)."""
-    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)):
-        raise TypeError(
-            f"seed must be a non-negative int (so the data set can be reproduced), "
-            f"got {type(seed).__name__}: {seed!r}"
-        )
-    if seed < 0:
-        raise ValueError(f"seed must be a non-negative int, got {seed!r}")
-    return int(seed)
+    path.write_text("\n".join(lines), encoding="utf-8")
+    return path
 
 
 def _grid_successors(net_file):
@@ -235,8 +238,8 @@ def generate_behavior_dataset(
     seed : int, default=DEFAULT_SEED
         Non-negative seed of everything: labels, parameters, routes,
         departures and SUMO's own seeds.
-    n_jobs : int, default=1
-        Worker processes (joblib, loky); the result does not depend on it.
+    n_jobs : int or None, default=1
+        Worker processes (joblib, loky; -1 every core); the result does not depend on it.
     chunk_size : int, default=CHUNK_SIZE
         Vehicles per SUMO run; part of the recipe (changes the result).
     progress : bool, default=False
@@ -275,8 +278,8 @@ def generate_behavior_dataset(
 
     n_paths = check_integer(n_paths, "n_paths", minimum=2)
     n_samples = check_integer(n_samples, "n_samples", minimum=2)
-    seed = check_seed(seed)
-    n_jobs = check_integer(n_jobs, "n_jobs", minimum=1)
+    seed = check_seed(seed, generator=False)  # a manifest records it
+    n_jobs = check_n_jobs(n_jobs)
     chunk_size = check_integer(chunk_size, "chunk_size", minimum=1)
     if variant not in DRIVER_VARIANTS:
         raise ValueError(f"variant must be one of {sorted(DRIVER_VARIANTS)}, got {variant!r}")
@@ -305,7 +308,7 @@ def generate_behavior_dataset(
             chunks.append((int(sumo_seeds[c]), veh))
 
         args = (n_samples, STEP_LENGTH, SAMPLE_INTERVAL)
-        if n_jobs == 1:
+        if n_jobs in (None, 1):
             results = (_run_chunk(net_file, s, veh, *args) for s, veh in chunks)
         else:
             from joblib import Parallel, delayed
