@@ -148,6 +148,8 @@ class BehaviorModel:
             raise ParameterError(f"binning must be None for features={self.features!r}, got "
                                  f"{self.binning!r}"[:200])  # fmt: skip
         check_record(self.metrics, "metrics")
+        if self.reading is not None:
+            check_record(self.reading, "reading", keys=("smoother", "motion"))
 
     @property
     def key(self):

@@ -49,6 +49,7 @@ from topotrack.experiments.scenario import (
     make_sensor,
 )
 from topotrack.tracking.behavior_term import track_speeds
+from topotrack.tracking.contracts import MeasurementModel, MotionModel, check_part
 from topotrack.tracking.filter import TrackStates, TwoModeFilter, birth_information, covariances
 from topotrack.tracking.stopped import ModeStates
 
@@ -113,13 +114,8 @@ def training_filter(xy, v_true, sensor, motion, rng, initial_speed_sigma=10.0,
         raise ParameterError(f"xy must hold at least one path of at least one frame, got shape "
                              f"{xy.shape}")  # fmt: skip
     v_true = check_array(v_true, "v_true", shape=(N, K), minimum=0.0)
-    if not all(hasattr(sensor, f) for f in ("frame_rate", "noise_cholesky", "measure_points",
-                                            "detection")):
-        raise ParameterError(f"sensor must be a sensor model such as AirborneEOSensor (e.g. "
-                             f"make_sensor()), got {type(sensor).__name__}")  # fmt: skip
-    if not all(hasattr(motion, f) for f in ("transition", "covariance")):
-        raise ParameterError(f"motion must be a motion model (transition(dt), covariance(dt)), "
-                             f"got {type(motion).__name__}")  # fmt: skip
+    check_part(sensor, MeasurementModel, "sensor")
+    check_part(motion, MotionModel, "motion")
     check_generator(rng)
     initial_speed_sigma = check_positive(initial_speed_sigma, "initial_speed_sigma")
     check_integer(max_iterations, "max_iterations", minimum=1)
