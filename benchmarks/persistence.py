@@ -6,7 +6,8 @@ The workload is the paper's: one diagram per random-walk signal (a speed profile
 this kind).  Compared, in one run, warm (numba compiled, gudhi imported), single thread,
 each the best of ``--repeats`` interleaved repeats:
 
-* ``topotrack``: ``sublevel_diagrams(X, essential="inf")`` (the gudhi convention);
+* ``topotrack``: ``sublevel_diagrams(X, essential="inf", augmented=False)`` (the gudhi
+  convention);
 * ``gudhi CubicalPersistence``: ``CubicalPersistence(homology_dimensions=0,
   n_jobs=1).fit_transform(X)``, gudhi's fastest public path for 1-D signals (it calls
   gudhi's linear-time C++ routine for functions on a line);
@@ -28,7 +29,7 @@ from topotrack.persistence import sublevel_diagrams
 
 
 def _ours(X):
-    return sublevel_diagrams(X, essential="inf")
+    return sublevel_diagrams(X, essential="inf", augmented=False)
 
 
 def _gudhi_cp(X):

@@ -18,7 +18,7 @@ def _matching_case():
     t = np.linspace(0, 6 * np.pi, 400)
     f = 10 * np.sin(t) + 0.5 * t
     g = f + np.random.default_rng(3).normal(0, 0.05, size=f.shape)
-    d_f, d_g = persistence.sublevel_diagram(f), persistence.sublevel_diagram(g)
+    d_f, d_g = (persistence.sublevel_diagram(h, augmented=False) for h in (f, g))
     _, matching = distances.bottleneck(d_f, d_g, matching=True)
     return f, d_f, d_g, matching
 

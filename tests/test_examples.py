@@ -9,7 +9,7 @@ def test_freeway_profiles_share_top_speed_but_not_shape():
     times, p = examples.freeway_speed_profiles()
     assert times.shape == (361,)
     assert p["normal"].max() == p["aggressive"].max() == 70.0
-    normal, aggressive = (sublevel_diagram(p[k]) for k in ("normal", "aggressive"))
+    normal, aggressive = (sublevel_diagram(p[k], augmented=False) for k in ("normal", "aggressive"))
     # By hand from the control points: minima 25 (start), 67.5 (sag), 30 (exit); maxima 69, 70.
     np.testing.assert_array_equal(
         normal[np.lexsort((normal[:, 1], normal[:, 0]))], [[25.0, 70.0], [30.0, 70.0], [67.5, 69.0]]
@@ -25,7 +25,8 @@ def test_sampling_does_not_change_the_pairs():
     _, coarse = examples.freeway_speed_profiles(n_samples=73)  # every 5 s
     _, fine = examples.freeway_speed_profiles(n_samples=721)  # every 0.5 s
     for k in coarse:
-        np.testing.assert_array_equal(sublevel_diagram(coarse[k]), sublevel_diagram(fine[k]))
+        np.testing.assert_array_equal(sublevel_diagram(coarse[k], augmented=False),
+                                      sublevel_diagram(fine[k], augmented=False))
 
 
 def test_critical_points_by_hand():

@@ -44,19 +44,19 @@ AGGRESSIVE = [B, G, A, D, C, F, E, H]
 def test_paper_aggressive_example():
     # Rows in the order of their birth samples: B (t0), A (t2), C (t4), E (t6).
     expected = np.array([[B, G], [A, H], [C, D], [E, F]])
-    np.testing.assert_array_equal(sublevel_diagram(AGGRESSIVE), expected)
+    np.testing.assert_array_equal(sublevel_diagram(AGGRESSIVE, augmented=False), expected)
 
 
 def test_paper_normal_example():
     # Minima a < b, maxima c < d; pairs (a, d) and (b, c).
     a, b, c, d = 0.0, 1.0, 2.0, 3.0
-    np.testing.assert_array_equal(sublevel_diagram([b, c, a, d]), [[b, c], [a, d]])
+    np.testing.assert_array_equal(sublevel_diagram([b, c, a, d], augmented=False), [[b, c], [a, d]])
 
 
 def test_essential_modes_on_paper_example():
-    inf = sublevel_diagram(AGGRESSIVE, essential="inf")
+    inf = sublevel_diagram(AGGRESSIVE, essential="inf", augmented=False)
     np.testing.assert_array_equal(inf, [[B, G], [A, np.inf], [C, D], [E, F]])
-    drop = sublevel_diagram(AGGRESSIVE, essential="drop")
+    drop = sublevel_diagram(AGGRESSIVE, essential="drop", augmented=False)
     np.testing.assert_array_equal(drop, [[B, G], [C, D], [E, F]])
 
 
@@ -70,29 +70,32 @@ def test_augmented_paper_example():
 
 
 def test_single_sample_and_constant_signals():
-    np.testing.assert_array_equal(sublevel_diagram([2.5]), [[2.5, 2.5]])
-    np.testing.assert_array_equal(sublevel_diagram([2.5], essential="inf"), [[2.5, np.inf]])
-    assert sublevel_diagram([2.5], essential="drop").shape == (0, 2)
-    np.testing.assert_array_equal(sublevel_diagram([3, 3, 3]), [[3.0, 3.0]])
+    np.testing.assert_array_equal(sublevel_diagram([2.5], augmented=False), [[2.5, 2.5]])
+    np.testing.assert_array_equal(sublevel_diagram([2.5], essential="inf", augmented=False),
+                                  [[2.5, np.inf]])
+    assert sublevel_diagram([2.5], essential="drop", augmented=False).shape == (0, 2)
+    np.testing.assert_array_equal(sublevel_diagram([3, 3, 3], augmented=False), [[3.0, 3.0]])
     np.testing.assert_array_equal(sublevel_diagram([3, 3, 3], augmented=True), [[3, 3]] * 3)
 
 
 def test_plateaus_give_no_zero_persistence_points():
     # The index tie-break makes the first 3 a birth killed by the second: (3, 3), diagonal.
-    np.testing.assert_array_equal(sublevel_diagram([5, 3, 3, 1, 5]), [[1.0, 5.0]])
+    np.testing.assert_array_equal(sublevel_diagram([5, 3, 3, 1, 5], augmented=False), [[1.0, 5.0]])
     # A maximum plateau kills once; a minimum plateau gives birth once.
-    np.testing.assert_array_equal(sublevel_diagram([0, 2, 2, 2, 1, 1, 3]), [[0, 3], [1, 2]])
+    np.testing.assert_array_equal(sublevel_diagram([0, 2, 2, 2, 1, 1, 3], augmented=False),
+                                  [[0, 3], [1, 2]])
     # Equal minima that are not adjacent: one of them dies, at the value between.
-    np.testing.assert_array_equal(sublevel_diagram([1, 4, 1]), [[1, 4], [1, 4]])
+    np.testing.assert_array_equal(sublevel_diagram([1, 4, 1], augmented=False), [[1, 4], [1, 4]])
 
 
 def test_monotone_signals_have_only_the_essential_point():
-    np.testing.assert_array_equal(sublevel_diagram(np.arange(10.0)), [[0.0, 9.0]])
-    np.testing.assert_array_equal(sublevel_diagram(np.arange(10.0)[::-1]), [[0.0, 9.0]])
+    np.testing.assert_array_equal(sublevel_diagram(np.arange(10.0), augmented=False), [[0.0, 9.0]])
+    np.testing.assert_array_equal(sublevel_diagram(np.arange(10.0)[::-1], augmented=False),
+                                  [[0.0, 9.0]])
 
 
 def test_integer_input_gives_float64():
-    d = sublevel_diagram(np.array([3, 1, 2, 0], dtype=np.int32))
+    d = sublevel_diagram(np.array([3, 1, 2, 0], dtype=np.int32), augmented=False)
     assert d.dtype == np.float64
     np.testing.assert_array_equal(d, [[1, 2], [0, 3]])
 
@@ -146,7 +149,7 @@ def test_agrees_with_gudhi_cubical_complex(construction):
     teeth = np.zeros(2001)
     teeth[1::2] = np.arange(1000)
     xs += [teeth, teeth[::-1].copy(), teeth + np.linspace(0, 1, 2001)]
-    ours = sublevel_diagrams(xs, essential="inf")
+    ours = sublevel_diagrams(xs, essential="inf", augmented=False)
     for x, d in zip(xs, ours, strict=True):
         np.testing.assert_array_equal(_sorted(d), _sorted(_gudhi_h0(x, construction)))
 
@@ -154,8 +157,8 @@ def test_agrees_with_gudhi_cubical_complex(construction):
 def test_essential_max_is_global_max_and_finite_part_matches_gudhi():
     rng = np.random.default_rng(7)
     xs = _random_signals(rng, 1000)
-    with_max = sublevel_diagrams(xs, essential="max")
-    dropped = sublevel_diagrams(xs, essential="drop")
+    with_max = sublevel_diagrams(xs, essential="max", augmented=False)
+    dropped = sublevel_diagrams(xs, essential="drop", augmented=False)
     for x, dm, dd in zip(xs, with_max, dropped, strict=True):
         g = _gudhi_h0(x, "vertices")
         np.testing.assert_array_equal(_sorted(dd), _sorted(g[np.isfinite(g[:, 1])]))
@@ -166,16 +169,16 @@ def test_batch_array_and_list_agree_with_single_calls():
     rng = np.random.default_rng(3)
     X = np.cumsum(rng.standard_normal((50, 30)), axis=1)
     X[::5, 10:14] = X[::5, 10:11]  # plateaus
-    for kwargs in ({}, {"augmented": True}, {"essential": "drop", "augmented": True}):
+    for kwargs in ({}, {"augmented": False}, {"essential": "drop", "augmented": False}):
         singles = [sublevel_diagram(x, **kwargs) for x in X]
         for batch in (X, list(X), [list(x) for x in X]):
             for a, b in zip(sublevel_diagrams(batch, **kwargs), singles, strict=True):
                 np.testing.assert_array_equal(a, b)
     ragged = [X[0, :1], X[1], X[2, :7]]
-    for a, x in zip(sublevel_diagrams(ragged), ragged, strict=True):
-        np.testing.assert_array_equal(a, sublevel_diagram(x))
-    assert sublevel_diagrams([]) == []
-    assert sublevel_diagrams(np.empty((0, 5))) == []
+    for a, x in zip(sublevel_diagrams(ragged, augmented=False), ragged, strict=True):
+        np.testing.assert_array_equal(a, sublevel_diagram(x, augmented=False))
+    assert sublevel_diagrams([], augmented=False) == []
+    assert sublevel_diagrams(np.empty((0, 5)), augmented=False) == []
 
 
 # --------------------------------------------------------------------------------------------
@@ -187,7 +190,7 @@ def test_batch_array_and_list_agree_with_single_calls():
 @given(signals, modes)
 def test_augmented_size_and_rows_belong_to_samples(x, essential):
     aug = sublevel_diagram(x, augmented=True, essential=essential)
-    plain = sublevel_diagram(x, essential=essential)
+    plain = sublevel_diagram(x, essential=essential, augmented=False)
     n = x.shape[0]
     assert aug.shape == (n - 1 if essential == "drop" else n, 2)
     if essential != "drop":
@@ -215,8 +218,9 @@ def test_only_the_sequence_of_values_matters(x, essential):
     # subnormals would leave them (5e-324 / 2 + 5e-324 / 2 == 0)
     refined[1::2] = np.clip(a / 2 + b / 2, np.minimum(a, b), np.maximum(a, b))
     kw = {"essential": essential}
+    plain = {"essential": essential, "augmented": False}
     np.testing.assert_array_equal(
-        _sorted(sublevel_diagram(refined, **kw)), _sorted(sublevel_diagram(x, **kw))
+        _sorted(sublevel_diagram(refined, **plain)), _sorted(sublevel_diagram(x, **plain))
     )
     mids = np.repeat(refined[1::2, None], 2, axis=1)
     np.testing.assert_array_equal(
@@ -230,7 +234,7 @@ def test_only_the_sequence_of_values_matters(x, essential):
     # Repeating samples (a pause in time) adds diagonal points only.
     slowed = np.repeat(x, 3)
     np.testing.assert_array_equal(
-        _sorted(sublevel_diagram(slowed, **kw)), _sorted(sublevel_diagram(x, **kw))
+        _sorted(sublevel_diagram(slowed, **plain)), _sorted(sublevel_diagram(x, **plain))
     )
 
 
@@ -240,12 +244,13 @@ def test_increasing_change_of_values_maps_the_diagram(x, essential):
     # D(h o f) = h(D(f)) for strictly increasing h; h(v) = 4 v + 2 ** 20 rounds, so it is
     # only non-decreasing in floating point (ties may appear), which the rule must survive.
     h = 4 * x + 2.0**20
-    mapped = sublevel_diagram(x, essential=essential) * 4 + 2.0**20
-    ours = sublevel_diagram(h, essential=essential)
+    mapped = sublevel_diagram(x, essential=essential, augmented=False) * 4 + 2.0**20
+    ours = sublevel_diagram(h, essential=essential, augmented=False)
     np.testing.assert_array_equal(_off_diagonal(ours), _off_diagonal(mapped))
     # Exactly increasing (a power of two): the same rows, in the same order.
     np.testing.assert_array_equal(
-        sublevel_diagram(4 * x, essential=essential), 4 * sublevel_diagram(x, essential=essential)
+        sublevel_diagram(4 * x, essential=essential, augmented=False),
+        4 * sublevel_diagram(x, essential=essential, augmented=False),
     )
 
 
@@ -283,34 +288,34 @@ def test_stability(pair, essential, augmented):
 )
 def test_bad_values(values, match):
     with pytest.raises(ValueError, match=match):
-        sublevel_diagram(values)
+        sublevel_diagram(values, augmented=False)
 
 
 def test_bad_options_and_types():
     with pytest.raises(ValueError, match=r"essential must be one of .*'max'.*got 'forever'"):
-        sublevel_diagram([1.0, 2.0], essential="forever")
+        sublevel_diagram([1.0, 2.0], essential="forever", augmented=False)
     with pytest.raises(TypeError, match=r"augmented must be a bool; got 1"):
         sublevel_diagram([1.0, 2.0], augmented=1)
     with pytest.raises(TypeError, match=r"values must hold real numbers; got dtype <U1"):
-        sublevel_diagram(["a", "b"])
+        sublevel_diagram(["a", "b"], augmented=False)
     with pytest.raises(TypeError, match=r"values must hold real numbers; got dtype complex"):
-        sublevel_diagram(np.array([1j, 2]))
+        sublevel_diagram(np.array([1j, 2]), augmented=False)
 
 
 def test_bad_batches():
     with pytest.raises(ValueError, match=r"batch\[1\] must be finite.*nan at index 2"):
-        sublevel_diagrams([[1.0, 2.0], [0.0, 1.0, np.nan]])
+        sublevel_diagrams([[1.0, 2.0], [0.0, 1.0, np.nan]], augmented=False)
     with pytest.raises(ValueError, match=r"batch\[0\] must hold at least one sample"):
-        sublevel_diagrams([[]])
+        sublevel_diagrams([[]], augmented=False)
     with pytest.raises(ValueError, match=r"batch must be finite.*at index \(1, 0\)"):
-        sublevel_diagrams(np.array([[1.0, 2.0], [np.inf, 0.0]]))
+        sublevel_diagrams(np.array([[1.0, 2.0], [np.inf, 0.0]]), augmented=False)
     with pytest.raises(ValueError, match=r"batch must be a 2-D array.*shape \(2, 2, 2\)"):
-        sublevel_diagrams(np.zeros((2, 2, 2)))
+        sublevel_diagrams(np.zeros((2, 2, 2)), augmented=False)
     with pytest.raises(ValueError, match=r"batch signals must hold at least one sample"):
-        sublevel_diagrams(np.zeros((3, 0)))
+        sublevel_diagrams(np.zeros((3, 0)), augmented=False)
     with pytest.raises(ValueError, match=r"batch\[1\] must be 1-D"):
-        sublevel_diagrams([[1.0], [[1.0]]])
+        sublevel_diagrams([[1.0], [[1.0]]], augmented=False)
     with pytest.raises(TypeError, match=r"batch must be a 2-D array or a sequence"):
-        sublevel_diagrams(5.0)
+        sublevel_diagrams(5.0, augmented=False)
     with pytest.raises(ValueError, match=r"essential must be one of"):
-        sublevel_diagrams([[1.0]], essential="none")
+        sublevel_diagrams([[1.0]], essential="none", augmented=False)

@@ -21,9 +21,9 @@ their values.
 
 Public API
 ----------
-``sublevel_diagram(values, *, augmented=False, essential="max")``
+``sublevel_diagram(values, *, augmented=True, essential="max")``
     the diagram of one signal.
-``sublevel_diagrams(batch, *, augmented=False, essential="max")``
+``sublevel_diagrams(batch, *, augmented=True, essential="max")``
     the diagrams of many signals (rows of a 2-D array, or a list of 1-D arrays).
 """
 
@@ -222,7 +222,7 @@ def _check_finite(arr, name):
 # --------------------------------------------------------------------------------------------
 
 
-def sublevel_diagram(values, *, augmented=False, essential="max"):
+def sublevel_diagram(values, *, augmented=True, essential="max"):
     r"""0-dimensional sublevel-set persistence diagram of a sampled 1-D function.
 
     The samples :math:`u_i` = ``values[i]``, :math:`i = 0, \dots, n-1`, are joined by
@@ -238,10 +238,12 @@ def sublevel_diagram(values, *, augmented=False, essential="max"):
     values : (n,) array-like of real numbers
         The samples :math:`u_0, \dots, u_{n-1}`, finite, :math:`n \ge 1`.  The sample
         times do not matter: the diagram depends only on the sequence of values.
-    augmented : bool, default=False
+    augmented : bool, default=True
         If True, add the diagonal point :math:`(u_i, u_i)` for every sample that is not
         a birth, as the paper's Algorithm 1 ("augmented discrete Morse filtration") does
-        for every sample that extends or merges components.
+        for every sample that extends or merges components: the diagrams the paper's
+        classifiers bin (and the default of :class:`topotrack.features.SublevelDiagrams`).
+        False gives the ordinary diagram, the critical pairs only.
     essential : {"max", "inf", "drop"}, default="max"
         The class born at the global minimum :math:`m` never dies.  ``"max"`` pairs it
         with the global maximum :math:`M`, giving :math:`(m, M)` (the paper's pairing:
@@ -314,14 +316,15 @@ def sublevel_diagram(values, *, augmented=False, essential="max"):
 
     Examples
     --------
-    Minima 0 < 1 < 2, maxima 3 < 4 < 5 (the last sample, 5, is the global maximum):
+    The ordinary diagram: minima 0 < 1 < 2, maxima 3 < 4 < 5 (the last sample, 5, is the
+    global maximum):
 
     >>> from topotrack.persistence import sublevel_diagram
-    >>> sublevel_diagram([0.0, 4.0, 1.0, 3.0, 2.0, 5.0])
+    >>> sublevel_diagram([0.0, 4.0, 1.0, 3.0, 2.0, 5.0], augmented=False)
     array([[0., 5.],
            [1., 4.],
            [2., 3.]])
-    >>> sublevel_diagram([0.0, 4.0, 1.0, 3.0, 2.0, 5.0], essential="inf")
+    >>> sublevel_diagram([0.0, 4.0, 1.0, 3.0, 2.0, 5.0], augmented=False, essential="inf")
     array([[ 0., inf],
            [ 1.,  4.],
            [ 2.,  3.]])
@@ -336,7 +339,7 @@ def sublevel_diagram(values, *, augmented=False, essential="max"):
 
     A plateau gives no off-diagonal point of its own:
 
-    >>> sublevel_diagram([5.0, 3.0, 3.0, 1.0, 5.0])
+    >>> sublevel_diagram([5.0, 3.0, 3.0, 1.0, 5.0], augmented=False)
     array([[1., 5.]])
     >>> sublevel_diagram([5.0, 3.0, 3.0, 1.0, 5.0], augmented=True)
     array([[5., 5.],
@@ -351,7 +354,7 @@ def sublevel_diagram(values, *, augmented=False, essential="max"):
     return rows
 
 
-def sublevel_diagrams(batch, *, augmented=False, essential="max"):
+def sublevel_diagrams(batch, *, augmented=True, essential="max"):
     r"""0-dimensional sublevel-set persistence diagrams of many signals.
 
     The same diagram as :func:`sublevel_diagram` for each signal, computed in one
@@ -363,7 +366,7 @@ def sublevel_diagrams(batch, *, augmented=False, essential="max"):
         The signals: the rows of a 2-D array, or 1-D arrays of possibly different
         lengths.  Each signal must satisfy the rules of :func:`sublevel_diagram`.  An
         empty batch (no signals) gives an empty list.
-    augmented : bool, default=False
+    augmented : bool, default=True
         See :func:`sublevel_diagram`.
     essential : {"max", "inf", "drop"}, default="max"
         See :func:`sublevel_diagram`.
@@ -388,7 +391,8 @@ def sublevel_diagrams(batch, *, augmented=False, essential="max"):
     --------
     >>> import numpy as np
     >>> from topotrack.persistence import sublevel_diagrams
-    >>> d = sublevel_diagrams(np.array([[0.0, 2.0, 1.0, 3.0], [3.0, 2.0, 1.0, 0.0]]))
+    >>> d = sublevel_diagrams(np.array([[0.0, 2.0, 1.0, 3.0], [3.0, 2.0, 1.0, 0.0]]),
+    ...                       augmented=False)
     >>> [x.tolist() for x in d]
     [[[0.0, 3.0], [1.0, 2.0]], [[0.0, 3.0]]]
     >>> [len(x) for x in sublevel_diagrams([[1.0], [0.0, 1.0, 0.0]], augmented=True)]

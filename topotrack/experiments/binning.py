@@ -231,7 +231,8 @@ def binning_study(
     >>> rng = np.random.default_rng(0)
     >>> y = np.repeat([0, 1], 20)
     >>> signals = np.cumsum(rng.normal(size=(40, 40)), axis=1) * (1 + 2 * y[:, None])
-    >>> records = binning_study({"f": sublevel_diagrams(signals)}, y, train=np.arange(40),
+    >>> records = binning_study({"f": sublevel_diagrams(signals, augmented=False)}, y,
+    ...                         train=np.arange(40),
     ...                         grid={"zero_row": [False, True]}, n_splits=2)
     >>> sorted({(r["model"], r["zero_row"]) for r in records})[:2]
     [('logistic', False), ('logistic', True)]

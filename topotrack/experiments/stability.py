@@ -59,12 +59,12 @@ def stability_curve(values, noise_levels, *, n_trials=5, seed=0, p=2):
         raise ValueError(f"noise_levels must be finite and >= 0, got {noise_levels!r}")
     check_integer(n_trials, "n_trials", minimum=1)
     rng = np.random.default_rng(check_seed(seed))
-    clean = sublevel_diagram(values)
+    clean = sublevel_diagram(values, augmented=False)
     rows = []
     for level in levels:
         for _ in range(n_trials):
             noisy = values + rng.normal(0.0, level, size=values.shape)
-            diagram = sublevel_diagram(noisy)
+            diagram = sublevel_diagram(noisy, augmented=False)
             rows.append(
                 (
                     level,
