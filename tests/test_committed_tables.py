@@ -71,3 +71,13 @@ def test_committed_trial_records_equal_the_code(name, group):
                 assert written[key] == "nan", key
             else:
                 assert _same(written[key], value), (key, written[key], _as_written(value))
+
+
+@pytest.mark.parametrize("name", list(SAMPLE))
+def test_committed_tables_hold_no_wall_clock_column(name):
+    # a faithful rerun (`make figures` on a fresh clone) must leave `git status` clean: the run
+    # times go to build/timings/, not into a committed table
+    with (paths.FIGURES_DIR / name).open(newline="") as f:
+        header = next(csv.reader(f))
+    assert not set(header) & set(NONDETERMINISTIC), header
+    assert {"point", "trial", "seed", "tracker", "correct", "p_right"} <= set(header)

@@ -140,6 +140,41 @@ def test_csv_beside_the_figure(tmp_path):
     assert [r["correct"] == "True" for r in rows] == [r["correct"] for r in table]
 
 
+def test_csv_leaves_the_wall_clock_out_and_the_timings_file_holds_it(tmp_path, monkeypatch):
+    # a fresh process: its first trial is the one that compiles
+    monkeypatch.setattr(engine, "_TRIALS_RUN_HERE", [0])
+    out = tmp_path / "out"
+    table = sweep(tmp_path / "cache", csv_path=out / "fig26.csv",
+                  timings_path=tmp_path / "build" / "fig26.csv")
+    first = (out / "fig26.csv").read_bytes()
+    header = first.decode().splitlines()[0].split(",")
+    assert "runtime" not in header and "position_rmse" in header
+    with (tmp_path / "build" / "fig26.csv").open(newline="") as f:
+        timings = list(csv.DictReader(f))
+    assert list(timings[0]) == ["point", "trial", "seed", "tracker", "runtime", "from_cache",
+                                "first_in_process"]
+    assert [float(t["runtime"]) for t in timings] == [r["runtime"] for r in table]
+    assert [(int(t["point"]), int(t["trial"]), t["tracker"]) for t in timings] == [
+        (r["point"], r["trial"], r["tracker"]) for r in table]
+    # the first trial computed here (both of its tracker rows) is marked, no other
+    assert [t["first_in_process"] for t in timings] == ["True"] * 2 + ["False"] * 34
+    assert {t["from_cache"] for t in timings} == {"False"}
+    # a rerun without the cache measures other times, yet writes the same CSV bytes
+    again = sweep(use_cache=False, csv_path=out / "again.csv")
+    assert [r["runtime"] for r in again] != [r["runtime"] for r in table]
+    assert (out / "again.csv").read_bytes() == first
+    # from the cache: every time is an earlier run's, and says so
+    sweep(tmp_path / "cache", timings_path=tmp_path / "cached.csv")
+    with (tmp_path / "cached.csv").open(newline="") as f:
+        cached = list(csv.DictReader(f))
+    assert {(t["from_cache"], t["first_in_process"]) for t in cached} == {("True", "False")}
+
+
+def test_write_timings_refuses_an_origin_of_another_length(tmp_path):
+    with pytest.raises(ValueError, match=r"origin must hold one dict per record \(1\)"):
+        engine.write_timings([{"trial": 0, "runtime": 1.0}], tmp_path / "t.csv", origin=[])
+
+
 def test_trial_errors_propagate_and_nothing_is_returned():
     with pytest.raises(ValueError, match="trackers must name"):
         sweep(trial_kwargs={"trackers": ("kinematic", "oracle")}, backend="joblib", n_jobs=2)

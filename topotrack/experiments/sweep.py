@@ -47,18 +47,26 @@ __all__ = [
     "CacheWarning",
     "DEFAULT_CACHE_DIR",
     "NONDETERMINISTIC",
+    "TIMING_KEYS",
     "deterministic_view",
     "monte_carlo",
     "table_digest",
     "trial_seeds",
     "write_csv",
+    "write_timings",
 ]
 
 BACKENDS = ("serial", "joblib", "dask")
 """Execution backends of :func:`monte_carlo`."""
 
 NONDETERMINISTIC = ("runtime",)
-"""Record keys allowed to differ between two runs of the same trial (wall-clock times)."""
+"""Record keys allowed to differ between two runs of the same trial (wall-clock times).
+
+:func:`write_csv` leaves them out of a table's CSV, so that rerunning a sweep rewrites its CSV
+byte for byte; ``timings_path`` receives them instead (:func:`write_timings`)."""
+
+TIMING_KEYS = ("point", "trial", "seed", "tracker")
+"""The columns that tie a row of a timings file (:func:`write_timings`) to its table row."""
 
 DEFAULT_CACHE_DIR = paths.BUILD_DIR / "montecarlo"
 """Where trial results are cached by default (inside the git-ignored ``build/``)."""
@@ -102,6 +110,7 @@ def monte_carlo(
     version="1",
     progress=True,
     csv_path=None,
+    timings_path=None,
 ):
     """Run ``trial`` at every point of ``grid`` for ``n_trials`` seeds; one tidy table.
 
@@ -164,7 +173,15 @@ def monte_carlo(
     progress : bool, default=True
         Show a tqdm progress bar over trials.
     csv_path : str or Path, default=None
-        Also write the table there as CSV.
+        Also write the table there as CSV (:func:`write_csv`), without the wall-clock
+        columns of :data:`NONDETERMINISTIC`: rerunning the sweep rewrites it byte for byte,
+        so it can be committed.
+    timings_path : str or Path, default=None
+        Write the wall-clock columns there (:func:`write_timings`), one row per table row,
+        with where each time comes from: ``from_cache`` (measured by an earlier run) and
+        ``first_in_process`` (the first trial a process computed: its time includes
+        compiling the numba kernels, about half a minute on a fresh clone, or reading
+        them from numba's cache). Keep it out of version control (e.g. under ``build/``).
 
     Returns
     -------
@@ -218,6 +235,8 @@ def monte_carlo(
         folder = Path(DEFAULT_CACHE_DIR if cache_dir is None else cache_dir)
         cache = _Cache(folder, name, version)
     results = [None] * len(tasks)
+    first_run = [False] * len(tasks)  # the first trial a process computed (it compiled)
+    computed = set()  # computed by this sweep (the others were read from the cache)
     missing = []
     for i, (_, _, s, kwargs) in enumerate(tasks):
         results[i] = cache.load(s, kwargs) if cache is not None else None
@@ -251,8 +270,10 @@ def monte_carlo(
             mine = []
             runs = _execute(claimed(missing, mine), backend, n_jobs, scheduler, processes,
                             timeout)  # fmt: skip
-            for i, records in runs:
+            for i, records, first in runs:
                 results[i] = records
+                first_run[i] = first
+                computed.add(i)
                 if cache is not None:
                     cache.store(tasks[i][2], tasks[i][3], records)
                 bar.update(1)
@@ -287,6 +308,12 @@ def monte_carlo(
             table.append(row)
     if csv_path is not None:
         write_csv(table, csv_path)
+    if timings_path is not None:
+        origin = []
+        for i, records in enumerate(results):
+            for _ in records:
+                origin.append({"from_cache": i not in computed, "first_in_process": first_run[i]})
+        write_timings(table, timings_path, origin=origin)
     return table
 
 
@@ -316,16 +343,66 @@ def table_digest(records):
 
 
 def write_csv(records, path):
-    """Write records as CSV, columns in first-seen order; return the path.
+    """Write records as CSV, columns in first-seen order, without the wall-clock columns.
 
-    Floats are written with ``repr`` (exact round trip); NaN as ``nan``.
+    The keys of :data:`NONDETERMINISTIC` are left out, so a rerun of the same sweep writes
+    the same bytes (:func:`write_timings` writes them to a file of their own). Floats are
+    written with ``repr`` (exact round trip); NaN as ``nan``. Returns the path.
+
+    Examples
+    --------
+    >>> import tempfile, pathlib
+    >>> path = pathlib.Path(tempfile.mkdtemp()) / "t.csv"
+    >>> print(write_csv([{"trial": 0, "p_right": 0.25, "runtime": 1.7}], path).read_text())
+    trial,p_right
+    0,0.25
+    <BLANKLINE>
     """
     records = check_records(records, min_size=1)
-    columns = list(dict.fromkeys(k for r in records for k in r))
+    columns = [k for k in dict.fromkeys(k for r in records for k in r)
+               if k not in NONDETERMINISTIC]
+    return _write_rows(records, columns, path)
+
+
+def write_timings(records, path, *, origin=None):
+    """Write the wall-clock columns of a sweep's table as CSV; return the path.
+
+    One row per record: the keys of :data:`TIMING_KEYS` a record has (which table row it
+    is), its :data:`NONDETERMINISTIC` columns, and, where ``origin`` gives them (one dict
+    per record, as :func:`monte_carlo` does), ``from_cache`` and ``first_in_process``: a
+    time read from the cache was measured by an earlier run, and the first trial a process
+    computes includes compiling (or loading) the numba kernels.
+
+    Examples
+    --------
+    >>> import tempfile, pathlib
+    >>> path = pathlib.Path(tempfile.mkdtemp()) / "t.csv"
+    >>> rows = [{"point": 0, "trial": 0, "tracker": "kinematic", "p_right": 0.25, "runtime": 31.5}]
+    >>> origin = [{"from_cache": False, "first_in_process": True}]
+    >>> print(write_timings(rows, path, origin=origin).read_text())
+    point,trial,tracker,runtime,from_cache,first_in_process
+    0,0,kinematic,31.5,False,True
+    <BLANKLINE>
+    """
+    records = check_records(records, min_size=1)
+    if origin is not None:
+        if not isinstance(origin, Sequence) or len(origin) != len(records) or not all(
+            isinstance(o, Mapping) for o in origin
+        ):
+            raise ValueError(f"origin must hold one dict per record ({len(records)}); got "
+                             f"{type(origin).__name__} of length {len(origin)}")  # fmt: skip
+        records = [{**r, **o} for r, o in zip(records, origin, strict=True)]
+    present = set(k for r in records for k in r)
+    columns = [k for k in (*TIMING_KEYS, *NONDETERMINISTIC, "from_cache", "first_in_process")
+               if k in present]
+    return _write_rows(records, columns, path)
+
+
+def _write_rows(records, columns, path):
     path = check_path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     with path.open("w", newline="") as f:
-        writer = csv.DictWriter(f, fieldnames=columns, restval="")
+        writer = csv.DictWriter(f, fieldnames=columns, restval="", extrasaction="ignore")
         writer.writeheader()
         for r in records:
             writer.writerow({k: repr(v) if isinstance(v, float) else v for k, v in r.items()})
@@ -335,15 +412,20 @@ def write_csv(records, path):
 # --------------------------------------------------------------------------- execution
 
 
+_TRIALS_RUN_HERE = [0]  # trials this process has computed (the first one compiled)
+
+
 def _run_task(index, function, name, seed, kwargs):
-    """Worker side: run the trial, return plain records."""
+    """Worker side: run the trial; ``(index, plain records, first trial of this process)``."""
+    first = _TRIALS_RUN_HERE[0] == 0
+    _TRIALS_RUN_HERE[0] += 1
     records = function(seed, **kwargs)
     if not isinstance(records, list) or not records:
         raise TypeError(
             f"trial {name} must return a non-empty list of dict records; "
             f"got {type(records).__name__} for seed {seed}"
         )
-    return index, [_plain_record(r, name) for r in records]
+    return index, [_plain_record(r, name) for r in records], first
 
 
 def _execute(jobs, backend, n_jobs, scheduler, processes, timeout):
