@@ -1,5 +1,7 @@
 """Tests of topotrack.experiments.association_study: the fig26 study and its sweeps, for real."""
 
+import csv
+
 import pytest
 
 from topotrack.experiments import association_study, statistics
@@ -59,7 +61,18 @@ def test_cli_prints_rates_paired_test_and_crossings(tmp_path, capsys):
               if r["sigma_angle"] == 100e-6 and r["tracker"] == "kinematic"]
     assert f"kinematic: {low['n_correct']:4d}/2" in out
     assert "McNemar p =" in out and "falls below 90% at" in out
-    assert (tmp_path / "t.csv").exists()
+    # the table as typed (100 urad is 0.0001 rad, not 9.999999999999999e-05), no wall-clock
+    # column; the run times beside it, the first trial of the process marked as compiling
+    with (tmp_path / "t.csv").open(newline="") as f:
+        rows = list(csv.DictReader(f))
+    assert sorted({r["sigma_angle"] for r in rows}) == ["0.0001", "0.0008"]
+    assert "runtime" not in rows[0] and len(rows) == len(table)
+    with (tmp_path / "t.timings.csv").open(newline="") as f:
+        timings = list(csv.DictReader(f))
+    assert [(t["point"], t["trial"], t["tracker"]) for t in timings] == [
+        (r["point"], r["trial"], r["tracker"]) for r in rows]
+    assert all(float(t["runtime"]) > 0 for t in timings)
+    assert {t["from_cache"] for t in timings} == {"False"}
 
 
 @pytest.mark.parametrize("argv", [["--trials", "0"], ["--jobs", "0"], ["--threshold", "2"],
@@ -74,9 +87,11 @@ def test_cli_refuses_bad_arguments_with_one_line_and_status_2(argv, capsys):
     assert err[-1].startswith("python -m topotrack montecarlo: error: argument --")
 
 
-def test_cli_one_level_sweep_prints_no_crossing(tmp_path, capsys):
+@pytest.mark.parametrize("levels", [["100"], ["100", "100"]])
+def test_cli_one_level_sweep_prints_no_crossing(levels, tmp_path, capsys):
     from topotrack.__main__ import main
 
-    assert main(["montecarlo", "--levels", "100", "--trials", "1", "--trackers", "kinematic",
+    assert main(["montecarlo", "--levels", *levels, "--trials", "1", "--trackers", "kinematic",
                  "--backend", "serial", "--no-progress", "--cache-dir", str(tmp_path)]) == 0
-    assert "one level: no threshold crossing" in capsys.readouterr().out
+    out = capsys.readouterr().out
+    assert "one level: no crossing" in out and "falls below" not in out

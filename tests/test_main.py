@@ -98,3 +98,35 @@ def test_python_dash_m_runs_main():
     bad = subprocess.run([sys.executable, "-m", "topotrack"], capture_output=True, text=True,
                          check=False)  # fmt: skip
     assert bad.returncode == 2 and "required: COMMAND" in bad.stderr
+
+
+@pytest.mark.parametrize("command", list(COMMANDS))
+def test_every_option_has_help_and_shows_its_default(command, capsys):
+    _, subparsers = build_parser(command)
+    parser = subparsers[command]
+    assert _exit_code([command, "--help"]) == 0
+    words = " ".join(capsys.readouterr().out.split())
+    for action in parser._actions:
+        assert action.help, f"{command} {action.dest} has no help text"
+        default = action.default
+        if default is None or default is False or action.dest == "help":
+            continue
+        shown = " ".join(map(str, default)) if isinstance(default, list) else str(default)
+        assert f"(default: {shown}" in words, (command, action.dest, shown)
+
+
+def test_montecarlo_help_shows_the_paper_scale_defaults(capsys):
+    assert _exit_code(["montecarlo", "--help"]) == 0
+    words = " ".join(capsys.readouterr().out.split())
+    for default in ("(default: 50 75 110 170 250 370 550 800)", "(default: 100)",
+                    "(default: joblib)", "(default: 0)", "(default: -1)", "(default: 0.9)",
+                    "(default: kinematic behavior)", "(default: build/montecarlo/)"):
+        assert default in words
+
+
+def test_top_level_help_speaks_to_users(capsys):
+    assert _exit_code(["--help"]) == 0
+    words = " ".join(capsys.readouterr().out.split())
+    assert "Topological and Statistical Behavior Classifiers" in words
+    assert "argparse" not in words
+    assert "compiles the numba kernels" in words

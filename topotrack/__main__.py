@@ -1,4 +1,4 @@
-"""The command line: ``python -m topotrack COMMAND``, the only argparse code of the package.
+"""The command line: ``python -m topotrack COMMAND`` (all of the package's argparse code).
 
 ``reproduce [NOTEBOOK ...]``
     run the notebooks headless at paper scale, regenerate ``figures/`` and ``REPRODUCTION.md``;
@@ -11,9 +11,10 @@
 ``montecarlo [--levels ...] [--backend joblib|serial|dask]``
     the fig26 sweep: association success against angular noise.
 
-Each command's options are checked here (types and ranges): a bad invocation prints one line
-and exits with status 2; an error of the library while running prints one line and exits
-with status 1. The work is done by library functions, imported by name in each command.
+Each command's options are checked here (types and ranges): a bad invocation prints the
+command's usage and one line naming the bad argument, and exits with status 2; an error of the
+library while running prints one line and exits with status 1. Every option's help shows its
+default. The work is done by library functions, imported by name in each command.
 """
 
 from __future__ import annotations
@@ -26,6 +27,20 @@ from pathlib import Path
 
 from topotrack import __version__
 
+DESCRIPTION = (
+    "Regenerate the figures and the reproduction report of Bendich et al., \"Topological "
+    "and Statistical Behavior Classifiers for Tracking Applications\", check the shipped "
+    "data, and run the Monte Carlo study of the tracker."
+)
+"""What ``python -m topotrack --help`` says the program does."""
+
+EPILOG = (
+    "Run 'python -m topotrack COMMAND --help' for a command's options and their defaults. "
+    "A bad invocation prints the usage and one error line (exit status 2); a failure while "
+    "running prints one line (exit status 1). The first run after installing compiles the "
+    "numba kernels (about half a minute); later runs read them from numba's cache."
+)
+
 COMMANDS = {  # command -> what it does (its help line)
     "reproduce": "run the notebooks at paper scale and regenerate every figure",
     "execute": "run notebooks at their defaults and store their text outputs in place",
@@ -33,6 +48,28 @@ COMMANDS = {  # command -> what it does (its help line)
     "behavior-model": "verify or refit the behavior classifiers the tracker loads from data/",
     "montecarlo": "run the fig26 Monte Carlo sweep (serial, joblib or Dask)",
 }
+
+
+# --------------------------------------------------------------------------- help
+
+
+class _HelpFormatter(argparse.HelpFormatter):
+    """argparse's help, with ``(default: ...)`` after every option that has a default.
+
+    Options without a default (None) or flags (False) show none; a help text that words
+    its own default (``default`` in it) is left alone; a list default is written the way
+    it is typed (``50 75 110``).
+    """
+
+    def _get_help_string(self, action):
+        text = action.help or ""
+        default = action.default
+        if (default is None or default is False or default == argparse.SUPPRESS
+                or "default" in text
+                or not action.option_strings and action.nargs not in ("?", "*")):
+            return text
+        shown = " ".join(str(v) for v in default) if isinstance(default, list) else default
+        return f"{text} (default: {str(shown).replace('%', '%%')})"
 
 
 # --------------------------------------------------------------------------- argument types
@@ -88,8 +125,8 @@ def _reproduce_options(p):
                    help="notebooks to run (path, stem or prefix such as 01); all by default")
     p.add_argument("--list", action="store_true", help="list the notebooks and their figures")
     p.add_argument("--figure-dir", type=Path, default=None,
-                   help="where figures and claims go (figures/); REPRODUCTION.md is written at "
-                        "the repository root for figures/, else into this folder")
+                   help="where figures and claims go (default: figures/); REPRODUCTION.md is "
+                        "written at the repository root for figures/, else into this folder")
     p.add_argument("--no-progress", action="store_true", help="no per-cell progress bar")
     p.add_argument("--cell-timeout", type=_number(0.0, 1e7), default=None, metavar="SECONDS",
                    help="stop a notebook whose cell runs longer than this (default "
@@ -132,8 +169,8 @@ def _data_options(p):
     from topotrack.simulation.run import DEFAULT_SEED
 
     p.add_argument("--variant", choices=sorted(VARIANTS), default="shipped",
-                   help="which behavior data set (default: the shipped one; 'overlap': every "
-                        "driver parameter's class laws overlap)")
+                   help="which behavior data set: the shipped one, or 'overlap', whose driver "
+                        "classes overlap in every parameter")
     p.add_argument("--regenerate", action="store_true",
                    help="rebuild the data set through SUMO and rewrite the manifest")
     p.add_argument("--jobs", type=_integer(1), default=1, metavar="N",
@@ -220,7 +257,8 @@ def _model_options(p):
     p.add_argument("--output", type=Path, default=None,
                    help="folder to write / verify (default: the repository's data/)")
     p.add_argument("--seed", type=_integer(0), default=DEFAULT_TRAINING["seed"],
-                   help="training seed (default: the shipped models')")
+                   help=f"training seed (default: {DEFAULT_TRAINING['seed']}, the shipped "
+                        "models')")
 
 
 def _model(args, parser):
@@ -247,27 +285,40 @@ def _model(args, parser):
 
 def _montecarlo_options(p):
     from topotrack.experiments.association_study import PAPER_LEVELS
-    from topotrack.experiments.sweep import BACKENDS
+    from topotrack.experiments.sweep import BACKENDS, DEFAULT_CACHE_DIR
+    from topotrack.paths import ROOT
 
-    p.add_argument("--levels", type=_number(0.0, 1e5), nargs="+",
+    p.add_argument("--levels", type=_number(0.0, 1e5), nargs="+", metavar="MICRORADIANS",
                    default=[round(x * 1e6) for x in PAPER_LEVELS],
-                   help="angular noise levels, microradians (default: the paper-scale 8)")
-    p.add_argument("--trials", type=_integer(1), default=100, help="trials per level")
-    p.add_argument("--trackers", nargs="+", default=["kinematic", "behavior"],
+                   help="angular noise levels, microradians (the paper-scale 8)")
+    p.add_argument("--trials", type=_integer(1), default=100, metavar="N",
+                   help="trials per level (the paper: 100)")
+    p.add_argument("--trackers", nargs="+", default=["kinematic", "behavior"], metavar="NAME",
                    help="tracker variants: kinematic, behavior[-summary|-samples][-w<seconds>]")
-    p.add_argument("--seed", type=_integer(0), default=0)
-    p.add_argument("--backend", choices=BACKENDS, default="joblib")
-    p.add_argument("--jobs", type=_jobs, default=-1, help="workers (-1: all cores)")
-    p.add_argument("--scheduler", default=None,
-                   help="Dask scheduler address (implies --backend dask)")
+    p.add_argument("--seed", type=_integer(0), default=0,
+                   help="root of the trial seeds (every level uses the same trials)")
+    p.add_argument("--backend", choices=BACKENDS, default="joblib",
+                   help="where the trials run: this process, local worker processes "
+                        "(joblib) or a Dask cluster; the table is the same")
+    p.add_argument("--jobs", type=_jobs, default=-1, metavar="N",
+                   help="workers (-1: all cores)")
+    p.add_argument("--scheduler", default=None, metavar="ADDRESS",
+                   help="Dask scheduler address such as tcp://host:8786 (implies --backend "
+                        "dask)")
     p.add_argument("--local-cluster", action="store_true",
                    help="run on a new Dask LocalCluster (implies --backend dask)")
     p.add_argument("--threshold", type=_number(0.0, 1.0, closed_high=True), default=0.9,
-                   help="success rate whose crossing is printed, in (0, 1]")
-    p.add_argument("--csv", default=None, help="write the table there as CSV")
-    p.add_argument("--cache-dir", default=None)
-    p.add_argument("--no-cache", action="store_true")
-    p.add_argument("--no-progress", action="store_true")
+                   metavar="RATE", help="success rate whose crossing is printed, in (0, 1]")
+    p.add_argument("--csv", default=None, metavar="PATH",
+                   help="write the table there as CSV (no wall-clock times: a rerun writes "
+                        "the same bytes), and the trials' run times beside it as "
+                        "<name>.timings.csv")
+    p.add_argument("--cache-dir", default=None, metavar="FOLDER",
+                   help="where each trial's result is cached, so an interrupted sweep "
+                        f"resumes (default: {DEFAULT_CACHE_DIR.relative_to(ROOT)}/)")
+    p.add_argument("--no-cache", action="store_true",
+                   help="compute every trial again; read and write no cache")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
 
 
 def _urad(x):
@@ -291,15 +342,20 @@ def _montecarlo(args, parser):
         except ValueError as err:
             parser.error(f"argument --trackers: {err}")
     backend = "dask" if (args.scheduler or args.local_cluster) else args.backend
-    levels = [x * 1e-6 for x in args.levels]
+    # x / 1e6 is the float nearest to x microradians (x * 1e-6 is not: 100 -> 9.99...e-05)
+    levels = [x / 1e6 for x in args.levels]
+    timings = None if args.csv is None else Path(args.csv).with_suffix(".timings.csv")
     start = time.perf_counter()
     table = noise_sweep(
         levels, n_trials=args.trials, trackers=args.trackers, seed=args.seed, backend=backend,
         n_jobs=args.jobs, scheduler=args.scheduler, use_cache=not args.no_cache,
         cache_dir=args.cache_dir, progress=not args.no_progress, csv_path=args.csv,
+        timings_path=timings,
     )
     print(f"{len(levels)} levels x {args.trials} trials x {len(args.trackers)} trackers "
           f"({backend}) in {time.perf_counter() - start:.1f} s")
+    if args.csv is not None:
+        print(f"table: {args.csv}; run times: {timings}")
     for r in summarize_trials(table):
         print(f"sigma {1e6 * r['sigma_angle']:6.0f} urad  {r['tracker']:>18}: "
               f"{r['n_correct']:4d}/{r['n_trials']:<4d} = {r['success_rate']:.3f} "
@@ -310,12 +366,12 @@ def _montecarlo(args, parser):
                   f"{r['difference']:+.3f} [{r['difference_low']:+.3f}, "
                   f"{r['difference_high']:+.3f}], discordant {r['baseline_only']}/"
                   f"{r['treatment_only']}, McNemar p = {r['mcnemar_p']:.3g}")
-    if len(levels) >= 2:
+    if len(set(levels)) >= 2:
         for r in threshold_crossing(table, threshold=args.threshold, seed=args.seed):
             low, point, high = (_urad(r[k]) for k in ("crossing_low", "crossing", "crossing_high"))
             print(f"{r['tracker']:>18} falls below {args.threshold:.0%} at {point} [{low}, {high}]")
     else:
-        print("one level: no threshold crossing")
+        print("one level: no crossing")
     return 0
 
 
@@ -332,13 +388,14 @@ _COMMANDS = {  # name -> (add options, run)
 
 def build_parser(command=None):
     """The argument parser; only ``command``'s options are built (they import its modules)."""
-    parser = argparse.ArgumentParser(prog="python -m topotrack",
-                                     description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(prog="python -m topotrack", description=DESCRIPTION,
+                                     epilog=EPILOG, formatter_class=_HelpFormatter)
     parser.add_argument("--version", action="version", version=f"topotrack {__version__}")
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
     subparsers = {}
     for name, (add, _) in _COMMANDS.items():
-        subparsers[name] = p = sub.add_parser(name, help=COMMANDS[name], description=COMMANDS[name])
+        subparsers[name] = p = sub.add_parser(name, help=COMMANDS[name], description=COMMANDS[name],
+                                              formatter_class=_HelpFormatter)
         if name == command:
             add(p)
     return parser, subparsers
