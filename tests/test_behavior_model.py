@@ -58,3 +58,13 @@ def test_round_trip_and_a_foreign_file(models, tmp_path):
         BehaviorModels.from_arrays({"meta": np.array("{}")})
     with pytest.raises(ValueError, match="no behavior model for features='summary', window=7"):
         models.get(features="summary", window=7)
+
+
+def test_reprs_are_one_short_line(models):
+    text = repr(models)
+    assert text.startswith("BehaviorModels(9 models: persistence_w5, persistence_w10,")
+    assert "\n" not in text and len(text) < 200
+    one = repr(models.get(features="persistence", window=10.0))
+    assert one.startswith("BehaviorModel(persistence_w10: logistic on 100 persistence features "
+                          "of 21 speeds at 2 Hz, temperature ")
+    assert "held-out accuracy 0.685" in one and "array" not in one and len(one) < 160

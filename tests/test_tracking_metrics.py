@@ -163,3 +163,16 @@ def test_history_verdict_other_when_one_track_holds_both_cars():
     scans = _scans([[0], [1], [0], [1], [0], [1]])  # the cars are seen one at a time
     v = history_verdict([_chain(7, [0] * 6)], scans, t_before=3.0, t_after=4.0, n_last=1)
     assert (v.verdict, v.before, v.after) == ("other", (7, 7), (7, 7))
+
+
+def test_metrics_repr_gives_the_scores_not_the_match_array():
+    from types import SimpleNamespace as NS
+
+    track = NS(track_id=1, state=np.zeros(4), confirmed=True)
+    results = [NS(time=float(k), tracks=[track]) for k in range(121)]
+    m = evaluate_tracking(truth_times=np.arange(121.0), truth_positions=np.zeros((1, 121, 2)),
+                          results=results, t_intersection=60.0)
+    text = repr(m)
+    assert text == ("TrackingMetrics(idf1=1.000, id_switches=0, position_rmse=0.000, "
+                    "false_tracks=0, missed_truths=0, missed_frames=0, false_frames=0, "
+                    "association_correct=[True], matches=<array of 121 scans x 1 truths>)")

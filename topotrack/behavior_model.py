@@ -56,7 +56,7 @@ def _linear_model(coef, intercept):
     return clf
 
 
-@dataclass(frozen=True, eq=False)
+@dataclass(frozen=True, eq=False, repr=False)
 class BehaviorModel:
     r"""A fitted behavior classifier on speed windows, with its tempering.
 
@@ -104,6 +104,13 @@ class BehaviorModel:
     def key(self):
         """``"<features>_w<window>"``, e.g. ``"persistence_w10"``."""
         return f"{self.features}_w{self.window:g}"
+
+    def __repr__(self):
+        accuracy = self.metrics.get("held_out_accuracy")
+        held = "" if accuracy is None else f", held-out accuracy {accuracy:.3f}"
+        return (f"BehaviorModel({self.key}: logistic on {len(self.coef)} {self.features} "
+                f"features of {self.n_samples} speeds at {self.frame_rate:g} Hz, "
+                f"temperature {self.temperature:.3f}{held})")
 
     @cached_property
     def _pipeline(self):
@@ -281,6 +288,11 @@ class BehaviorModels:
     def __init__(self, models, params):
         self.models = {m.key: m for m in models}
         self.params = dict(params)
+
+    def __repr__(self):
+        order = sorted(self.models.values(), key=lambda m: (m.features, m.window))
+        return (f"BehaviorModels({len(order)} models: "
+                f"{', '.join(m.key for m in order)})")
 
     def get(self, *, features="persistence", window=10.0):
         """The model for ``features`` and ``window`` seconds; ValueError if none was fitted."""

@@ -16,6 +16,14 @@ flattened :math:`r_v \\times r_h` count matrix of
 per-class log-likelihoods :math:`\\log p(\\mathbf{x} \\mid c)` that the behavior
 term of the tracker consumes; :func:`make_models` returns the three, unfitted,
 under the names the experiments and figures use.
+
+**Classes and factories.** :class:`PoissonNB` is a class because scikit-learn has no Poisson
+naive Bayes; the other two models *are* scikit-learn's estimators, so :func:`logistic_regression`
+and :func:`multinomial` are factories (lower-case, like :func:`sklearn.pipeline.make_pipeline`):
+each returns an unfitted ``SGDClassifier`` or ``MultinomialNB`` with the paper's settings, which
+``get_params``, ``clone`` and ``GridSearchCV`` treat as the scikit-learn classes they are. So
+``PoissonNB(alpha=0.1)``, ``logistic_regression(seed=0)`` and ``multinomial(alpha=1.0)`` are the
+three spellings; :func:`make_models` gives all three at once.
 """
 
 from __future__ import annotations
@@ -347,7 +355,7 @@ class PoissonNB(ClassifierMixin, BaseEstimator):
 
 
 def logistic_regression(*, seed=0, alpha=1e-3, max_iter=1000, tol=1e-3):
-    """Logistic regression by stochastic gradient descent, as in the paper.
+    """Factory: logistic regression by stochastic gradient descent, as in the paper.
 
     .. math::
 
@@ -400,7 +408,7 @@ def logistic_regression(*, seed=0, alpha=1e-3, max_iter=1000, tol=1e-3):
 
 
 def multinomial(*, alpha=1.0):
-    """The paper's multinomial model: scikit-learn's :class:`~sklearn.naive_bayes.MultinomialNB`.
+    """Factory: the paper's multinomial model, a :class:`~sklearn.naive_bayes.MultinomialNB`.
 
     .. math::
 

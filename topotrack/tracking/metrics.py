@@ -204,9 +204,12 @@ def association_correct(matches, frame_times, t_intersection):
     return out
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, repr=False)
 class TrackingMetrics:
-    """Summary of one run (see :func:`evaluate_tracking`)."""
+    """Summary of one run (see :func:`evaluate_tracking`).
+
+    Its repr gives the scores and the shape of ``matches`` (one row per scan), not the array.
+    """
 
     idf1: float
     id_switches: int
@@ -217,6 +220,16 @@ class TrackingMetrics:
     false_frames: int
     association_correct: np.ndarray | None
     matches: np.ndarray
+
+    def __repr__(self):
+        correct = (None if self.association_correct is None
+                   else np.asarray(self.association_correct).tolist())  # fmt: skip
+        return (f"TrackingMetrics(idf1={self.idf1:.3f}, id_switches={self.id_switches}, "
+                f"position_rmse={self.position_rmse:.3f}, false_tracks={self.false_tracks}, "
+                f"missed_truths={self.missed_truths}, missed_frames={self.missed_frames}, "
+                f"false_frames={self.false_frames}, association_correct={correct}, "
+                f"matches=<array of {len(self.matches)} scans x {np.shape(self.matches)[-1]} "
+                "truths>)")
 
 
 def evaluate_tracking(*, truth_times, truth_positions, results, max_distance=5.0,
