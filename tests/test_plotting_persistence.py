@@ -123,3 +123,11 @@ def test_error_grids_can_share_one_colour_bar():
     assert len(fig.axes) == 2  # no colour bar axes added
     wplot.plot_error_grid(grid, ax=axes[0])
     assert len(fig.axes) == 3
+
+
+def test_partition_ticks_of_a_learned_beta_have_three_digits():
+    d = np.array([[0.0, 0.0], [1.0, 3.5], [2.0, 40.0]])
+    binner = BinnedDiagram(r_v=4, r_h=4, alpha0=0.0, alpha1=2.0, beta=1.93448).fit([d])
+    ax = pplot.plot_partition(binner, diagram=d)
+    labels = [t.get_text() for t in ax.get_yticklabels()]
+    assert labels == ["0", "0.967", "1.93", "3.87", "9.67", "19.3"]

@@ -94,6 +94,10 @@ def save_figure(fig, name, figure_dir=None, *, formats=("png",)):
         :data:`topotrack.paths.FIGURES_DIR`.
     formats : tuple of str, default=("png",)
         File formats, each a matplotlib format name.
+
+    The resolution and the tight bounding box of :data:`STYLE` are passed explicitly, so a
+    figure drawn without :func:`use_style` is written the same way, nothing clipped (a
+    legend placed below the axes, a rotated tick label).
     """
     if not isinstance(name, str) or not name or "/" in name or "." in name:
         raise ValueError(f"name must be a plain file stem such as 'speeds', got {name!r}")
@@ -104,7 +108,8 @@ def save_figure(fig, name, figure_dir=None, *, formats=("png",)):
     written = []
     for fmt in formats:
         target = folder / f"{name}.{fmt}"
-        fig.savefig(target, format=fmt, metadata=_metadata(fmt))
+        fig.savefig(target, format=fmt, metadata=_metadata(fmt), dpi=STYLE["savefig.dpi"],
+                    bbox_inches=STYLE["savefig.bbox"])
         written.append(target)
     return written
 

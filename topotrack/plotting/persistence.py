@@ -330,7 +330,7 @@ def plot_partition(binner, *, ax=None, diagram=None, counts=True, units="", colo
         ax.set_yscale("symlog", linthresh=beta, linscale=2.0)
         ax.set_ylim(0, y_hi)
         ticks = [t for t in (0, beta / 2, beta, 2 * beta, 5 * beta, 10 * beta) if t <= y_hi]
-        ax.set_yticks(ticks, [f"{t:g}" for t in ticks])
+        ax.set_yticks(ticks, [f"{t:.3g}" for t in ticks])  # a learned beta is 1.93 not 1.93448
         ax.yaxis.set_minor_locator(mticker.NullLocator())
     ax.grid(False)
     ax.set_xlabel(axis_label("birth", units))
