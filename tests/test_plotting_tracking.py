@@ -278,3 +278,63 @@ def test_layout_check_catches_a_text_crossing_a_box(trackers):
     ax.text(3.4, 5.0, "a label across the frame's left border", fontsize=8)
     with pytest.raises(AssertionError):
         _check_layout(ax)
+
+
+def _coasting_node(track_id, misses):
+    """A chain over TIMES whose nodes at the indices ``misses`` took no detection."""
+    node = _node(track_id, TIMES)
+    chain = []
+    while node is not None:
+        chain.append(node)
+        node = node.parent
+    for k, nd in enumerate(chain[::-1]):
+        nd.measurement = -1 if k in misses else 0
+    return chain[0]
+
+
+def test_plot_tracks_draws_coasting_thin_and_dashed_and_breaks_the_solid_line():
+    trial = _trial()
+    best = [[_coasting_node(1, {3, 4})]] * len(TIMES)
+    ax = plot_tracks(trial, _run(best), 10.0, legend=True)
+    solid = next(ln for ln in ax.lines if ln.get_label() == "track 1")
+    x = np.asarray(solid.get_xdata(), dtype=float)
+    # the segments into nodes 3 and 4 are missing from the solid line, the others are there
+    drawn = {(x[i], x[i + 1]) for i in range(len(x) - 1) if np.isfinite(x[i:i + 2]).all()}
+    assert (TIMES[2], TIMES[3]) not in drawn and (TIMES[3], TIMES[4]) not in drawn
+    assert (TIMES[4], TIMES[5]) in drawn and (TIMES[0], TIMES[1]) in drawn
+    dashed = [ln for ln in ax.lines if ln.get_linestyle() not in ("-", "None")
+              and ln.get_label().startswith("_")]
+    assert len(dashed) == 1 and len(dashed[0].get_xdata()) == len(TIMES)
+    legend = [t.get_text() for t in ax.get_legend().get_texts()]
+    assert legend[-1] == "thin dashed: coasting, no detection"
+    # a track that took every detection has no dashed line and no such legend entry
+    ax = plot_tracks(trial, _run([[_coasting_node(1, set())]] * len(TIMES)), 10.0)
+    assert "thin dashed: coasting, no detection" not in [
+        t.get_text() for t in ax.get_legend().get_texts()]
+
+
+def test_case_figure_has_scene_zoom_and_belief_rows_with_one_legend_per_row():
+    from matplotlib.patches import Rectangle
+
+    from topotrack.plotting.tracking import case_figure, zoom_box
+
+    trial = _trial()
+    best = [[_node(4, TIMES[: j + 1], p_speeder=np.linspace(0.5, 0.9, len(TIMES))),
+             _node(5, TIMES[: j + 1])] for j in range(len(TIMES))]  # fmt: skip
+    runs = {"without topology": _run(best, "kinematic"), "with topology": _run(best)}
+    fig = case_figure(trial, runs, 6.0)
+    scene, belief = fig.subfigs
+    assert len(scene.axes) == 4 and len(belief.axes) == 2
+    assert len(scene.legends) == 1 and len(belief.legends) == 1
+    assert all(ax.get_legend() is None for ax in fig.axes)
+    (zx, zy) = zoom_box(trial)
+    zoomed = scene.axes[2]
+    assert zoomed.get_xlim() == zx and zoomed.get_ylim() == zy
+    assert zoomed.get_aspect() == "auto" and scene.axes[0].get_aspect() == 1.0
+    box = [p for p in scene.axes[0].patches if isinstance(p, Rectangle)]
+    assert [(b.get_x(), b.get_y(), b.get_width()) for b in box] == [(zx[0], zy[0], zx[1] - zx[0])]
+    labels = [t.get_text() for t in scene.legends[0].get_texts()]
+    assert labels == ["truth: normal", "truth: speeder", "track 4", "track 5",
+                      "zoomed below (dashed box)"]
+    assert [a.get_title() for a in scene.axes[:2]] == ["without topology, t = 6.0 s",
+                                                       "with topology, t = 6.0 s"]

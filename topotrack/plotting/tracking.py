@@ -7,13 +7,14 @@ from __future__ import annotations
 
 import matplotlib.pyplot as plt
 import numpy as np
-from matplotlib.patches import FancyArrowPatch, FancyBboxPatch
+from matplotlib.patches import FancyArrowPatch, FancyBboxPatch, Rectangle
 from matplotlib.path import Path
 
 from . import COLORS, axis_label, new_axes
 
 __all__ = [
     "TRACK_COLORS",
+    "case_figure",
     "plot_block_diagram",
     "plot_p_speeder",
     "plot_scenario",
@@ -22,6 +23,7 @@ __all__ = [
     "track_colors",
     "track_history",
     "tracker_stages",
+    "zoom_box",
 ]
 
 TRACK_COLORS = ("#2ca02c", "#9467bd", "#ff7f0e", "#17becf", "#8c564b", "#e377c2", "#bcbd22")
@@ -380,7 +382,9 @@ def plot_scenario(trial, sensor, *, ax=None, keep=None, radius=80.0):
     ins.plot(s[0] / 1e3, s[1] / 1e3, "k^", ms=5)
     ins.plot(*(sensor.center / 1e3), "s", color="0.3", ms=4)
     ins.set_aspect("equal")
-    ins.set_title("platform orbit (km)", fontsize=7)
+    ins.set_title("platform orbit, seen from above", fontsize=7)
+    ins.set_xlabel(axis_label("east", "km"), fontsize=6, labelpad=1)
+    ins.set_ylabel(axis_label("north", "km"), fontsize=6, labelpad=1)
     ins.tick_params(labelsize=6, pad=1)
     ins.set_facecolor("white")
     ax.plot([], [], "k^", ms=5, ls="none",
@@ -418,16 +422,76 @@ def track_colors(runs):
     return {tid: TRACK_COLORS[i % len(TRACK_COLORS)] for i, tid in enumerate(ids)}
 
 
+def _detected(node):
+    """Whether a track node took a detection (``measurement`` is the row taken, -1 a miss)."""
+    row = getattr(node, "measurement", None)
+    return row is None or int(row) >= 0
+
+
+def zoom_box(trial, *, before=25.0, after=30.0, margin=3.5):
+    """``(xlim, ylim)`` around where the two cars wait: the stop line, the lanes well apart.
+
+    From the cars' positions when the light turns green: east from ``before`` metres behind
+    the rear car to ``after`` metres past the front one, north ``margin`` metres beyond the
+    outer lanes (about 10 m for two lanes 3.2 m apart).
+    """
+    k = int(np.argmin(np.abs(trial.times - trial.t_intersection)))
+    x, y = trial.positions[:, k, 0], trial.positions[:, k, 1]
+    return ((float(x.min()) - before, float(x.max()) + after),
+            (float(y.min()) - margin, float(y.max()) + margin))
+
+
+def _fitted_ylim(trial, keep, xlim, margin=10.0, minimum=25.0):
+    """North limits holding the truth inside ``xlim``, at least ``minimum`` metres tall."""
+    p = trial.positions[:, keep, :2].reshape(-1, 2)
+    inside = p[(p[:, 0] >= xlim[0]) & (p[:, 0] <= xlim[1]), 1]
+    lo, hi = (float(inside.min()), float(inside.max())) if inside.size else (-10.0, 10.0)
+    lo, hi = lo - margin, hi + margin
+    if hi - lo < minimum:
+        mid = (lo + hi) / 2
+        lo, hi = mid - minimum / 2, mid + minimum / 2
+    return lo, hi
+
+
 def plot_tracks(trial, run, t, *, ax=None, keep=None, colors=None, xlim=(-50.0, 50.0),
-                ylim=(-30.0, 20.0), title=None):
+                ylim=None, title=None, aspect="equal", legend=True):
     """The best hypothesis's confirmed tracks at time ``t`` over the truth.
 
-    Each track is drawn over its whole history as that hypothesis sees it, so
-    a later correction of an old association shows.
+    Each track is drawn over its whole history as that hypothesis sees it, so a later
+    correction of an old association shows. Where a track took no detection (it coasted
+    on its prediction: cars are hardly detected while slow or waiting) its line is thin
+    and dashed, so the stretches the detections decided stand out; a dot marks where
+    each track is at ``t``.
+
+    Parameters
+    ----------
+    trial, run
+        The trial and one tracker's run on it (``run.results``, ``run.best_tracks``).
+    t : float
+        Seconds; the scan at or after ``t`` is drawn.
+    ax : matplotlib Axes, default=None
+    keep : boolean array, default=None
+        Truth samples drawn (the trial's tracked span).
+    colors : dict, default=None
+        Track id to colour (:func:`track_colors`).
+    xlim : (float, float), default=(-50, 50)
+        East, metres.
+    ylim : (float, float), default=None
+        North, metres; None: the truth inside ``xlim`` with 10 m to spare.
+    aspect : {"equal", "auto"}, default="equal"
+        "auto" stretches north (a zoom where the lanes must lie far apart).
+    legend : bool, default=True
+        Draw the axes' own legend (:func:`case_figure` draws one per row instead).
+
+    Returns
+    -------
+    Axes
     """
     ax = new_axes(ax, figsize=(5.0, 4.5))
     keep = np.ones(len(trial.times), dtype=bool) if keep is None else keep
     colors = track_colors([run]) if colors is None else colors
+    if ylim is None:
+        ylim = _fitted_ylim(trial, keep, xlim)
     times = np.array([r.time for r in run.results])
     k = int(np.searchsorted(times, t - 1e-9))
     k = min(k, len(times) - 1)
@@ -439,24 +503,117 @@ def plot_tracks(trial, run, t, *, ax=None, keep=None, colors=None, xlim=(-50.0, 
         b = int(trial.behavior[i])
         ax.plot(p[:, 0], p[:, 1], color=COLORS[trial.behavior_names[b]], lw=5.0, alpha=0.25,
                 label="truth: " + ("speeder" if b == 1 else "normal"), zorder=2)  # fmt: skip
+    coasted = False
     for nd in sorted(run.best_tracks[k], key=lambda n: n.track_id):
         if not nd.confirmed:
             continue
         _, st = track_history(nd)
-        ax.plot(st[:, 0], st[:, 1], color=colors.get(nd.track_id, "k"), lw=1.4,
-                label=f"track {nd.track_id}", zorder=3)  # fmt: skip
-        ax.plot(st[-1, 0], st[-1, 1], "o", color=colors.get(nd.track_id, "k"), ms=4)
+        seen = []
+        node = nd
+        while node is not None:
+            seen.append(_detected(node))
+            node = node.parent
+        seen = np.array(seen[::-1])
+        color = colors.get(nd.track_id, "k")
+        solid = st[:, :2]
+        if not seen[1:].all():
+            coasted = True
+            ax.plot(st[:, 0], st[:, 1], color=color, lw=0.9, ls=(0, (2, 2)), alpha=0.6,
+                    zorder=3)  # fmt: skip
+            # break the solid line before every node that took no detection
+            pieces = []
+            for j in range(1, len(st)):
+                if seen[j]:
+                    pieces += [st[j - 1, :2], st[j, :2], [np.nan, np.nan]]
+            solid = np.array(pieces) if pieces else np.full((1, 2), np.nan)
+        ax.plot(solid[:, 0], solid[:, 1], color=color, lw=1.4, label=f"track {nd.track_id}",
+                zorder=3)  # fmt: skip
+        ax.plot(st[-1, 0], st[-1, 1], "o", color=color, ms=4, zorder=4)
+    if coasted:
+        ax.plot([], [], color="0.3", lw=0.9, ls=(0, (2, 2)),
+                label="thin dashed: coasting, no detection")  # fmt: skip
     ax.set_xlim(*xlim)
     ax.set_ylim(*ylim)
-    ax.set_aspect("equal")
+    ax.set_aspect(aspect)
     ax.set_xlabel(axis_label("east", "m"))
     ax.set_ylabel(axis_label("north", "m"))
-    ax.legend(loc="upper left", fontsize=7)
+    if legend:
+        ax.legend(loc="upper left", fontsize=7)
     ax.set_title(title or f"{run.tracker}, t = {times[k]:.1f} s")
     return ax
 
 
-def plot_p_speeder(trial, run, t, *, ax=None, colors=None, title=None):
+def case_figure(trial, runs, t, *, keep=None, colors=None, zoom=None, figsize=(12.0, 9.0)):
+    """Figs. 23-25: the trackers' best hypotheses at time ``t``, whole scene, stop line, P(speeder).
+
+    One column per run (e.g. without and with topology). Top row: the scene (60 m of road
+    either side of the intersection, true scale) with the zoomed region outlined; middle
+    row: that region, around where the cars wait at the stop line (:func:`zoom_box`), its
+    north axis stretched so the lanes 3.2 m apart lie far apart on the page; bottom row:
+    each track's P(speeder) (:func:`plot_p_speeder`). One legend per row of panels, outside
+    the data.
+
+    Parameters
+    ----------
+    trial
+        The trial (:func:`~topotrack.experiments.intersection_trial.simulate_trial`).
+    runs : mapping of str to run
+        Column title to the tracker's run, e.g. ``{"without topology": kin, "with topology":
+        beh}``.
+    t : float
+        Seconds.
+    keep : boolean array, default=None
+    colors : dict, default=None
+        Track id to colour; default :func:`track_colors` of all runs (one id, one colour).
+    zoom : ((float, float), (float, float)), default=None
+        ``(xlim, ylim)`` of the middle row; default :func:`zoom_box`.
+    figsize : (float, float), default=(12, 9)
+
+    Returns
+    -------
+    Figure
+    """
+    runs = dict(runs)
+    colors = track_colors(list(runs.values())) if colors is None else colors
+    zx, zy = zoom_box(trial) if zoom is None else zoom
+    fig = plt.figure(figsize=figsize, layout="constrained")
+    scene, belief = fig.subfigures(2, 1, height_ratios=[1.9, 1.0])
+    axes = scene.subplots(2, len(runs), squeeze=False, gridspec_kw={"height_ratios": [0.6, 1.0]})
+    lower = belief.subplots(1, len(runs), squeeze=False)[0]
+    for j, (label, run) in enumerate(runs.items()):
+        times = np.array([r.time for r in run.results])
+        now = times[min(int(np.searchsorted(times, t - 1e-9)), len(times) - 1)]
+        top = plot_tracks(trial, run, t, ax=axes[0, j], keep=keep, colors=colors, legend=False,
+                          xlim=(-60.0, 60.0), title=f"{label}, t = {now:.1f} s")
+        top.add_patch(Rectangle((zx[0], zy[0]), zx[1] - zx[0], zy[1] - zy[0], fill=False,
+                                ec="0.25", lw=0.9, ls="--", zorder=5))  # fmt: skip
+        plot_tracks(trial, run, t, ax=axes[1, j], keep=keep, colors=colors, legend=False,
+                    xlim=zx, ylim=zy, aspect="auto",
+                    title=f"{label}: the stop line, north stretched")
+        plot_p_speeder(trial, run, t, ax=lower[j], colors=colors, legend=False)
+    for ax in (*axes[:, 1:].ravel(), *lower[1:]):
+        ax.set_ylabel("")
+    handles = {}
+    for ax in axes.ravel():
+        for line in ax.get_lines():
+            if not line.get_label().startswith("_"):
+                handles.setdefault(line.get_label(), line)
+    order = sorted(handles, key=lambda n: (not n.startswith("truth"), n.startswith("dashed"),
+                                           n))  # fmt: skip
+    handles["zoomed below (dashed box)"] = Rectangle((0, 0), 1, 1, fill=False, ec="0.25",
+                                                     ls="--")  # fmt: skip
+    order.append("zoomed below (dashed box)")
+    scene.legend([handles[n] for n in order], order, loc="outside right upper", fontsize=8)
+    below = {}
+    for ax in lower:
+        for line in ax.get_lines():
+            if not line.get_label().startswith("_"):
+                below.setdefault(line.get_label(), line)
+    belief.legend(list(below.values()), list(below), loc="outside right upper", fontsize=8)
+    return fig
+
+
+def plot_p_speeder(trial, run, t, *, ax=None, colors=None, title=None, legend=True):
     """Each confirmed track's P(speeder) over time, as the best hypothesis at ``t`` sees it.
 
     Without a behavior term it is 0.5 for every track (as in the paper): one line, labelled
@@ -487,7 +644,8 @@ def plot_p_speeder(trial, run, t, *, ax=None, colors=None, title=None):
     ax.set_xlim(times[0], times[-1])
     ax.set_xlabel(axis_label("time", "s"))
     ax.set_ylabel("P(speeder)")
-    ax.legend(loc="upper left", fontsize=7)
+    if legend:
+        ax.legend(loc="upper left", fontsize=7)
     ax.set_title(title or ("with topology: each track's P(speeder)" if has_term
                            else "without topology: no behavior estimate"))
     return ax
