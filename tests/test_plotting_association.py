@@ -15,6 +15,7 @@ from topotrack.plotting.association import (  # noqa: E402
     plot_fig26,
     plot_paired_difference,
     plot_success_rates,
+    sweeps_figure,
 )
 
 GRID = {"sigma_angle": [100e-6, 300e-6, 900e-6]}
@@ -71,3 +72,21 @@ def test_paired_difference_bars_and_p_values(table):
 def test_unknown_tracker_is_refused(table):
     with pytest.raises(ValueError, match="trackers names 'oracle'"):
         plot_success_rates(statistics.summarize_trials(table), trackers=["oracle"])
+
+
+def test_sweeps_figure_titles_alike_names_the_bars_and_dodges_the_markers(table):
+    summary = statistics.summarize_trials(table)
+    fig = sweeps_figure([("clutter density", "sigma_angle", "noise", summary),
+                         ("detection curve", "sigma_angle", "noise", summary)],
+                        sigma_urad=300, n_trials=12)  # fmt: skip
+    assert [ax.get_title() for ax in fig.axes] == [
+        "clutter density, 300 µrad, 12 trials per level",
+        "detection curve, 300 µrad, 12 trials per level"]
+    for ax in fig.axes:
+        assert ax.get_legend().get_title().get_text() == "bars: 95% Wilson intervals"
+        kin, beh = _bars(ax, 0)[:, 0], _bars(ax, 1)[:, 0]
+        span = 1e6 * (GRID["sigma_angle"][-1] - GRID["sigma_angle"][0])
+        # the two trackers sit 3 % of the range apart at every level, either side of it
+        np.testing.assert_allclose(beh - kin, 0.03 * span)
+        np.testing.assert_allclose((beh + kin) / 2, [1e6 * s for s in GRID["sigma_angle"]])
+    plt.close("all")

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import math
 
+import matplotlib.pyplot as plt
 import numpy as np
 
 from topotrack.plotting import axis_label, new_axes
@@ -22,6 +23,7 @@ __all__ = [
     "plot_fig26",
     "plot_paired_difference",
     "plot_success_rates",
+    "sweeps_figure",
 ]
 
 TRACKER_COLORS = {"kinematic": "0.35", "behavior": "#d62728", "behavior-summary": "#1f77b4",
@@ -47,7 +49,7 @@ def _x_label(x, x_scale):
 
 def plot_success_rates(
     summary, *, x="sigma_angle", x_scale=None, xlabel=None, trackers=None, crossings=None,
-    log_x=False, dodge=0.0, ax=None, title=None,
+    log_x=False, dodge=0.0, ax=None, title=None, legend_title=None,
 ):
     """Success rate against a swept parameter, one line per tracker, Wilson error bars.
 
@@ -77,6 +79,10 @@ def plot_success_rates(
         the ticks stay at the true levels.
     ax : matplotlib Axes, default=None
     title : str, default=None
+    legend_title : str, default=None
+        Heading of the legend (e.g. what the error bars are).
+
+    The legend has a white background, so lines it covers do not cross its text.
 
     Returns
     -------
@@ -137,10 +143,51 @@ def plot_success_rates(
     ax.set_ylim(-0.03, 1.03)
     ax.set_xlabel(xlabel or _x_label(x, x_scale))
     ax.set_ylabel("correct association through the intersection")
-    ax.legend(loc="lower left", fontsize=7)
+    ax.legend(loc="lower left", fontsize=7, title=legend_title, title_fontsize=7, frameon=True,
+              facecolor="white", edgecolor="none", framealpha=0.9)
     if title:
         ax.set_title(title)
     return ax
+
+
+def sweeps_figure(panels, *, sigma_urad, n_trials, dodge=0.03):
+    """The sweeps beyond the paper (mc_sweeps): success rate against each swept parameter.
+
+    One panel per entry of ``panels``, all titled the same way (``"<what>, <sigma> µrad,
+    <n> trials per level"``), the trackers dodged sideways by ``dodge`` of the panel's x
+    range so that their markers and bars do not overlap, the legend naming the bars.
+
+    Parameters
+    ----------
+    panels : sequence of (str, str, str, list of dict)
+        ``(what, x, xlabel, summary)``: the panel's name (``"clutter density"``), the swept
+        key, the axis label, and :func:`~topotrack.experiments.statistics.summarize_trials`
+        of that sweep ``by=x``.
+    sigma_urad : float
+        The sweeps' angular noise, microradians.
+    n_trials : int
+        Trials per level.
+    dodge : float, default=0.03
+
+    Returns
+    -------
+    Figure
+
+    Examples
+    --------
+    >>> rows = [{"v_ref": v, "tracker": t, "success_rate": 0.8, "success_low": 0.6,
+    ...          "success_high": 0.9} for v in (1.0, 3.0) for t in ("kinematic", "behavior")]
+    >>> fig = sweeps_figure([("detection curve", "v_ref", "v0 (m/s)", rows)], sigma_urad=300,
+    ...                     n_trials=40)
+    >>> fig.axes[0].get_title()
+    'detection curve, 300 µrad, 40 trials per level'
+    """
+    fig, axes = plt.subplots(1, len(panels), figsize=(6.0 * len(panels), 4.2), squeeze=False)
+    for ax, (what, x, xlabel, summary) in zip(axes[0], panels, strict=True):
+        plot_success_rates(summary, x=x, ax=ax, dodge=dodge, xlabel=xlabel,
+                           title=f"{what}, {sigma_urad:g} µrad, {n_trials} trials per level",
+                           legend_title="bars: 95% Wilson intervals")  # fmt: skip
+    return fig
 
 
 def plot_fig26(summary, *, crossings=None, n_trials=None, ax=None):
