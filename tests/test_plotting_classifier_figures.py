@@ -111,7 +111,13 @@ def test_error_curve_baselines_and_calibration_figures():
               for f in cfig.BINNED_FEATURES for m in ("logistic", "poisson") for b in (0, 4, 9)]
     fig = cfig.calibration_figure(curves)
     assert [a.get_title() for a in fig.axes] == ["speed", "acceleration", "turning", "all three"]
-    assert [a.get_legend() is not None for a in fig.axes] == [True, False, False, False]
+    # a 2 x 2 grid within a 7-inch page, one legend for the figure, none per panel
+    assert fig.get_size_inches()[0] <= 7.0
+    assert [a.get_subplotspec().get_geometry()[:2] for a in fig.axes] == [(2, 2)] * 4
+    assert [a.get_legend() for a in fig.axes] == [None] * 4 and len(fig.legends) == 1
+    assert [t.get_text() for t in fig.legends[0].get_texts()] == [
+        "perfectly calibrated", "logistic regression", "Poisson",
+        "predictions per bin (log height)"]
 
 
 def test_binning_study_figure():

@@ -44,9 +44,11 @@ COLORS = {
     "aggressive": "#d62728",
     "noisy": "#d62728",
     "clean": "#000000",
-    "logistic": "red",
-    "poisson": "blue",
-    "multinomial": "green",
+    # the paper's red / blue / green, in the colour-blind-safe hues of Okabe and Ito (2008):
+    # vermillion, blue, bluish green stay apart for every common colour-vision deficiency
+    "logistic": "#D55E00",
+    "poisson": "#0072B2",
+    "multinomial": "#009E73",
     "diagonal": "0.5",
 }
 """Colours with a meaning shared across figures (classes, models, clean/noisy)."""

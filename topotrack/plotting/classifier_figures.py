@@ -244,11 +244,25 @@ def baselines_figure(summary, baseline_summary):
     return fig
 
 
-def calibration_figure(curves, features=BINNED_FEATURES):
-    """Reliability curves of the three models, one panel per feature set (one legend)."""
-    fig, axes = plt.subplots(1, len(features), figsize=(17, 4.2), squeeze=False)
-    for ax, f in zip(axes[0], features, strict=True):
-        plot_reliability(curves, f, ax=ax)
+def calibration_figure(curves, features=BINNED_FEATURES, *, width=7.0):
+    """Reliability curves of the three models, one panel per feature set, two per row.
+
+    Within ``width`` inches (a journal page; 7 by default), one legend for the whole figure
+    below the panels.
+    """
+    n_rows = -(-len(features) // 2)
+    fig, axes = plt.subplots(n_rows, 2, figsize=(width, 0.44 * width * n_rows + 0.9),
+                             squeeze=False, sharex=True, sharey=True, layout="constrained")
+    for ax, f in zip(axes.ravel(), features, strict=False):
+        plot_reliability(curves, f, ax=ax, legend=False, fontsize=7)
+    for ax in axes.ravel()[len(features):]:
+        ax.set_visible(False)
+    for ax in axes[:, 1:].ravel():
+        ax.set_ylabel("")
+    for ax in axes[:-1].ravel():
+        ax.set_xlabel("")
+    handles, labels = axes[0, 0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="outside lower center", ncols=3, fontsize=8)
     return fig
 
 

@@ -3,7 +3,8 @@
 Every helper takes ``ax=None`` (a new figure if ``None``) and returns the axes;
 none changes global style. Colours and markers follow the paper: logistic
 regression red triangles, the Poisson model blue squares, the multinomial
-model green circles.
+model green circles, in the colour-blind-safe hues of Okabe and Ito (vermillion, blue,
+bluish green: :data:`topotrack.plotting.COLORS`).
 """
 
 from __future__ import annotations
@@ -293,7 +294,8 @@ def _runs(bins):
     return runs
 
 
-def plot_reliability(curves, features, *, ax=None, models=None, legend=None, n_bins=None):
+def plot_reliability(curves, features, *, ax=None, models=None, legend=None, n_bins=None,
+                     fontsize=8):
     """Reliability curve: observed fraction of class 1 against the predicted probability.
 
     Points of neighbouring probability bins are joined; across an empty bin the
@@ -321,6 +323,8 @@ def plot_reliability(curves, features, *, ax=None, models=None, legend=None, n_b
     n_bins : int, default=None
         Number of probability bins of ``curves``; default the largest bin index + 1,
         at least 10.
+    fontsize : float, default=8
+        Size of the panel's notes (the tallest bar, all predictions near 0 or 1).
 
     Returns
     -------
@@ -351,12 +355,12 @@ def plot_reliability(curves, features, *, ax=None, models=None, legend=None, n_b
     ax.add_patch(mpatches.Rectangle((0, 0), 0, 0, color="0.6", alpha=0.35,
                                     label="predictions per bin (log height)"))  # fmt: skip
     ax.text(0.98, 0.2, f"tallest bar: {largest} predictions", transform=ax.transAxes,
-            ha="right", va="bottom", fontsize=7, color="0.3")  # fmt: skip
+            ha="right", va="bottom", fontsize=fontsize - 1, color="0.3")  # fmt: skip
     if all(len(per) <= 2 for per in counts.values()):
         total = sum(sum(per.values()) for per in counts.values())
         ax.text(0.5, 0.55, f"all {total} predictions lie in the outermost bins\n"
                 "(near 0 or 1): no curve between them", transform=ax.transAxes, ha="center",
-                va="center", fontsize=8, color="0.25",
+                va="center", fontsize=fontsize, color="0.25",
                 bbox={"facecolor": "white", "edgecolor": "0.7", "alpha": 0.9})  # fmt: skip
     ax.set_xlim(-0.02, 1.02)
     ax.set_ylim(-0.02, 1.02)
