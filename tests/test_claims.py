@@ -128,6 +128,14 @@ def test_association_claims_verdicts_by_hand():
     assert association_claims(summary, mixed, modest)[0].verdict == "holds partly"
     assert association_claims(summary, mixed, modest)[1].verdict == "holds partly"
     assert association_claims(summary, wins, none)[1].verdict == "does not hold"
+    # too few trials: some resamples have no crossing at all, so the ratio's bound is NaN;
+    # the claim is not testable, and says so in words, never "at least nan"
+    unbounded = {"ratio": math.inf, "ratio_low": math.nan, "ratio_high": math.nan}
+    higher = association_claims(summary, wins, unbounded)[1]
+    assert higher.verdict == "not testable"
+    assert "nan" not in higher.measured and "in some bootstrap resamples" in higher.measured
+    neither = association_claims(summary, wins, dict(unbounded, ratio=math.nan))[1]
+    assert neither.measured.startswith("the ratio of the two crossings is undefined: both")
     with pytest.raises(ValueError, match="250 microradians"):
         association_claims(summary, [row(100e-6, 0, 1, 1.0)], none)
 

@@ -131,3 +131,18 @@ def test_partition_ticks_of_a_learned_beta_have_three_digits():
     ax = pplot.plot_partition(binner, diagram=d)
     labels = [t.get_text() for t in ax.get_yticklabels()]
     assert labels == ["0", "0.967", "1.93", "3.87", "9.67", "19.3"]
+
+
+def test_noise_figure_titles_both_sides_of_the_theorem():
+    from topotrack.experiments.stability import noisy_copy
+
+    t = np.linspace(0.0, 10.0, 101)
+    f = np.sin(t) + 0.1 * t
+    c = noisy_copy(f, 0.2, seed=1)
+    fig = pplot.noise_figure(t, f, c, units="MPH", ylabel="speed")
+    left, right = fig.axes[:2]
+    assert left.get_title() == "noise: Gaussian, σ = 0.2 MPH"
+    assert right.get_title() == (f"bottleneck $d_B$ = {c.bottleneck:.2f} MPH ≤ ‖f − g‖∞ = "
+                                 f"{c.sup_norm:.2f} MPH")
+    np.testing.assert_array_equal(left.lines[0].get_ydata(), c.noisy)
+    assert left.get_ylabel() == "speed (MPH)" and right.get_xlabel() == "birth (MPH)"

@@ -38,3 +38,24 @@ def test_same_seed_same_table():
 def test_bad_arguments(levels, trials, match):
     with pytest.raises(ValueError, match=match):
         stability_curve(np.arange(5.0), levels, n_trials=trials)
+
+
+def test_noisy_copy_is_the_seeded_copy_and_both_sides_of_the_theorem():
+    from topotrack.distances import bottleneck
+    from topotrack.experiments.stability import noisy_copy
+    from topotrack.persistence import sublevel_diagram
+
+    f = 10 * np.sin(np.linspace(0, 12, 200)) + np.linspace(0, 5, 200)
+    c = noisy_copy(f, 0.5, seed=3)
+    # the tutorial's own computation, written out
+    g = f + np.random.default_rng(3).normal(0.0, 0.5, size=f.shape)
+    np.testing.assert_array_equal(c.noisy, g)
+    np.testing.assert_array_equal(c.noisy_diagram, sublevel_diagram(g, augmented=False))
+    assert c.bottleneck == bottleneck(sublevel_diagram(f, augmented=False), c.noisy_diagram)
+    assert c.sup_norm == np.max(np.abs(f - g)) and c.bottleneck <= c.sup_norm
+    # the same seed: the same noise pattern at every level, scaled
+    np.testing.assert_allclose(noisy_copy(f, 1.5, seed=3).noisy - f, 3 * (g - f))
+    still = noisy_copy(f, 0.0, seed=3)
+    assert still.bottleneck == 0.0 and still.sup_norm == 0.0
+    with pytest.raises(ValueError, match="noise"):
+        noisy_copy(f, -1.0)

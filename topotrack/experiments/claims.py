@@ -367,7 +367,9 @@ def association_claims(summary, paired, ratio, *, threshold=0.7):
                       f"p = {r['mcnemar_p']:.2g}" for r in high)
     better = "holds" if len(wins) == len(high) else ("holds partly" if wins else "does not hold")
     rho, lo, hi = ratio["ratio"], ratio["ratio_low"], ratio["ratio_high"]
-    if rho >= 1.5 and lo > 1:  # an infinite ratio: the treatment never falls below on the grid
+    if np.isnan(rho) or np.isnan(lo):
+        noisier = "not testable"  # the crossings, or some resamples' crossings, do not exist
+    elif rho >= 1.5 and lo > 1:  # an infinite ratio: the treatment never falls below on the grid
         noisier = "holds"
     elif lo > 1:
         noisier = "holds partly"
@@ -375,13 +377,19 @@ def association_claims(summary, paired, ratio, *, threshold=0.7):
         noisier = "does not hold"
 
     def times(x):
-        return "beyond the grid" if x == np.inf else f"{x:.2f}"
+        return "beyond the grid" if x == np.inf else "undefined" if np.isnan(x) else f"{x:.2f}"
 
     where = (f"success falls below {threshold:.0%} at {times(rho)} times the noise "
              f"[{times(lo)}, {times(hi)}]")
     if rho == np.inf:
         where = (f"with topology success never falls below {threshold:.0%} on the grid; the "
                  f"ratio of the two crossings is at least {lo:.2f} (95 % lower bound)")
+    if noisier == "not testable":
+        where = ("the ratio of the two crossings is undefined: "
+                 + ("" if np.isnan(rho) else "in some bootstrap resamples ")
+                 + f"both trackers stay at or above {threshold:.0%} over the whole grid (or "
+                 "both start below it), so neither crossing bounds the other; more trials "
+                 "per level would define it")
     n = summary[0]["n_trials"] if summary else 0
     return [
         Claim(key="fig26.better", section="Sec. VI, Fig. 26", paper=_FIG26_PAPER.split(". ")[0]

@@ -5,6 +5,7 @@ from __future__ import annotations
 import string
 
 import matplotlib.patches as mpatches
+import matplotlib.pyplot as plt
 import matplotlib.ticker as mticker
 import numpy as np
 from matplotlib.colors import LogNorm
@@ -17,6 +18,7 @@ __all__ = [
     "plot_diagram",
     "plot_matching",
     "plot_matched_diagrams",
+    "noise_figure",
     "plot_skewed",
     "plot_partition",
     "plot_stability",
@@ -249,6 +251,49 @@ def plot_matched_diagrams(
         inset.tick_params(labelsize=7)
         ax.indicate_inset_zoom(inset, edgecolor="0.3")
     return ax
+
+
+def noise_figure(times, values, copy, *, units="", ylabel="value", lim=None, zoom=None,
+                 colors=None):
+    """The tutorial's figure ``noise``: a function, a noisy copy, their diagrams and matching.
+
+    Left, :math:`f` (``values``) and :math:`g` (``copy.noisy``) against ``times``; right,
+    :math:`D_0(f)` as rings and :math:`D_0(g)` as dots with the optimal bottleneck matching
+    on top (:func:`plot_matched_diagrams`), titled with both sides of the stability theorem,
+    :math:`d_B \\le \\lVert f - g \\rVert_\\infty`, and the noise.
+
+    Parameters
+    ----------
+    times, values : (n,) array-like
+        The function.
+    copy : NoisyCopy
+        From :func:`topotrack.experiments.stability.noisy_copy`.
+    units, ylabel : str
+        Units and name of the values (``"MPH"``, ``"speed"``).
+    lim, zoom
+        As in :func:`plot_matched_diagrams`.
+    colors : (str, str), default=None
+        Of :math:`f` and :math:`g`; default ``COLORS["clean"]``, ``COLORS["noisy"]``.
+
+    Returns
+    -------
+    Figure
+    """
+    clean, noisy = colors or (COLORS["clean"], COLORS["noisy"])
+    fig, (ax0, ax1) = plt.subplots(1, 2, figsize=(11, 4.6),
+                                   gridspec_kw={"width_ratios": [1.4, 1]})  # fmt: skip
+    plot_function(times, copy.noisy, ax=ax0, color=noisy, label="noisy copy $g$")
+    plot_function(times, values, ax=ax0, color=clean, label="function $f$", ylabel=ylabel,
+                  units=units)  # fmt: skip
+    ax0.legend(loc="lower center")
+    ax0.set_title(f"noise: Gaussian, σ = {copy.noise:g} {units}".rstrip())
+    plot_matched_diagrams(copy.diagram, copy.noisy_diagram, copy.matching, ax=ax1, lim=lim,
+                          units=units, colors=(clean, noisy), zoom=zoom)  # fmt: skip
+    ax1.legend(loc="upper left", bbox_to_anchor=(0.0, 0.8))
+    unit = f" {units}" if units else ""
+    ax1.set_title(f"bottleneck $d_B$ = {copy.bottleneck:.2f}{unit} ≤ ‖f − g‖∞ = "
+                  f"{copy.sup_norm:.2f}{unit}")
+    return fig
 
 
 def plot_skewed(diagram, *, ax=None, label=None, color=None, marker="o", size=30, units=""):
