@@ -15,7 +15,7 @@ VENV   := .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 
-.PHONY: all env figures test unit notebooks lint data clean
+.PHONY: all env figures test unit notebooks lint lab data clean
 
 all: test
 
@@ -45,6 +45,11 @@ notebooks: $(STAMP)
 
 lint: $(STAMP)
 	$(PY) -m ruff check topotrack tests benchmarks
+
+## Explore: JupyterLab on notebooks/, its kernel the project's Python (.venv) with the variables
+## above. It prints the address to open (with its token); Ctrl-C twice stops it.
+lab: $(STAMP)
+	$(PY) -m jupyterlab notebooks $(if $(filter 0,$(shell id -u)),--allow-root)
 
 clean:
 	rm -rf build .pytest_cache .hypothesis .ruff_cache

@@ -123,7 +123,9 @@ def _number(low, high, *, closed_low=False, closed_high=False):
 def _reproduce_options(p):
     p.add_argument("notebooks", nargs="*",
                    help="notebooks to run (path, stem or prefix such as 01); all by default")
-    p.add_argument("--list", action="store_true", help="list the notebooks and their figures")
+    p.add_argument("--list", action="store_true",
+                   help="list the notebooks and their figures (and any figure a notebook does "
+                        "not show under the cell that draws it)")
     p.add_argument("--figure-dir", type=Path, default=None,
                    help="where figures and claims go (default: figures/); REPRODUCTION.md is "
                         "written at the repository root for figures/, else into this folder")
@@ -141,7 +143,10 @@ def _reproduce(args):
         if args.notebooks:
             specs = [reproduce.find_notebook(name) for name in args.notebooks]
         for spec in specs:
-            print(f"{spec.name}: {', '.join(spec.figures) or '(no figures)'}")
+            shown = reproduce.shown_figures(spec.path)
+            hidden = [f for f in spec.figures if f not in shown]
+            note = f" (not shown in the notebook: {', '.join(hidden)})" if hidden else ""
+            print(f"{spec.name}: {', '.join(spec.figures) or '(no figures)'}{note}")
         return 0
     timeout = reproduce.DEFAULT_CELL_TIMEOUT if args.cell_timeout is None else args.cell_timeout
     reproduce.reproduce(args.notebooks, figure_dir=args.figure_dir,

@@ -17,6 +17,12 @@ written by this run.  Then it renders the notebooks' claims files
 (:mod:`topotrack.report`).  :func:`refresh_outputs` runs a notebook at its
 defaults and stores it with its text outputs but without images, and without
 the machine's absolute paths, for committing.
+
+A committed notebook shows each figure it declares as a Markdown image of the paper-scale
+``../figures/NAME.png`` under the cell that draws it (:func:`figure_markdown`), so a reader
+sees the pictures on a code host or in JupyterLab before running anything;
+:func:`shown_figures` reads them back and ``reproduce --list`` names any declared figure a
+notebook does not show.  :func:`nan_in_outputs` finds ``nan`` printed where a number belongs.
 """
 
 from __future__ import annotations
@@ -47,6 +53,9 @@ __all__ = [
     "strip_outputs",
     "relative_paths",
     "machine_prefixes",
+    "figure_markdown",
+    "shown_figures",
+    "nan_in_outputs",
 ]
 
 KERNEL = "python3"
@@ -274,6 +283,96 @@ def _check_claims_fresh(spec, figure_dir, *, since):
             "make the notebook write its claims with topotrack.report.write_claims, or delete "
             "the file"
         )
+
+
+_IMAGE = re.compile(r"!\[[^\]]*\]\(\.\./figures/([\w.+-]+)\.png\)")
+
+
+def figure_markdown(stem, alt, notebook):
+    r"""The Markdown cell that shows ``figures/<stem>.png`` under the cell that draws it.
+
+    ``alt`` says what the figure shows; the caption says it is the paper-scale run's figure
+    and which command rewrites it (``notebook``: the notebook's number, ``"01"``).
+
+    Examples
+    --------
+    >>> image, _, caption = figure_markdown("speeds", "two speed profiles", "01").split("\n")
+    >>> image
+    '![speeds: two speed profiles](../figures/speeds.png)'
+    >>> caption[:60]
+    '*`figures/speeds.png`: the paper-scale run (`python -m topot'
+    """
+    return (f"![{stem}: {alt}](../figures/{stem}.png)\n\n"
+            f"*`figures/{stem}.png`: the paper-scale run (`python -m topotrack reproduce "
+            f"{notebook}`). The cell above draws the same figure at this run's parameters.*")
+
+
+def shown_figures(path):
+    """``{stem: cell index}`` of the ``../figures/<stem>.png`` images a notebook's Markdown shows.
+
+    Examples
+    --------
+    >>> import json, tempfile, pathlib
+    >>> nb = {"cells": [{"cell_type": "markdown", "source": "![a](../figures/fig26.png)"}]}
+    >>> path = pathlib.Path(tempfile.mkdtemp()) / "n.ipynb"
+    >>> _ = path.write_text(json.dumps(nb))
+    >>> shown_figures(path)
+    {'fig26': 0}
+    """
+    import json
+
+    cells = json.loads(Path(path).read_text())["cells"]
+    shown = {}
+    for k, cell in enumerate(cells):
+        if cell["cell_type"] == "markdown":
+            text = "".join(cell["source"])
+            for stem in _IMAGE.findall(text):
+                shown.setdefault(stem, k)
+    return shown
+
+
+# "nan" as Python formats a float NaN (f-strings, str, repr); a pandas table prints a missing
+# entry as "NaN", which a reader takes for what it is, an empty cell
+_NAN_WORD = re.compile(r"(?<![\w.])nan(?![\w])")
+_NAN_ANY = re.compile(r"(?<![\w.])nan(?![\w])", re.IGNORECASE)
+
+
+def nan_in_outputs(outputs):
+    r"""Snippets of cell outputs where ``nan`` stands where a number belongs.
+
+    In a displayed Markdown output (the notebooks' claims tables and sentences) any ``nan``
+    or ``NaN`` counts; in printed text, ``nan`` as Python formats a float NaN (``f"{x:.2f}"``)
+    counts, while pandas' ``NaN`` (an empty entry of a printed table) does not.
+
+    Examples
+    --------
+    >>> nan_in_outputs([{"output_type": "stream", "text": "the ratio is at least nan\n"}])
+    ['the ratio is at least nan']
+    >>> nan_in_outputs([{"output_type": "stream", "text": "window  NaN\n"}])
+    []
+    >>> nan_in_outputs([{"output_type": "display_data", "data": {"text/markdown": "| NaN |"}}])
+    ['| NaN |']
+    """
+    found = []
+
+    def scan(text, pattern):
+        text = "".join(text) if isinstance(text, list) else str(text)
+        for m in pattern.finditer(text):
+            start = text.rfind("\n", 0, m.start()) + 1
+            end = text.find("\n", m.end())
+            line = text[start:None if end < 0 else end].strip()
+            found.append(line if len(line) <= 160 else
+                         line[max(0, m.start() - start - 70): m.end() - start + 70])
+
+    for out in outputs:
+        if out.get("output_type") == "stream":
+            scan(out.get("text", ""), _NAN_WORD)
+        data = out.get("data", {})
+        if "text/markdown" in data:
+            scan(data["text/markdown"], _NAN_ANY)
+        elif "text/plain" in data:
+            scan(data["text/plain"], _NAN_WORD)
+    return found
 
 
 def machine_prefixes():
