@@ -42,6 +42,7 @@ def test_moving_the_slider_redraws_the_figure_in_the_same_output(monkeypatch):
         return Handle() if display_id else None
 
     monkeypatch.setattr(IPython.display, "display", display)
+    before = plt.get_fignums()
     calls = []
     slider_figure(_drawer(calls), [0.5, 1.0, 2.0], value=1.0, description="noise",
                   units="MPH", show=True)
@@ -52,7 +53,7 @@ def test_moving_the_slider_redraws_the_figure_in_the_same_output(monkeypatch):
     slider.value = 2.0
     assert calls == [1.0, 2.0] and len(updates) == 1
     assert updates[0].data.startswith(b"\x89PNG") and updates[0].data != image.data
-    assert plt.get_fignums() == []  # every drawn figure closed
+    assert plt.get_fignums() == before  # every figure it drew is closed
 
 
 @pytest.mark.parametrize(
