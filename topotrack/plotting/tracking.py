@@ -598,7 +598,7 @@ def case_figure(trial, runs, t, *, keep=None, colors=None, zoom=None, figsize=(1
         for line in ax.get_lines():
             if not line.get_label().startswith("_"):
                 handles.setdefault(line.get_label(), line)
-    order = sorted(handles, key=lambda n: (not n.startswith("truth"), n.startswith("dashed"),
+    order = sorted(handles, key=lambda n: (not n.startswith("truth"), "coasting" in n,
                                            n))  # fmt: skip
     handles["zoomed below (dashed box)"] = Rectangle((0, 0), 1, 1, fill=False, ec="0.25",
                                                      ls="--")  # fmt: skip
