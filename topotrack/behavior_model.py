@@ -78,7 +78,7 @@ def _linear_model(coef, intercept):
     return clf
 
 
-@dataclass(frozen=True, eq=False)
+@dataclass(frozen=True, eq=False, repr=False)
 class BehaviorModel:
     r"""A fitted behavior classifier on speed windows, with its tempering.
 
@@ -126,11 +126,6 @@ class BehaviorModel:
     metrics: dict = field(default_factory=dict)
     reading: dict | None = None
 
-    def __repr__(self):
-        return (f"BehaviorModel({self.key!r}, {self.window:g} s at {self.frame_rate:g} Hz, "
-                f"{len(self.coef)} coefficients, temperature {self.temperature:.3f}, reading "
-                f"{'filtered' if self.reading is None else self.reading['smoother']})")
-
     def __post_init__(self):
         if self.features not in FEATURE_KINDS:
             raise ParameterError(f"features must be one of {FEATURE_KINDS}, got "
@@ -155,6 +150,14 @@ class BehaviorModel:
     def key(self):
         """``"<features>_w<window>"``, e.g. ``"persistence_w10"``."""
         return f"{self.features}_w{self.window:g}"
+
+    def __repr__(self):
+        accuracy = self.metrics.get("held_out_accuracy")
+        held = "" if accuracy is None else f", held-out accuracy {accuracy:.3f}"
+        reading = "" if self.reading is None else ", smoothed windows"
+        return (f"BehaviorModel({self.key}: logistic on {len(self.coef)} {self.features} "
+                f"features of {self.n_samples} speeds at {self.frame_rate:g} Hz{reading}, "
+                f"temperature {self.temperature:.3f}{held})")
 
     @cached_property
     def _pipeline(self):
@@ -356,6 +359,11 @@ class BehaviorModels:
         params = check_record(params, "params")
         self.models = {m.key: m for m in models}
         self.params = dict(check_json(params, "params"))  # the file records them as JSON
+
+    def __repr__(self):
+        order = sorted(self.models.values(), key=lambda m: (m.features, m.window))
+        return (f"BehaviorModels({len(order)} models: "
+                f"{', '.join(m.key for m in order)})")
 
     def get(self, *, features="persistence", window=10.0):
         """The model for ``features`` and ``window`` seconds; ValueError if none was fitted."""

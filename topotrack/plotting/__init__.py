@@ -45,9 +45,11 @@ COLORS = {
     "aggressive": "#d62728",
     "noisy": "#d62728",
     "clean": "#000000",
-    "logistic": "red",
-    "poisson": "blue",
-    "multinomial": "green",
+    # the paper's red / blue / green, in the colour-blind-safe hues of Okabe and Ito (2008):
+    # vermillion, blue, bluish green stay apart for every common colour-vision deficiency
+    "logistic": "#D55E00",
+    "poisson": "#0072B2",
+    "multinomial": "#009E73",
     "diagonal": "0.5",
 }
 """Colours with a meaning shared across figures (classes, models, clean/noisy)."""
@@ -95,6 +97,10 @@ def save_figure(fig, name, figure_dir=None, *, formats=("png",)):
         :data:`topotrack.paths.FIGURES_DIR`.
     formats : tuple of str, default=("png",)
         File formats, each a matplotlib format name.
+
+    The resolution and the tight bounding box of :data:`STYLE` are passed explicitly, so a
+    figure drawn without :func:`use_style` is written the same way, nothing clipped (a
+    legend placed below the axes, a rotated tick label).
     """
     if not hasattr(fig, "savefig"):
         raise ParameterError(f"fig must be a matplotlib Figure, got {type(fig).__name__}")
@@ -107,7 +113,8 @@ def save_figure(fig, name, figure_dir=None, *, formats=("png",)):
     written = []
     for fmt in formats:
         target = folder / f"{name}.{fmt}"
-        fig.savefig(target, format=fmt, metadata=_metadata(fmt))
+        fig.savefig(target, format=fmt, metadata=_metadata(fmt), dpi=STYLE["savefig.dpi"],
+                    bbox_inches=STYLE["savefig.bbox"])
         written.append(target)
     return written
 
