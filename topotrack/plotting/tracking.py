@@ -340,7 +340,10 @@ def _check_run(run, name="run"):
     return run
 
 
-def _check_limits(lim, name):
+def _check_limits(lim, name, *, optional=False):
+    """``(low, high)`` with low < high (or None, the caller's default, where ``optional``)."""
+    if lim is None and optional:
+        return None
     lim = check_array(lim, name, shape=(2,))
     if not lim[0] < lim[1]:
         raise ParameterError(f"{name} must be (low, high) with low < high, got {tuple(lim)}")
@@ -541,7 +544,7 @@ def plot_tracks(trial, run, t, *, ax=None, keep=None, colors=None, xlim=(-50.0, 
     trial, keep = _check_trial(trial, keep)
     run = _check_run(run)
     t = check_real(t, "t")
-    xlim, ylim = _check_limits(xlim, "xlim"), _check_limits(ylim, "ylim")
+    xlim, ylim = _check_limits(xlim, "xlim"), _check_limits(ylim, "ylim", optional=True)
     ax = new_axes(ax, figsize=(5.0, 4.5))
     colors = track_colors([run]) if colors is None else colors
     if ylim is None:
