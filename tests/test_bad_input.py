@@ -203,6 +203,25 @@ def test_the_stopped_mode_predicts_no_negative_step():
         StoppedMode().predict(np.zeros((1, 4)), np.eye(4)[None], -1.0)
 
 
+def test_the_scenario_names_a_bad_tracker_and_model_path_and_a_vanishing_speed_spread():
+    # tracker_components(None) was an AttributeError; make_behavior_term(model_path=42) named
+    # data_dir; initial_speed_sigma=1e300 gave a singular birth information (1 / sigma^2 = 0)
+    from topotrack.experiments.behavior_training import training_filter
+    from topotrack.experiments.scenario import make_behavior_term, tracker_components
+    from topotrack.tracking import DampedVelocity, TrackManagement
+
+    with pytest.raises(ValueError, match=r"^mht must be a MultipleHypothesisTracker"):
+        tracker_components(None)
+    with pytest.raises(ValueError, match=r"^model_path must be a file path"):
+        make_behavior_term(model_path=42)
+    rule = r"^initial_speed_sigma must be a finite number in \(0, 1e\+150\], got 1e\+300$"
+    with pytest.raises(ValueError, match=rule):
+        TrackManagement(initial_speed_sigma=1e300)
+    with pytest.raises(ValueError, match=rule):
+        training_filter(np.zeros((1, 3, 2)), np.zeros((1, 3)), AirborneEOSensor(frame_rate=2.0),
+                        DampedVelocity(), np.random.default_rng(0), initial_speed_sigma=1e300)
+
+
 def test_wilson_interval_over_no_trials_is_refused():
     # was a ZeroDivisionError
     with pytest.raises(ValueError, match=r"^n must be an integer >= 1, got 0$"):

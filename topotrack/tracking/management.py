@@ -38,7 +38,17 @@ from topotrack._validation import (
 
 from .hypotheses import Hypothesis, NodeBlock, TrackNode
 
-__all__ = ["CONFIRM_THRESHOLD", "DELETE_THRESHOLD", "TrackManagement"]
+__all__ = ["CONFIRM_THRESHOLD", "DELETE_THRESHOLD", "MAX_SPEED_SIGMA", "TrackManagement",
+           "check_speed_sigma"]
+
+MAX_SPEED_SIGMA = 1e150
+"""The largest ``initial_speed_sigma`` (m/s): a new track's velocity information is
+``1 / sigma^2``, which must not vanish in floating point."""
+
+
+def check_speed_sigma(value, name="initial_speed_sigma"):
+    """A new track's velocity spread, m/s: a finite number in (0, :data:`MAX_SPEED_SIGMA`]."""
+    return check_real(value, name, minimum=0.0, open_minimum=True, maximum=MAX_SPEED_SIGMA)
 
 _TRACK_ID = operator.attrgetter("track_id")
 
@@ -90,7 +100,7 @@ class TrackManagement:
                  confirm_threshold=CONFIRM_THRESHOLD, delete_threshold=DELETE_THRESHOLD,
                  deletion_drop=15.0, max_hypotheses=10, n_scan=None, merge_threshold=0.0):
         self.birth_rate = check_positive(birth_rate, "birth_rate")
-        self.initial_speed_sigma = check_positive(initial_speed_sigma, "initial_speed_sigma")
+        self.initial_speed_sigma = check_speed_sigma(initial_speed_sigma)
         self.confirm_threshold = check_real(confirm_threshold, "confirm_threshold")
         self.delete_threshold = check_real(delete_threshold, "delete_threshold")
         if not self.delete_threshold < self.confirm_threshold:
