@@ -1,4 +1,4 @@
-r"""Benchmark: several targets crossing, Stone Soup's simulators in, our MHT against its GNN and JPDA.
+r"""Benchmark: several targets crossing, made by Stone Soup; our MHT against its GNN and JPDA.
 
 Run ``PYTHONPATH=. python benchmarks/crossing.py [--seeds 100] [--targets 4]
 [--clutter 2 8] [--pd 0.95 0.8] [--budget 600] [--out build/crossing.csv]``.
@@ -7,7 +7,7 @@ Run ``PYTHONPATH=. python benchmarks/crossing.py [--seeds 100] [--targets 4]
 10 m/s through one point at ``duration / 2``: two pairs, each crossing at 0.3 rad, the pairs
 at right angles, so all four merge around the centre, Stone Soup's
 ``MultiTargetGroundTruthSimulator`` with its ``ConstantVelocity`` at
-:math:`q` = ``--motion-noise`` (0.05 m^2/s^3) on both axes; Stone Soup's
+:math:`q` = ``--motion-noise`` (0.01 m^2/s^3, velocity wander 0.5 m/s over the run) on both axes; Stone Soup's
 ``SimpleDetectionSimulator`` observes them with a ``LinearGaussian`` position sensor
 (``--sigma`` 1.5 m per axis, 2 Hz), detection probability ``--pd`` and a Poisson number of
 false alarms (mean ``--clutter`` per scan) uniform over the 400 m square. The truth's
@@ -128,18 +128,22 @@ def simulate(seed, args, clutter, pd):
 
 def judge_times(truth, times):
     """``(t_before, t_after)``: last time all vehicles are 15 m apart before the closest
-    approach, first time they all are again after it."""
+    approach, first time they all are again after it (a truth that never gets 15 m apart
+    on one side, 1 seed in 100 here, is judged at its widest separation on that side)."""
     n = truth.shape[0]
     sep = np.full(times.size, np.inf)
     for a in range(n):
         for b in range(a + 1, n):
             sep = np.minimum(sep, np.linalg.norm(truth[a] - truth[b], axis=1))
     k0 = int(np.argmin(sep))
-    before = np.flatnonzero((np.arange(times.size) < k0) & (sep >= SEPARATION))
-    after = np.flatnonzero((np.arange(times.size) > k0) & (sep >= SEPARATION))
-    if before.size == 0 or after.size == 0:
-        raise ValueError("duration must let the vehicles be 15 m apart before and after")
-    return float(times[before[-1]]) + 1e-9, float(times[after[0]])
+    if k0 == 0 or k0 == times.size - 1:
+        raise ValueError("duration must put the closest approach inside the run")
+    k = np.arange(times.size)
+    before = np.flatnonzero((k < k0) & (sep >= SEPARATION))
+    after = np.flatnonzero((k > k0) & (sep >= SEPARATION))
+    kb = before[-1] if before.size else int(np.argmax(np.where(k < k0, sep, -1.0)))
+    ka = after[0] if after.size else int(np.argmax(np.where(k > k0, sep, -1.0)))
+    return float(times[kb]) + 1e-9, float(times[ka])
 
 
 def run_tracker(key, conv, args, pd):
@@ -220,13 +224,14 @@ def report(rows, over, clutter, pd, args, command):
         lo, hi = wilson_interval(k / len(rs), len(rs))
         c = {o: sum(r["verdict"] == o for r in rs) for o in ("swapped", "lost", "other")}
         ms = np.mean([r["ms"] for r in rs])
+        mean = {f: np.mean([r[f] for r in rs]) for f in ("ospa", "siap_c", "siap_a", "siap_s",
+                                                          "siap_r")}
         key = next(t for t in TRACKERS if NAMES[t] == n)
         flag = " over budget" if key in over else ""
         print(f"{n:16s} {len(rs):5d} {k:3d}/{len(rs):<3d} [{lo:5.3f}, {hi:5.3f}] "
               f"{c['swapped']:4d} {c['lost']:4d} {c['other']:4d} "
-              f"{sum(r['switches'] for r in rs):5d} {np.mean([r['ospa'] for r in rs]):6.2f} "
-              f"{np.mean([r['siap_c'] for r in rs]):6.3f} {np.mean([r['siap_a'] for r in rs]):5.2f} "
-              f"{np.mean([r['siap_s'] for r in rs]):5.2f} {np.mean([r['siap_r'] for r in rs]):6.3f} "
+              f"{sum(r['switches'] for r in rs):5d} {mean['ospa']:6.2f} {mean['siap_c']:6.3f} "
+              f"{mean['siap_a']:5.2f} {mean['siap_s']:5.2f} {mean['siap_r']:6.3f} "
               f"{ms:7.2f} {ms / ms_mht:6.2f}{flag}")
     print(f"paired on the same seeds, {names[0]} against each (McNemar exact, Newcombe 95 %):")
     for n in names[1:]:
@@ -245,10 +250,10 @@ def main(argv=None):
     ap.add_argument("--seeds", type=int, default=100)
     ap.add_argument("--first-seed", type=int, default=0)
     ap.add_argument("--targets", type=int, default=4)
-    ap.add_argument("--duration", type=float, default=24.0, help="seconds")
+    ap.add_argument("--duration", type=float, default=28.0, help="seconds")
     ap.add_argument("--rate", type=float, default=2.0, help="scans per second")
     ap.add_argument("--sigma", type=float, default=1.5, help="m per axis")
-    ap.add_argument("--motion-noise", type=float, default=0.05, help="q, m^2/s^3")
+    ap.add_argument("--motion-noise", type=float, default=0.01, help="q, m^2/s^3")
     ap.add_argument("--clutter", type=float, nargs="+", default=[2.0, 8.0])
     ap.add_argument("--pd", type=float, nargs="+", default=[0.95, 0.8])
     ap.add_argument("--trackers", nargs="+", choices=TRACKERS, default=list(TRACKERS))

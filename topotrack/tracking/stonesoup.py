@@ -656,7 +656,7 @@ def scans_from_detections(detections, *, clutter_rate, clutter_volume, detection
     paths = [] if paths is None else list(paths)
     path_index = {id(p): i for i, p in enumerate(paths)}
     scans, rows = [], []
-    for (ts, dets), t in zip(items, times, strict=True):
+    for (_, dets), t in zip(items, times, strict=True):
         dets = sorted(dets, key=lambda d: tuple(np.asarray(d.state_vector, dtype=float).ravel()))
         Z = np.array([np.asarray(d.state_vector, dtype=float).ravel() for d in dets],
                      dtype=float).reshape(-1, 2)
