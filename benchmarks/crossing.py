@@ -7,8 +7,8 @@ Run ``PYTHONPATH=. python benchmarks/crossing.py [--seeds 100] [--targets 4]
 10 m/s through one point at ``duration / 2``: two pairs, each crossing at 0.3 rad, the pairs
 at right angles, so all four merge around the centre, Stone Soup's
 ``MultiTargetGroundTruthSimulator`` with its ``ConstantVelocity`` at
-:math:`q` = ``--motion-noise`` (0.01 m^2/s^3, velocity wander 0.5 m/s over the run) on both axes; Stone Soup's
-``SimpleDetectionSimulator`` observes them with a ``LinearGaussian`` position sensor
+:math:`q` = ``--motion-noise`` (0.01 m^2/s^3, velocity wander 0.5 m/s over the run) on both
+axes; Stone Soup's ``SimpleDetectionSimulator`` observes them with a ``LinearGaussian`` position sensor
 (``--sigma`` 1.5 m per axis, 2 Hz), detection probability ``--pd`` and a Poisson number of
 false alarms (mean ``--clutter`` per scan) uniform over the 400 m square. The truth's
 starting points are jittered per seed (a few metres), so the crossings differ. The bridge

@@ -16,9 +16,10 @@ with our birth model). A Stone Soup user has no stopped mode and no speed-depend
 :math:`P_D`: that is what they would get.
 
 **Their best settings**, chosen on seeds the study does not use (``trial_seeds(1, --tune)``
-at every level): the motion noise :math:`q` in {0.3, 1, 3} m^2/s^3 and the misses that delete
-a confirmed track in {6, 40} (3 s or 20 s, the light's wait), the setting with most seeds
-right (ties: the smaller :math:`q`, then fewer misses).
+at every level): the motion noise :math:`q` in ``--q-grid`` m^2/s^3 and the misses that
+delete a confirmed track in ``--misses-grid`` (at 2 Hz: 3 s, 20 s, 40 s; the red light's
+wait is about 20 s), the setting with most seeds right (ties: the smaller :math:`q`, then
+fewer misses).
 
 **The wrapper**: the same GNN, with the behavior term added to its hypotheses
 (:class:`~topotrack.tracking.stonesoup_behavior.BehaviorHypothesiser`, the shipped
@@ -51,8 +52,8 @@ from topotrack.tracking import ConstantVelocity
 from topotrack.tracking.metrics import history_verdict
 
 PD = 0.95
-QS = (0.3, 1.0, 3.0)
-MISSES = (6, 40)
+QS = (0.3, 1.0, 3.0, 10.0)
+MISSES = (6, 40, 80)
 
 
 def verdict_of(settings, trial, scans, sensor):
@@ -61,10 +62,10 @@ def verdict_of(settings, trial, scans, sensor):
     return history_verdict(run.nodes, scans, **judge), run.seconds / len(scans)
 
 
-def tune(levels, n, models):
+def tune(levels, n, qs=QS, misses=MISSES):
     """The best (q, misses) per kind on the tuning seeds; prints the tuning table."""
     seeds = trial_seeds(1, n)
-    grid = [(q, m) for q in QS for m in MISSES]
+    grid = [(q, m) for q in qs for m in misses]
     right = {(k, q, m): 0 for k in ("GNN", "JPDA") for q, m in grid}
     start = time.perf_counter()
     for i, seed in enumerate(seeds):
@@ -94,6 +95,8 @@ def main(argv=None):
                     help="angle noise, microradians")
     ap.add_argument("--trials", type=int, default=100)
     ap.add_argument("--tune", type=int, default=8, help="tuning seeds (0: use --q/--misses)")
+    ap.add_argument("--q-grid", type=float, nargs="+", default=list(QS))
+    ap.add_argument("--misses-grid", type=int, nargs="+", default=list(MISSES))
     ap.add_argument("--q", type=float, default=1.0)
     ap.add_argument("--misses", type=int, default=40)
     ap.add_argument("--budget", type=float, default=1800.0,
@@ -104,7 +107,7 @@ def main(argv=None):
     command = "PYTHONPATH=. python benchmarks/intersection_peers.py " + " ".join(
         argv or sys.argv[1:])
     models = load_behavior_models()
-    best = tune(args.levels, args.tune, models) if args.tune else {
+    best = tune(args.levels, args.tune, args.q_grid, args.misses_grid) if args.tune else {
         k: (args.q, args.misses) for k in ("GNN", "JPDA")}
     ours = {}
     with args.fig26.open() as fh:

@@ -159,10 +159,11 @@ def _initiator_class():
         sensor: object = Property(doc="Our measurement model of the detections.")
         speed_sigma: float = Property(doc="Velocity standard deviation per axis, m/s.")
         ndim_state: int = Property(default=4, doc="4, or 6 with the height pinned.")
+        start: datetime.datetime = Property(default=START, doc="The time that is 0 s.")
 
         def initiate(self, detections, timestamp, **kwargs):
             tracks = set()
-            t = (timestamp - START).total_seconds()
+            t = (timestamp - self.start).total_seconds()
             L = self.sensor.noise_cholesky
             for det in detections:
                 z = measurement_of(det, self.sensor)
@@ -183,7 +184,7 @@ def _initiator_class():
     return MeasurementInitiator
 
 
-def _tracker(settings, sensor, density):
+def _tracker(settings, sensor, density, start):
     from stonesoup.dataassociator.neighbour import GNNWith2DAssignment
     from stonesoup.dataassociator.probability import JPDAwithEHM
     from stonesoup.deleter.time import UpdateTimeStepsDeleter
@@ -217,7 +218,7 @@ def _tracker(settings, sensor, density):
         deleter=UpdateTimeStepsDeleter(settings.tentative_misses),
         data_associator=holding, updater=updater, min_points=settings.confirm_points,
         initiator=_initiator_class()(sensor=sensor, speed_sigma=settings.speed_sigma,
-                                     ndim_state=n),
+                                     ndim_state=n, start=start),
     )
     hypothesiser = PDAHypothesiser(predictor, updater, clutter_spatial_density=density,
                                    prob_detect=settings.prob_detect,
@@ -235,23 +236,35 @@ def _tracker(settings, sensor, density):
 def run_peer(scans, sensor, settings, *, clutter_rate=None, budget=None):
     """Stone Soup's ``settings.kind`` tracker on our ``scans`` of ``sensor``: a :class:`PeerRun`.
 
+    ``scans`` is a list of our scans (their Stone Soup detections are made by
+    :func:`~topotrack.tracking.stonesoup.detections_from_scans`) or the
+    :class:`~topotrack.tracking.stonesoup.ConvertedScans` of Stone Soup's own detections
+    (:func:`~topotrack.tracking.stonesoup.scans_from_detections`; the tracker then runs on
+    those very detections and ``sensor`` may be None: the converted one is used).
     ``clutter_rate`` (default ``sensor.clutter_rate``) over each scan's ``volume`` is the
     hypothesiser's clutter density. With ``budget`` (seconds) a run still going past it
     raises :class:`TimeoutError` (checked between scans).
     """
     if not isinstance(settings, PeerSettings):
         raise ParameterError(f"settings must be a PeerSettings, got {type(settings).__name__}")
-    scans = list(scans)
-    if not scans:
-        raise ParameterError("scans must hold at least one scan, got none")
+    if isinstance(scans, ConvertedScans):
+        converted = scans
+        sensor = converted.sensor if sensor is None else sensor
+        det_scans = [(ts, set(rows)) for ts, rows in zip(converted.timestamps,
+                                                          converted.detections, strict=True)]
+        scans = converted.scans
+    else:
+        scans = list(scans)
+        if not scans:
+            raise ParameterError("scans must hold at least one scan, got none")
+        det_scans = detections_from_scans(scans, sensor, start=START)
+        rows = [sorted(d, key=lambda x: x.metadata["key"][1]) for _, d in det_scans]
+        converted = ConvertedScans(scans=scans, sensor=sensor, start=START, detections=rows,
+                                   paths=[], timestamps=[ts for ts, _ in det_scans])
     rate = sensor.clutter_rate if clutter_rate is None else check_positive(clutter_rate,
                                                                            "clutter_rate")
     density = max(float(rate), 1e-9) / float(np.mean([s.volume for s in scans]))
-    det_scans = detections_from_scans(scans, sensor, start=START)
-    rows = [sorted(d, key=lambda x: x.metadata["key"][1]) for _, d in det_scans]
-    converted = ConvertedScans(scans=scans, sensor=sensor, start=START, detections=rows,
-                               paths=[])
-    tracker = _tracker(settings, sensor, density)
+    tracker = _tracker(settings, sensor, density, converted.start)
     frames, seen, reported = [], set(), {}
     begin = time.perf_counter()
     for ts, dets in det_scans:

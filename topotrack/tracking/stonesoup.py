@@ -520,6 +520,8 @@ class ConvertedScans:
         ``detections[k][j]`` is the Stone Soup detection of ``scans[k].measurements[j]``.
     paths : list of GroundTruthPath
         The ground-truth paths the detections came from, in the order of their indices.
+    timestamps : list of datetime.datetime, optional
+        The scans' Stone Soup timestamps (default ``start`` plus each scan's time).
     """
 
     scans: list
@@ -527,9 +529,13 @@ class ConvertedScans:
     start: datetime.datetime
     detections: list
     paths: list
+    timestamps: list = None
     index: dict = field(init=False, repr=False)
 
     def __post_init__(self):
+        if self.timestamps is None:
+            object.__setattr__(self, "timestamps", [_timestamp(s.time, self.start)
+                                                    for s in self.scans])
         object.__setattr__(self, "index", {id(d): (k, j) for k, row in enumerate(self.detections)
                                            for j, d in enumerate(row)})
 
@@ -675,7 +681,8 @@ def scans_from_detections(detections, *, clutter_rate, clutter_volume, detection
         scans.append(Scan(time=float(t), measurements=sensor.canonical(Z),
                           origins=np.array(origins, dtype=int), volume=float(clutter_volume)))
         rows.append(dets)
-    return ConvertedScans(scans=scans, sensor=sensor, start=start, detections=rows, paths=paths)
+    return ConvertedScans(scans=scans, sensor=sensor, start=start, detections=rows, paths=paths,
+                          timestamps=[ts for ts, _ in items])
 
 
 # --------------------------------------------------------------- detections out
