@@ -10,8 +10,8 @@ at right angles, so all four merge around the centre, Stone Soup's
 :math:`q` = ``--motion-noise`` (0.01 m^2/s^3, velocity wander 0.5 m/s over the run) on both
 axes; Stone Soup's ``SimpleDetectionSimulator`` observes them with a ``LinearGaussian``
 position sensor (``--sigma`` 1.5 m per axis, 2 Hz), detection probability ``--pd`` and a
-Poisson number of false alarms (mean ``--clutter`` per scan) uniform over the 400 m square. The truth's
-starting points are jittered per seed (a few metres), so the crossings differ. The bridge
+Poisson number of false alarms (mean ``--clutter`` per scan) uniform over the 400 m square.
+The truth's starting points are jittered per seed (a few metres), so the crossings differ. The bridge
 (:func:`topotrack.tracking.stonesoup.scans_from_detections`) turns the detections into our
 scans; every tracker sees the same detections.
 
