@@ -11,9 +11,9 @@ at right angles, so all four merge around the centre, Stone Soup's
 axes; Stone Soup's ``SimpleDetectionSimulator`` observes them with a ``LinearGaussian``
 position sensor (``--sigma`` 1.5 m per axis, 2 Hz), detection probability ``--pd`` and a
 Poisson number of false alarms (mean ``--clutter`` per scan) uniform over the 400 m square.
-The truth's starting points are jittered per seed (a few metres), so the crossings differ. The bridge
-(:func:`topotrack.tracking.stonesoup.scans_from_detections`) turns the detections into our
-scans; every tracker sees the same detections.
+The truth's starting points are jittered per seed (a few metres), so the crossings differ.
+The bridge (:func:`topotrack.tracking.stonesoup.scans_from_detections`) turns the detections
+into our scans; every tracker sees the same detections.
 
 **Trackers, like for like.** Every tracker starts its tracks from the scans and uses the
 truth's motion noise :math:`q` (matched), the same :math:`P_D`, clutter density and
