@@ -1,20 +1,21 @@
 """Stone Soup's GNN and JPDA composed on our scans: they track a clean crossing, their
 histories read as ours, the behavior wrapper plugs in, settings are checked."""
 
+# Stone Soup is part of the test environment (environment.txt): these tests must run in CI,
+# so a missing Stone Soup fails them rather than skipping them.
+
 import numpy as np
 import pytest
 
-pytest.importorskip("stonesoup")
-
-from topotrack._validation import ParameterError  # noqa: E402
-from topotrack.experiments.stonesoup_peers import PeerSettings, run_peer  # noqa: E402
-from topotrack.tracking import (  # noqa: E402
+from topotrack._validation import ParameterError
+from topotrack.experiments.stonesoup_peers import PeerSettings, run_peer
+from topotrack.tracking import (
     BehaviorTerm,
     CartesianSensor,
     crossing_truth,
     simulate_scans,
 )
-from topotrack.tracking.metrics import history_verdict  # noqa: E402
+from topotrack.tracking.metrics import history_verdict
 
 
 class ToyModel:

@@ -1,11 +1,12 @@
 """The Stone Soup scenario: the replayed truth, Stone Soup's detections as our scans."""
 
+# Stone Soup is part of the test environment (environment.txt): these tests must run in CI,
+# so a missing Stone Soup fails them rather than skipping them.
+
 import numpy as np
 import pytest
 
-pytest.importorskip("stonesoup")
-
-from topotrack.experiments.stonesoup_scenario import replay  # noqa: E402
+from topotrack.experiments.stonesoup_scenario import replay
 
 
 def test_replay_grows_each_path_by_one_state_per_time():

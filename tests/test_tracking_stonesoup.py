@@ -1,35 +1,35 @@
 """The Stone Soup bridge: models against Stone Soup's own, detections and tracks both ways, the
 round trip through our MHT judged by Stone Soup's metrics beside our verdict."""
 
+# Stone Soup is part of the test environment (environment.txt): these tests must run in CI,
+# so a missing Stone Soup fails them rather than skipping them.
+
 import datetime
 
 import numpy as np
 import pytest
-
-pytest.importorskip("stonesoup")
-
-from stonesoup.models.measurement.linear import LinearGaussian  # noqa: E402
-from stonesoup.models.measurement.nonlinear import (  # noqa: E402
+from stonesoup.models.measurement.linear import LinearGaussian
+from stonesoup.models.measurement.nonlinear import (
     CartesianToBearingRange,
     CartesianToElevationBearing,
 )
-from stonesoup.models.transition.linear import (  # noqa: E402
+from stonesoup.models.transition.linear import (
     CombinedLinearGaussianTransitionModel,
 )
-from stonesoup.models.transition.linear import (  # noqa: E402
+from stonesoup.models.transition.linear import (
     ConstantVelocity as SSConstantVelocity,
 )
-from stonesoup.simulator.simple import (  # noqa: E402
+from stonesoup.simulator.simple import (
     MultiTargetGroundTruthSimulator,
     SimpleDetectionSimulator,
 )
-from stonesoup.types.array import StateVector  # noqa: E402
-from stonesoup.types.detection import Detection  # noqa: E402
-from stonesoup.types.state import GaussianState, State  # noqa: E402
-from stonesoup.types.track import Track  # noqa: E402
+from stonesoup.types.array import StateVector
+from stonesoup.types.detection import Detection
+from stonesoup.types.state import GaussianState, State
+from stonesoup.types.track import Track
 
-from topotrack._validation import ParameterError  # noqa: E402
-from topotrack.tracking import (  # noqa: E402
+from topotrack._validation import ParameterError
+from topotrack.tracking import (
     AirborneEOSensor,
     CartesianSensor,
     ConstantVelocity,
@@ -38,8 +38,8 @@ from topotrack.tracking import (  # noqa: E402
     crossing_truth,
     simulate_scans,
 )
-from topotrack.tracking import stonesoup as bridge  # noqa: E402
-from topotrack.tracking.metrics import history_verdict  # noqa: E402
+from topotrack.tracking import stonesoup as bridge
+from topotrack.tracking.metrics import history_verdict
 
 T0 = datetime.datetime(2026, 1, 1)
 RNG = np.random.default_rng(3)

@@ -1,31 +1,31 @@
 """The behavior term as a Stone Soup hypothesiser wrapper: exactly the term's likelihood ratio
 on each hypothesis, nothing for a track without behavior history, the tracker's choice read."""
 
+# Stone Soup is part of the test environment (environment.txt): these tests must run in CI,
+# so a missing Stone Soup fails them rather than skipping them.
+
 import datetime
 
 import numpy as np
 import pytest
-
-pytest.importorskip("stonesoup")
-
-from stonesoup.hypothesiser.distance import DistanceHypothesiser  # noqa: E402
-from stonesoup.hypothesiser.probability import PDAHypothesiser  # noqa: E402
-from stonesoup.measures import Mahalanobis  # noqa: E402
-from stonesoup.models.measurement.linear import LinearGaussian  # noqa: E402
-from stonesoup.models.transition.linear import (  # noqa: E402
+from stonesoup.hypothesiser.distance import DistanceHypothesiser
+from stonesoup.hypothesiser.probability import PDAHypothesiser
+from stonesoup.measures import Mahalanobis
+from stonesoup.models.measurement.linear import LinearGaussian
+from stonesoup.models.transition.linear import (
     CombinedLinearGaussianTransitionModel,
     ConstantVelocity,
 )
-from stonesoup.predictor.kalman import KalmanPredictor  # noqa: E402
-from stonesoup.types.array import StateVector  # noqa: E402
-from stonesoup.types.detection import Detection  # noqa: E402
-from stonesoup.types.state import GaussianState  # noqa: E402
-from stonesoup.types.track import Track  # noqa: E402
-from stonesoup.updater.kalman import KalmanUpdater  # noqa: E402
+from stonesoup.predictor.kalman import KalmanPredictor
+from stonesoup.types.array import StateVector
+from stonesoup.types.detection import Detection
+from stonesoup.types.state import GaussianState
+from stonesoup.types.track import Track
+from stonesoup.updater.kalman import KalmanUpdater
 
-from topotrack._validation import ParameterError  # noqa: E402
-from topotrack.tracking import BehaviorTerm  # noqa: E402
-from topotrack.tracking.stonesoup_behavior import BehaviorHypothesiser  # noqa: E402
+from topotrack._validation import ParameterError
+from topotrack.tracking import BehaviorTerm
+from topotrack.tracking.stonesoup_behavior import BehaviorHypothesiser
 
 T0 = datetime.datetime(2026, 1, 1)
 DT = 0.5
