@@ -102,7 +102,7 @@ def simulate(seed, args, clutter, pd):
         [SSConstantVelocity(q), SSConstantVelocity(q)], seed=int(rng.integers(2**31)))
     truth = MultiTargetGroundTruthSimulator(
         transition_model=transition,
-        initial_state=GaussianState(StateVector([0, 0, 0, 0]), np.eye(4)),
+        initial_state=GaussianState(StateVector([0, 0, 0, 0]), np.eye(4), timestamp=START),
         timestep=datetime.timedelta(seconds=1 / args.rate),
         number_steps=int(round(args.duration * args.rate)) + 1, birth_rate=0.0,
         death_probability=0.0, preexisting_states=states, seed=int(rng.integers(2**31)))
