@@ -274,3 +274,22 @@ def test_a_swap_is_seen_by_our_verdict_and_by_siap_track_number_changes():
     assert v.verdict == "swapped"
     assert m.track_number_rate > 0 and m.longest_segment < 0.9
     assert right.track_number_rate == 0 and right.longest_segment == pytest.approx(1.0)
+
+
+def test_an_output_id_with_a_gap_becomes_two_stonesoup_tracks_that_siap_can_score():
+    """SIAP reads a track at every time of its association: a gap would break it."""
+    from types import SimpleNamespace as NS
+
+    def report(t, ids):
+        return NS(time=t, tracks=[NS(track_id=i, state=np.array([10.0 * t, 0.0, 10.0, 0.0]),
+                                     covariance=np.eye(4), measurement=-1, confirmed=True)
+                                  for i in ids])
+
+    results = [report(float(t), [3] if t not in (4, 5) else []) for t in range(10)]
+    tracks = bridge.tracks_from_results(results, start=T0)
+    assert sorted((t.id, len(t)) for t in tracks) == [("3", 4), ("3#1", 4)]
+    paths = bridge.paths_from_truth(np.arange(10.0), np.array([[[10.0 * t, 0.0]
+                                                                 for t in range(10)]]),
+                                    start=T0)
+    m = bridge.stonesoup_metrics(tracks, paths, association_threshold=5.0)
+    assert m.completeness == pytest.approx(0.8) and m.track_number_rate > 0

@@ -849,7 +849,10 @@ def tracks_from_results(results, *, converted=None, start=None, confirmed_only=T
     Stone Soup detection the track took (with ``converted``, the
     :class:`ConvertedScans` the tracker ran on), else a ``GaussianStatePrediction``.
     These are what the tracker said as it went, the tracks Stone Soup's own trackers
-    produce and its metric generators read.
+    produce and its metric generators read. A Stone Soup track has a state at every scan of
+    its life; an output id that is missing from some scans (the best hypothesis then held no
+    confirmed track of that id) and comes back is cut there: each stretch is a ``Track`` of
+    its own (``id`` ``"7"``, then ``"7#1"``, ...), so Stone Soup's SIAP counts the break.
 
     Parameters
     ----------
@@ -872,15 +875,21 @@ def tracks_from_results(results, *, converted=None, start=None, confirmed_only=T
     check_bool(confirmed_only, "confirmed_only")
     start = _start(converted, start)
     index = _time_index(converted)
-    states = {}
-    for r in results:
+    stretches, last = {}, {}  # id -> list of state lists; id -> scan number last reported
+    for k, r in enumerate(results):
         for rep in r.tracks:
             if confirmed_only and not rep.confirmed:
                 continue
+            tid = int(rep.track_id)
             det = _detection(converted, index, r.time, int(rep.measurement))
-            states.setdefault(int(rep.track_id), []).append(
-                _state(rep.state, rep.covariance, r.time, start, det, ndim_state, ground_height))
-    return {Track(s, id=str(tid)) for tid, s in states.items()}
+            state = _state(rep.state, rep.covariance, r.time, start, det, ndim_state,
+                           ground_height)
+            if last.get(tid) != k - 1:
+                stretches.setdefault(tid, []).append([])
+            stretches[tid][-1].append(state)
+            last[tid] = k
+    return {Track(states, id=str(tid) if n == 0 else f"{tid}#{n}")
+            for tid, runs in stretches.items() for n, states in enumerate(runs)}
 
 
 def tracks_from_nodes(nodes, *, converted=None, start=None, confirmed_only=True, ndim_state=4,
