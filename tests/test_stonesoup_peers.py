@@ -35,7 +35,8 @@ def crossing():
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("kind,behavior", [("GNN", False), ("JPDA", False), ("GNN", True)])
+@pytest.mark.parametrize("kind,behavior", [("GNN", False), ("JPDA", False), ("GNN", True),
+                                           ("JPDA", True)])
 def test_peers_track_a_clean_crossing_right(crossing, kind, behavior):
     scans, sensor = crossing
     term = BehaviorTerm(model=ToyModel(), update_interval=2.0) if behavior else None

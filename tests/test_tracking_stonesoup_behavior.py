@@ -140,3 +140,25 @@ def test_behavior_must_be_a_behavior_term():
     _, updater, inner, _ = _parts()
     with pytest.raises(ParameterError, match="behavior must be a topotrack BehaviorTerm"):
         BehaviorHypothesiser(hypothesiser=inner, updater=updater, behavior=ToyModel())
+
+
+def test_a_mixture_update_moves_the_posterior_by_the_hypotheses_weights():
+    """JPDA appends one update holding every hypothesis: the posterior is their mixture."""
+    from stonesoup.types.update import GaussianStateUpdate
+
+    _, updater, _, wrapper = _parts()
+    track = _fast_track(5)
+    hyps = wrapper.hypothesise(track, {_det(37.5, 0.0, 5), _det(36.0, 0.5, 5)}, _at(5))
+    pending = wrapper.track_behavior(track)  # nothing appended yet: no update
+    assert pending.last_update == T0
+    hyps = wrapper.hypothesise(track, {_det(37.5, 0.0, 5), _det(36.0, 0.5, 5)}, _at(5))
+    _, posts = wrapper.stored_behavior(track).pending
+    w = np.array([float(h.probability) for h in hyps])
+    expect = sum(wi * posts[id(h.measurement) if h else None][1]
+                 for wi, h in zip(w, hyps, strict=True)) / w.sum()
+    best = max(hyps, key=lambda h: float(h.probability))
+    track.append(GaussianStateUpdate(updater.update(best).state_vector,
+                                     updater.update(best).covar, hyps, _at(5)))
+    state = wrapper.track_behavior(track)
+    assert state.last_update == _at(5)
+    np.testing.assert_allclose(state.posterior, expect)

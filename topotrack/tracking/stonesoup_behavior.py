@@ -152,6 +152,11 @@ class BehaviorHypothesiser(Hypothesiser):
         self._tracks[track] = state
         return state
 
+    def stored_behavior(self, track):
+        """The stored :class:`TrackBehavior` of ``track`` as it is (None if never seen), its
+        ``pending`` choice not yet read (:meth:`track_behavior` reads it)."""
+        return self._tracks.get(track)
+
     def _resolve(self, track, state):
         when, posteriors = state.pending
         chosen = next((s for s in reversed(track.states) if s.timestamp == when), None)
