@@ -30,7 +30,8 @@ re-filtered under our ``ConstantVelocity`` with GNN's :math:`q`), paired with GN
 final tracks (the measurements each track took; JPDA's most probable detection per scan), the
 vehicles' last 5 detections before both stopped against their last 5 after green. Our two
 trackers' rows are notebook 05's fig26 records (``figures/fig26.csv``, the same seeds and
-scans), paired seed by seed. Rows are written to ``--out`` trial by trial; a tracker whose
+scans), paired seed by seed (their ms/scan from the table's ``runtime`` column, NaN when the
+table has none). Rows are written to ``--out`` trial by trial; a tracker whose
 time at a level passes ``--budget`` seconds is stopped there and reported as over budget.
 """
 
@@ -114,8 +115,8 @@ def main(argv=None):
         for r in csv.DictReader(fh):
             ours[(int(r["seed"]), round(float(r["sigma_angle"]) * 1e6))] = ours.get(
                 (int(r["seed"]), round(float(r["sigma_angle"]) * 1e6)), {}) | {
-                r["tracker"]: (r["correct"] == "True", r["verdict"], float(r["runtime"]),
-                               int(r["n_scans"]))}
+                r["tracker"]: (r["correct"] == "True", r["verdict"],
+                               float(r.get("runtime") or "nan"), int(r["n_scans"]))}
     q_g, m_g = best["GNN"]
     q_j, m_j = best["JPDA"]
     term = make_behavior_term(models=models, motion=ConstantVelocity(noise_intensity=q_g))
