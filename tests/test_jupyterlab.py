@@ -80,7 +80,7 @@ def test_lab_lists_the_notebooks_through_its_rest_api(server):
     listing = _get(f"{base}/api/contents/")
     names = sorted(item["name"] for item in listing["content"] if item["type"] == "notebook")
     assert names == sorted(p.name for p in paths.NOTEBOOKS_DIR.glob("*.ipynb"))
-    assert len(names) == 5
+    assert len(names) >= 6  # 01 ... 06, each listed
     page = urllib.request.urlopen(f"{base}/lab?token={TOKEN}", timeout=10)
     assert page.status == 200 and b"JupyterLab" in page.read()
 
