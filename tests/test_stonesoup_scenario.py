@@ -20,6 +20,19 @@ def test_replay_grows_each_path_by_one_state_per_time():
     assert (seen[2][0] - seen[0][0]).total_seconds() == 1.0
 
 
+def test_replay_gives_the_paths_in_their_order_whatever_their_addresses():
+    # a detection simulator draws each path's detection in the order it iterates them; a
+    # plain set of paths iterates by memory address, so the same seed gave other detections
+    # from one call to the next (the paths' order changed with what else was allocated)
+    t = np.array([0.0, 0.5])
+    xy = np.zeros((6, 2, 2))
+    for k in range(40):
+        junk = [object() for _ in range(7 * k)]  # other allocations: other addresses
+        _, paths = next(replay(t, xy))
+        assert [p.id for p in paths] == ["0", "1", "2", "3", "4", "5"], k
+        del junk
+
+
 @pytest.mark.slow
 @pytest.mark.sumo
 def test_scenario_detections_are_stonesoup_detections_of_the_sumo_truth():
@@ -38,3 +51,19 @@ def test_scenario_detections_are_stonesoup_detections_of_the_sumo_truth():
     assert 0.8 < np.sqrt(np.mean(np.square(err)) / 2) < 1.2
     n = sum(int(np.sum(s.origins >= 0)) for s in conv.scans)
     assert 0.85 * 2 * len(conv.scans) < n < 0.95 * 2 * len(conv.scans)
+
+
+@pytest.mark.slow
+@pytest.mark.sumo
+def test_the_same_seed_gives_the_same_detections_in_one_process():
+    # the detection simulator draws in the order it iterates the truth's paths; a plain set
+    # of paths iterates by memory address, so a second call drew the detections of the two
+    # cars in another order (different scans from the same seed)
+    from topotrack.experiments.stonesoup_scenario import scenario_detections
+
+    a, _ = scenario_detections(3)
+    b, _ = scenario_detections(3)
+    assert len(a.scans) == len(b.scans)
+    for x, y in zip(a.scans, b.scans, strict=True):
+        np.testing.assert_array_equal(x.measurements, y.measurements)
+        np.testing.assert_array_equal(x.origins, y.origins)

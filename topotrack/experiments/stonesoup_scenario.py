@@ -54,11 +54,16 @@ HALF_WIDTH = 300.0  # m: the square around the junction the clutter falls in
 def replay(times, positions, *, start=START):
     """Truth as a Stone Soup ground-truth source: per time ``(timestamp, set of paths)``.
 
+    The set is ordered (path 0 first): a detection simulator draws each path's detection and
+    noise in the order it iterates the set, and a plain set of paths iterates in the order of
+    their memory addresses, which changes from run to run.
+
     ``positions`` (n, T, 2); each path grows by one state (x, vx, y, vy; velocities by
     central differences) per step, so a detection simulator sees each path's current state
     as ``path[-1]``, as it does with Stone Soup's own simulators. The paths are built as the
     generator runs: ``list(replay(...))[-1][1]`` holds them whole.
     """
+    from ordered_set import OrderedSet
     from stonesoup.types.groundtruth import GroundTruthPath, GroundTruthState
 
     t = np.asarray(times, dtype=float)
@@ -70,7 +75,7 @@ def replay(times, positions, *, start=START):
         for i, path in enumerate(paths):
             path.append(GroundTruthState(bridge.stonesoup_state(np.r_[p[i, k], v[i, k]]),
                                          timestamp=ts, metadata={"index": i}))
-        yield ts, set(paths)
+        yield ts, OrderedSet(paths)
 
 
 def scenario_detections(seed, *, sigma=1.5, detection_probability=0.9, clutter_rate=2.0,
