@@ -95,8 +95,93 @@ LEFT_OUT = {
         "fit_behavior_models": "fits the shipped models (an hour)",
         "regenerate_behavior_models": "fits the shipped models and writes data/",
         "main": "the command line"},
+    "topotrack.tracking.scoring.MultiRateTerm": {
+        "evaluate": "abstract: a subclass implements it (the base raises NotImplementedError)"},
 }
-"""Names not called, with the reason (tests/test_bad_input.py covers their checks)."""
+"""Names not called, with the reason (tests/test_bad_input.py covers their checks); a
+class's methods are keyed by the class's full name."""
+
+_RECORD = ("record: holds what it is given (a product of the tracker's own steps, which build "
+           "and read it); {}")
+_INNER = ("inner: the tracker calls it {} with its own arrays, unchecked (checked at the "
+          "tracker's boundary: MultipleHypothesisTracker.step checks each scan as it enters, the "
+          "constructors check their parts)")
+_PER_SCAN = _INNER.format("every scan")
+_PER_CHILD = _INNER.format("for every child of every scan (scoring.score_children)")
+UNCHECKED = {
+    **{f"tracking.{name}": _RECORD.format(why) for name, why in {
+        "association.ChildHypothesis": "Association.children builds it, "
+                                       "TrackManagement.select reads it",
+        "association.Expanded": "MultipleHypothesisTracker.step builds it, Association.children "
+                                "reads it",
+        "behavior_term.BehaviorState": "the behavior term's per-track state, built and read by "
+                                       "BehaviorTerm",
+        "expansion.Child": "expansion.expand builds it, the score terms and track management "
+                           "read it",
+        "filter.Estimate": "TwoModeFilter.update and miss build it",
+        "filter.Prediction": "TwoModeFilter.predict builds it, gate, update and miss read it",
+        "filter.ScanStep": "TwoModeFilter.step builds it, expansion.expand reads it",
+        "filter.StoppedPrediction": "TwoModeFilter.predict builds it",
+        "filter.TrackStates": "expansion.track_states (and the behavior training, from its "
+                              "checked paths) build it, the filter reads it",
+        "hypotheses.Hypothesis": "TrackManagement.select builds it",
+        "hypotheses.NodeBlock": "the filter's pass builds one per scan",
+        "hypotheses.ScanResult": "hypotheses.report builds it; evaluate_tracking and "
+                                 "track_frames, which read it, check it",
+        "hypotheses.TrackReport": "hypotheses.report builds it; evaluate_tracking and "
+                                  "track_frames, which read it, check it",
+        "hypotheses.TrackNode": "track management builds them; the functions that read a "
+                                "node (history_moments, track_history, ...) check it",
+        "labels.LabelState": "OutputLabels.assign builds and reads it",
+        "measurements.Scan": "simulate_scans builds them; MultipleHypothesisTracker.step checks "
+                             "each scan as it enters",
+        "metrics.HistoryVerdict": "history_verdict and HistoryJudge build it",
+        "metrics.TrackingMetrics": "evaluate_tracking builds it",
+        "stopped.ModeStates": "the filter builds it",
+        "srif.InformationState": "from_moments and the SRIF steps build it; predict, update "
+                                 "and update_nonlinear check the state they are given",
+        "srif.InformationState.with_moments": "the caller vouches that the moments belong to "
+                                              "the pair (the tracker's nodes)",
+        "synthetic.Truth": "crossing_truth and stop_and_go_truth build it",
+    }.items()},
+    **dict.fromkeys([f"tracking.filter.TwoModeFilter.{m}" for m in (
+        "births", "gate", "miss", "predict", "step", "update")] + [
+        "tracking.filter.birth_information", "tracking.filter.covariances",
+        "tracking.filter.information_from_moments", "tracking.filter.miss_posterior",
+        "tracking.expansion.expand", "tracking.expansion.track_states",
+        "tracking.association.Association.children", "tracking.hypotheses.best_tracks",
+        "tracking.hypotheses.report", "tracking.hypotheses.TrackNode.child_of",
+        "tracking.labels.OutputLabels.assign", "tracking.labels.OutputLabels.detections",
+        "tracking.smoother.smooth_node_windows", "tracking.stopped.ModeStates.take",
+        "tracking.behavior_term.WindowSmoother.node_speeds", "tracking.scoring.score_children",
+        *(f"tracking.management.TrackManagement.{m}" for m in (
+            "alive", "births", "equivalent", "select", "successors")),
+    ], _PER_SCAN),
+    **dict.fromkeys([f"tracking.{term}.{m}" for term in (
+        "behavior_term.BehaviorTerm", "scoring.TypeTerm", "scoring.MultiRateTerm")
+        for m in ("birth", "miss", "update", "score_children", "same_state")], _PER_CHILD),
+    **dict.fromkeys([f"tracking.scoring.ScoreTerm.{m}" for m in (
+        "birth", "miss", "update", "score_children", "same_state")],
+        "an interface's default: contributes 0 and keeps the state, reading none of its "
+        "arguments (the tracker calls it for every child of every scan)"),
+    **dict.fromkeys([f"tracking.{s}.residual" for s in (
+        "sensor.AirborneEOSensor", "planar.CartesianSensor", "planar.RangeBearingSensor")],
+        _INNER.format("(its filter, in the NumPy path) for every (track, measurement) pair "
+                      "of every scan")),
+    **dict.fromkeys(["tracking.sensor.PlanarTerrain.height",
+                     "tracking.sensor.PlanarTerrain.gradient",
+                     "tracking.stopped.StoppedMode.predict"],
+                    _INNER.format("(its sensor or filter, in the NumPy path) for every point "
+                                  "or track of every scan, after the sensor's public methods "
+                                  "checked the points")),
+}
+"""Names whose valid call is made (so they are reached, and a change of their API shows) but
+whose bad calls are not, each with the reason: the plain records the tracker's steps build and
+read, and the tracker's inner per-scan calls, which run unchecked on the arrays it made (the
+design: arguments are checked once, where they enter). Counted as ``unchecked`` and listed."""
+
+PROTOCOL = ("a contract (typing.Protocol): not instantiable; tracking.contracts.check_part, "
+            "which checks a part against it, is fuzzed")
 
 SLOW = {  # seconds for the valid call and each bad one: these run SUMO or a tracker
     label: 120.0 for label in (
@@ -162,7 +247,7 @@ def _tracker_examples():
                                             confirmed=True)]) for t in times]  # fmt: skip
     return {
         "state": from_moments(np.zeros(4), P), "results": results,
-        "states": [from_moments(np.zeros(4), P)] * 2,
+        "states": _ground_states(),
         "sensor": AirborneEOSensor(), "motion": ConstantVelocity(),
         "detection": SpeedDetectionModel(),
         "transition": ConstantVelocity().transition(0.5), "noise_covariance":
@@ -354,10 +439,11 @@ def _same(a, b):
 
 
 def fuzz_callable(label, function, counts, examples_, timeout, budget, shown, unreached,
-                  fixtures):
+                  fixtures, unchecked):
     """Fuzz one callable; add its outcomes to ``counts``; return the valid result or None.
 
-    A callable not reached is added to ``unreached`` with the reason.
+    A callable not reached is added to ``unreached`` with the reason, one of
+    :data:`UNCHECKED` (after its valid call) to ``unchecked``.
     """
     timeout = SLOW.get(label, timeout)
     override = None
@@ -388,6 +474,10 @@ def fuzz_callable(label, function, counts, examples_, timeout, budget, shown, un
         unreached.append((label, f"its valid call failed: {what}"))
         return None
     counts["reached"] += 1
+    if label in UNCHECKED:
+        counts["unchecked"] += 1
+        unchecked.append((label, UNCHECKED[label]))
+        return valid
     valid_bad = _has_bad(valid)
     start = time.perf_counter()
     for pname, good in params:
@@ -659,6 +749,28 @@ class Fixtures:
 
         return make_tracker(self.trial[3], tracker="behavior", models=self.models)
 
+    # the tracker's parts, on the same trial: the paper's behavior tracker (a stopped mode,
+    # the behavior term) run over every scan but the last, and that last scan done part by
+    # part (_last_scan)
+    def _tracker(self):
+        mht = _paper_tracker(self)
+        mht.reset()
+        for scan in self.trial[2][:-1]:
+            mht.step(scan)
+        return mht
+
+    def _last(self):
+        return _last_scan(self)
+
+    def _node(self):
+        """A confirmed track node of the last scan's best hypothesis (a history of 8 s)."""
+        return max(self.last.hyps[0].tracks, key=lambda n: (n.confirmed, -n.track_id))
+
+    def _history(self):
+        from topotrack.tracking.smoother import history_moments
+
+        return history_moments(self.node, 10.0)
+
     def _claims(self):
         from topotrack.report import Claim
 
@@ -679,6 +791,64 @@ class Fixtures:
         path = self.tmp / "fuzz-file.txt"
         path.write_text("fuzz")
         return path
+
+
+def _paper_tracker(fx):
+    """A fresh tracker as the trials build it (stopped mode, behavior term), on the trial's
+    sensor."""
+    from topotrack.experiments.scenario import make_tracker
+
+    return make_tracker(fx.trial[3], tracker="behavior", models=fx.models)
+
+
+def _last_scan(fx):
+    """The trial's last scan done part by part, as ``MultipleHypothesisTracker.step`` does it,
+    from the hypotheses of ``fx.tracker`` (which it does not change): every product of the
+    scan, fresh objects on every call (some parts complete their inputs in place)."""
+    from types import SimpleNamespace as NS
+
+    from scipy.stats import chi2
+
+    from topotrack.tracking.association import Expanded
+    from topotrack.tracking.expansion import expand, track_states
+    from topotrack.tracking.hypotheses import best_tracks, report
+    from topotrack.tracking.labels import LabelState
+    from topotrack.tracking.scoring import score_children
+
+    mht = fx.tracker
+    scan = fx.trial[2][-1]
+    f, manage = mht.filter, mht.management
+    Z, t = np.asarray(scan.measurements, dtype=float), float(scan.time)
+    gate = float(chi2.ppf(mht.gate_probability, df=mht.sensor.ndim_measurement))
+    rate = mht.sensor.clutter_rate if mht.clutter_rate is None else mht.clutter_rate
+    ln_fa = float(np.log(rate / scan.volume))
+    nodes = list({id(n): n for h in mht.hypotheses_ for n in h.tracks}.values())
+    states = track_states(nodes, f)
+    dt = np.array([t - n.time for n in nodes])
+    since = np.array([t - n.seen_time for n in nodes])
+    pred = f.predict(states, dt, since_seen=since)
+    pairs = np.argwhere(f.gate(pred, Z, t, gate))
+    kids = expand(nodes, Z, t, filter=f, gate_threshold=gate, ln_fa=ln_fa)
+    deltas, term_states = score_children(mht.terms, kids, scan=scan)
+    expanded = {}
+    for kid, child in zip(kids, manage.successors(kids, deltas, term_states, t), strict=True):
+        if kid.row < 0:
+            expanded[id(kid.parent)] = Expanded(child, {})
+        else:
+            expanded[id(kid.parent)].updates[kid.row] = child
+    births = manage.births(f, Z, t, scan, terms=mht.terms, first_id=1000,
+                           ln_ratio=manage.birth_log_ratio(rate))
+    children = mht.association.children(mht.hypotheses_, expanded, births,
+                                        k=manage.max_hypotheses)
+    hyps, _ = manage.select(children, next_hid=1000, terms=mht.terms)
+    _, label_state = mht.labels.assign(best_tracks(mht.hypotheses_), LabelState())
+    ids, _ = mht.labels.assign(best_tracks(hyps), label_state)
+    return NS(mht=mht, scan=scan, Z=Z, t=t, gate=gate, ln_fa=ln_fa, rate=rate, nodes=nodes,
+              states=states, dt=dt, since=since, pred=pred, pairs=pairs,
+              update=f.update(pred, pairs[:, 0], Z[pairs[:, 1]], t), miss=f.miss(pred),
+              step=f.step(states, dt, Z, t, gate, since_seen=since), kids=kids, deltas=deltas,
+              term_states=term_states, expanded=expanded, births=births, children=children,
+              hyps=hyps, label_state=label_state, ids=ids, result=report(t, hyps, ids))
 
 
 def _fields(obj):
@@ -923,8 +1093,266 @@ CALLS = {
     "plotting.windows.plot_error_grid": lambda fx: {"grid": fx.error_grid},
 }
 """Valid arguments of one callable (a function of :class:`Fixtures`), by label: where the
-generic name table has no example or the wrong one. The tracker (``tracking.*``) has none
-yet: its API is being refactored, and the names it lacks are listed as not reached."""
+generic name table has no example or the wrong one (the tracker's are in
+:func:`_tracker_calls`)."""
+
+
+def _ground_states():
+    """Three ground states (4,) in the sensors' footprints, none at a radar or below a
+    platform."""
+    return np.array([[10.0, -20.0, 5.0, 0.0], [-50.0, 30.0, 0.0, 2.0], [100.0, 80.0, -3.0, 1.0]])
+
+
+def _window_states(n=21, step=0.5):
+    """``(times, states)`` of a track driving east at 10 m/s: ``n`` estimates ``step`` apart."""
+    times = step * np.arange(n)
+    return times, np.column_stack([10.0 * times, 0.0 * times, 10.0 + 0.0 * times, 0.0 * times])
+
+
+def _typed_scan(fx):
+    """The last scan with a target-type feature per measurement (for TypeTerm)."""
+    from topotrack.tracking import Scan
+
+    scan = fx.last.scan
+    return Scan(time=scan.time, measurements=scan.measurements, origins=scan.origins,
+                volume=scan.volume, features=np.arange(len(scan.measurements)) % 2)
+
+
+def _tracker_calls():
+    """The tracker's entries of :data:`CALLS`: its parts on real products of one scan
+    (:func:`_last_scan`), its sensors on ground states, its records from real ones."""
+    from topotrack.tracking import ConstantVelocity, DampedVelocity, StoppedMode, from_moments
+
+    P = np.diag([25.0, 25.0, 4.0, 4.0])
+    S = _ground_states()
+    t_w, s_w = _window_states()
+    calls = {
+        # records: the fields of a real one
+        "tracking.association.ChildHypothesis": lambda fx: fx.last.children[0]._asdict(),
+        "tracking.association.Expanded": lambda fx: next(iter(fx.last.expanded.values()))
+        ._asdict(),
+        "tracking.behavior_term.BehaviorState": lambda fx: fx.node.term_states[0]._asdict(),
+        "tracking.expansion.Child": lambda fx: fx.last.kids[0]._asdict(),
+        "tracking.filter.Estimate": lambda fx: _fields(fx.last.update),
+        "tracking.filter.Prediction": lambda fx: _fields(fx.last.pred),
+        "tracking.filter.ScanStep": lambda fx: _fields(fx.last.step),
+        "tracking.filter.StoppedPrediction": lambda fx: _fields(fx.last.pred.stopped),
+        "tracking.filter.TrackStates": lambda fx: fx.last.states._asdict(),
+        "tracking.hypotheses.Hypothesis": lambda fx: _fields(fx.last.hyps[0]),
+        "tracking.hypotheses.NodeBlock": lambda fx: {
+            k: getattr(fx.last.step.block, k) for k in ("R", "z", "mean", "cov", "modes")},
+        "tracking.hypotheses.ScanResult": lambda fx: _fields(fx.last.result),
+        "tracking.hypotheses.TrackReport": lambda fx: _fields(fx.last.result.tracks[0]),
+        "tracking.labels.LabelState": lambda fx: fx.last.label_state._asdict(),
+        "tracking.measurements.Scan": lambda fx: _fields(fx.last.scan),
+        "tracking.metrics.HistoryVerdict": lambda fx: _fields(fx.runs["kinematic"].verdict),
+        "tracking.metrics.TrackingMetrics": lambda fx: _fields(fx.runs["kinematic"].metrics),
+        "tracking.stopped.ModeStates": lambda fx: fx.last.step.block.modes._asdict(),
+        # the tracker and its parts at the last scan
+        "tracking.mht.MultipleHypothesisTracker": lambda fx: {
+            "sensor": fx.trial[3], "motion": DampedVelocity(), "stopped_mode": StoppedMode(),
+            "deletion_drop": 30.0},
+        "tracking.mht.MultipleHypothesisTracker.run": lambda fx: {"scans": fx.trial[2]},
+        "tracking.mht.MultipleHypothesisTracker.step": lambda fx: {"scan": fx.trial[2][0]},
+        "tracking.expansion.expand": lambda fx: {
+            "nodes": fx.last.nodes, "Z": fx.last.Z, "t": fx.last.t,
+            "filter": fx.last.mht.filter, "gate_threshold": fx.last.gate,
+            "ln_fa": fx.last.ln_fa},
+        "tracking.expansion.track_states": lambda fx: {"nodes": fx.last.nodes,
+                                                       "filter": fx.last.mht.filter},
+        "tracking.filter.TwoModeFilter.births": lambda fx: {
+            "Z": fx.last.Z, "t": fx.last.t, "initial_speed_sigma": 10.0},
+        "tracking.filter.TwoModeFilter.gate": lambda fx: {
+            "prediction": fx.last.pred, "Z": fx.last.Z, "t": fx.last.t,
+            "threshold": fx.last.gate},
+        "tracking.filter.TwoModeFilter.miss": lambda fx: {"prediction": fx.last.pred},
+        "tracking.filter.TwoModeFilter.predict": lambda fx: {
+            "states": fx.last.states, "dt": fx.last.dt, "since_seen": fx.last.since},
+        "tracking.filter.TwoModeFilter.step": lambda fx: {
+            "states": fx.last.states, "dt": fx.last.dt, "Z": fx.last.Z, "t": fx.last.t,
+            "threshold": fx.last.gate, "since_seen": fx.last.since},
+        "tracking.filter.TwoModeFilter.update": lambda fx: {
+            "prediction": fx.last.pred, "tracks": fx.last.pairs[:, 0],
+            "Z": fx.last.Z[fx.last.pairs[:, 1]], "t": fx.last.t},
+        "tracking.filter.birth_information": lambda fx: {
+            "sensor": fx.trial[3], "Z": fx.last.Z, "t": fx.last.t, "initial_speed_sigma": 10.0},
+        "tracking.filter.covariances": lambda fx: {"R": fx.last.pred.R},
+        "tracking.filter.information_from_moments": lambda fx: {"mean": fx.last.pred.mean,
+                                                                "cov": fx.last.pred.cov},
+        "tracking.filter.miss_posterior": lambda fx: {
+            "mean": fx.last.pred.mean, "cov": fx.last.pred.cov,
+            "detection": fx.trial[3].detection},
+        "tracking.scoring.score_children": lambda fx: {
+            "terms": fx.last.mht.terms, "children": fx.last.kids, "scan": fx.last.scan},
+        "tracking.scoring.check_terms": lambda fx: {"terms": fx.last.mht.terms},
+        "tracking.management.TrackManagement.alive": lambda fx: {"node": fx.node},
+        "tracking.management.TrackManagement.birth_log_ratio": lambda fx: {
+            "clutter_rate": fx.last.rate},
+        "tracking.management.TrackManagement.births": lambda fx: {
+            "filter": fx.last.mht.filter, "Z": fx.last.Z, "t": fx.last.t, "scan": fx.last.scan,
+            "terms": fx.last.mht.terms, "first_id": 1000,
+            "ln_ratio": fx.last.mht.management.birth_log_ratio(fx.last.rate)},
+        "tracking.management.TrackManagement.equivalent": lambda fx: {
+            "a": fx.last.hyps[0].tracks, "b": fx.last.hyps[0].tracks,
+            "terms": fx.last.mht.terms},
+        "tracking.management.TrackManagement.select": lambda fx: {
+            "children": fx.last.children, "next_hid": 1000, "terms": fx.last.mht.terms},
+        "tracking.management.TrackManagement.successors": lambda fx: (lambda p: {
+            "children": p.kids, "deltas": p.deltas, "states": p.term_states, "t": p.t})(
+            _last_scan(fx)),  # fresh: it completes the children's nodes in place
+        "tracking.association.Association.children": lambda fx: {
+            "hypotheses": fx.tracker.hypotheses_, "expanded": fx.last.expanded,
+            "births": fx.last.births, "k": 10},
+        "tracking.labels.OutputLabels.assign": lambda fx: {
+            "best": sorted(fx.last.hyps[0].tracks, key=lambda n: n.track_id),
+            "state": fx.last.label_state},
+        "tracking.labels.OutputLabels.detections": lambda fx: {"node": fx.node},
+        "tracking.hypotheses.best_tracks": lambda fx: {"hypotheses": fx.last.hyps},
+        "tracking.hypotheses.report": lambda fx: {"t": fx.last.t, "hypotheses": fx.last.hyps,
+                                                  "ids": fx.last.ids},
+        "tracking.hypotheses.TrackNode": lambda fx: {
+            "track_id": 0, "time": 0.0, "info": from_moments(S[0], P), "mean": S[0]},
+        "tracking.hypotheses.TrackNode.history": lambda fx: {"window": 10.0},
+        "tracking.hypotheses.TrackNode.child_of": lambda fx: {
+            "parent": fx.node, "time": fx.node.time + 0.5, "block": fx.last.step.block,
+            "row": 0, "measurement": -1, "p_stop": 0.0},
+        "tracking.hypotheses.NodeBlock.single": lambda fx: {
+            "info": fx.node.info, "mean": fx.node.mean, "modes": fx.node.modes},
+        "tracking.stopped.ModeStates.take": lambda fx: {"index": 0},
+        "tracking.stopped.StoppedMode.predict": lambda fx: {
+            "mean": fx.last.pred.mean, "cov": fx.last.pred.cov, "dt": fx.last.dt},
+        "tracking.stopped.collapse": lambda fx: {
+            "weight": np.full(3, 0.25), "mean_a": fx.last.pred.mean[:3],
+            "cov_a": fx.last.pred.cov[:3], "mean_b": fx.last.pred.stopped.mean[:3],
+            "cov_b": fx.last.pred.stopped.cov[:3]},
+        # score terms
+        "tracking.behavior_term.BehaviorTerm": lambda fx: {
+            "model": fx.models.get(features="persistence", window=10.0),
+            "filter_motion": DampedVelocity()},
+        "tracking.behavior_term.BehaviorTerm.birth": lambda fx: {
+            "scan": fx.last.scan, "index": 0, "node": fx.node},
+        "tracking.behavior_term.BehaviorTerm.update": lambda fx: {
+            "state": fx.node.term_states[0], "scan": fx.last.scan, "index": 0, "node": fx.node},
+        "tracking.behavior_term.BehaviorTerm.miss": lambda fx: {
+            "state": fx.node.term_states[0], "scan": fx.last.scan, "node": fx.node},
+        "tracking.behavior_term.BehaviorTerm.score_children": lambda fx: {
+            "calls": [(k.parent.term_states[0], k.row, k.node) for k in fx.last.kids],
+            "scan": fx.last.scan},
+        "tracking.behavior_term.BehaviorTerm.same_state": lambda fx: {
+            "a": fx.node.term_states[0], "b": fx.node.term_states[0]},
+        "tracking.behavior_term.BehaviorTerm.step": lambda fx: {
+            "posterior": np.array([0.5, 0.5]), "times": t_w, "states": s_w},
+        "tracking.behavior_term.WindowSmoother": lambda fx: {
+            "motion": ConstantVelocity(noise_intensity=5.0), "filter_motion": DampedVelocity()},
+        "tracking.behavior_term.WindowSmoother.from_reading": lambda fx: {
+            "reading": fx.models.get(features="persistence", window=10.0).reading,
+            "filter_motion": DampedVelocity()},
+        "tracking.behavior_term.WindowSmoother.node_speeds": lambda fx: {
+            "nodes": [fx.node], "window": 8.0},
+        "tracking.behavior_term.WindowSmoother.window_speeds": lambda fx: {
+            "dt": 0.5, "means": fx.history.means[None], "covariances":
+            fx.history.covariances[None]},
+        "tracking.behavior_term.window_speeds": lambda fx: {
+            "times": t_w, "states": s_w, "window": 10.0, "n_samples": 21},
+        "tracking.scoring.TypeTerm": lambda fx: {"confusion": [[0.9, 0.1], [0.2, 0.8]]},
+        "tracking.scoring.MultiRateTerm": lambda fx: {"update_interval": 5.0, "window": 10.0},
+        # the smoother on a real node's history
+        "tracking.smoother.History": lambda fx: fx.history._asdict(),
+        "tracking.smoother.history_moments": lambda fx: {"node": fx.node, "window": 10.0},
+        "tracking.smoother.measurement_information": lambda fx: {
+            **fx.history._asdict(), "filter_motion": DampedVelocity()},
+        "tracking.smoother.smooth": lambda fx: {
+            **fx.history._asdict(), "motion": ConstantVelocity(noise_intensity=5.0),
+            "filter_motion": DampedVelocity()},
+        "tracking.smoother.smooth_batch": lambda fx: {
+            "dt": 0.5, "means": fx.history.means[None],
+            "covariances": fx.history.covariances[None],
+            "motion": ConstantVelocity(noise_intensity=5.0), "filter_motion": DampedVelocity()},
+        "tracking.smoother.smooth_node_windows": lambda fx: {
+            "nodes": [fx.node], "window": 8.0, "motion": ConstantVelocity(noise_intensity=5.0),
+            "filter_motion": DampedVelocity()},
+        "tracking.smoother.smooth_nodes": lambda fx: {
+            "nodes": [fx.node], "window": 8.0, "motion": ConstantVelocity(noise_intensity=5.0),
+            "filter_motion": DampedVelocity()},
+        # the SRIF's batches
+        "tracking.srif.predict_batch": lambda fx: {
+            "R": fx.last.pred.R[:3], "z": fx.last.pred.z[:3],
+            "transition": ConstantVelocity().transition(0.5),
+            "noise_covariance": ConstantVelocity().covariance(0.5)},
+        "tracking.srif.predict_batch_factored": lambda fx: dict(zip(
+            ("transition_inverse", "noise_root"), __import__(
+                "topotrack.tracking.srif", fromlist=["x"]).predict_factors(
+                ConstantVelocity().transition(0.5), ConstantVelocity().covariance(0.5)),
+            strict=True), R=fx.last.pred.R[:3], z=fx.last.pred.z[:3]),
+        "tracking.srif.update_nonlinear_batch": lambda fx: {
+            "R": fx.last.pred.R[:3], "z": fx.last.pred.z[:3],
+            "measurements": fx.last.pred.mean[:3, :2] + 0.5},
+        "tracking.srif.stacked_covariances": lambda fx: {
+            "states": [from_moments(np.zeros(4), P), from_moments(np.ones(4), 2.0 * P)]},
+        "tracking.murty.k_best_assignments": lambda fx: {
+            "cost": np.array([[1.0, 2.0, np.inf], [2.0, 4.0, 1.0]]), "k": 3},
+        "tracking.contracts.check_part": lambda fx: {
+            "value": ConstantVelocity(), "protocol": __import__(
+                "topotrack.tracking.contracts", fromlist=["x"]).MotionModel, "name": "value"},
+        # scans and verdicts
+        "tracking.measurements.simulate_scans": lambda fx: (lambda truth: {
+            "times": truth.times, "positions": truth.positions, "sensor": __import__(
+                "topotrack.tracking", fromlist=["x"]).AirborneEOSensor(), "seed": 0})(
+            __import__("topotrack.tracking", fromlist=["x"]).crossing_truth(duration=4.0,
+                                                                            dt=0.5)),
+        "tracking.metrics.HistoryJudge": lambda fx: {
+            "scans": fx.trial[2], "t_before": __import__(
+                "topotrack.experiments.intersection_trial", fromlist=["x"]).stop_time(
+                fx.trial[0]), "t_after": fx.trial[0].t_intersection, "n_vehicles": 2},
+        "tracking.metrics.HistoryJudge.verdict": lambda fx: {
+            "tracks": fx.runs["kinematic"].best_tracks[-1]},
+        "tracking.metrics.detection_holders": lambda fx: {
+            "tracks": fx.runs["kinematic"].best_tracks[-1], "scans": fx.trial[2]},
+        "tracking.metrics.history_verdict": lambda fx: {
+            "tracks": fx.runs["kinematic"].best_tracks[-1], "scans": fx.trial[2],
+            "t_before": __import__("topotrack.experiments.intersection_trial",
+                                   fromlist=["x"]).stop_time(fx.trial[0]),
+            "t_after": fx.trial[0].t_intersection, "n_vehicles": 2},
+        "tracking.metrics.track_history": lambda fx: {"node": fx.node},
+        "tracking.sensor.PlanarTerrain.height": lambda fx: {"x": S[:, 0], "y": S[:, 1]},
+        "tracking.sensor.PlanarTerrain.gradient": lambda fx: {"x": S[:, 0], "y": S[:, 1]},
+    }
+    # every score term's methods (the base ScoreTerm's defaults, TypeTerm, MultiRateTerm)
+    for term in ("ScoreTerm", "TypeTerm", "MultiRateTerm"):
+        label = f"tracking.scoring.{term}"
+        state = {"ScoreTerm": lambda fx: None, "TypeTerm": lambda fx: np.array([0.5, 0.5]),
+                 "MultiRateTerm": lambda fx: (fx.node.time, None)}[term]
+        calls[f"{label}.birth"] = lambda fx: {"scan": _typed_scan(fx), "index": 0,
+                                              "node": fx.node}
+        calls[f"{label}.update"] = lambda fx, state=state: {
+            "state": state(fx), "scan": _typed_scan(fx), "index": 0, "node": fx.node}
+        calls[f"{label}.miss"] = lambda fx, state=state: {
+            "state": state(fx), "scan": _typed_scan(fx), "node": fx.node}
+        calls[f"{label}.score_children"] = lambda fx, state=state: {
+            "calls": [(state(fx), 0, fx.node), (state(fx), -1, fx.node)],
+            "scan": _typed_scan(fx)}
+        calls[f"{label}.same_state"] = lambda fx, state=state: {"a": state(fx),
+                                                                "b": state(fx)}
+    # the sensors' methods on ground states at t = 0
+    for sensor, cls in (("sensor", "AirborneEOSensor"), ("planar", "CartesianSensor"),
+                        ("planar", "RangeBearingSensor")):
+        label = f"tracking.{sensor}.{cls}"
+        Z = lambda cls=cls: getattr(__import__("topotrack.tracking", fromlist=["x"]),  # noqa: E731
+                                    cls)().measure(S, 0.0)
+        zname = "measurement" if cls == "AirborneEOSensor" else "measurements"
+        for method in ("measure", "jacobian"):
+            calls[f"{label}.{method}"] = lambda fx: {"states": S, "t": 0.0}
+        for method in ("compiled_model", "footprint_box", "platform_position", "volume"):
+            calls[f"{label}.{method}"] = lambda fx: {"t": 0.0}
+        calls[f"{label}.back_project"] = lambda fx, Z=Z, zname=zname: {zname: Z(), "t": 0.0}
+        calls[f"{label}.residual"] = lambda fx, Z=Z: {"measured": Z(), "predicted": Z() + 1e-4}
+        calls[f"{label}.simulate"] = lambda fx: {"points": S[:, :2], "t": 0.0, "rng": _rng()}
+        calls[f"{label}.sample_clutter"] = lambda fx: {"t": 0.0, "rng": _rng()}
+        calls[f"{label}.measure_points"] = lambda fx: {"xy": S[:, :2], "t": 0.0}
+    return calls
+
+
+CALLS.update(_tracker_calls())
 
 INSTANCES = {
     "features.BinnedDiagram": lambda fx: fx.binner,
@@ -935,8 +1363,21 @@ INSTANCES = {
         "topotrack.experiments.baselines", fromlist=["x"]).PersistenceImages(
             resolution=4).fit(fx.diagrams["speed"]),
 }
+INSTANCES.update({
+    "tracking.behavior_term.BehaviorTerm": lambda fx: _paper_tracker(fx).terms[0],
+    "tracking.behavior_term.WindowSmoother": lambda fx: _paper_tracker(fx).terms[0].smoother,
+    "tracking.filter.TwoModeFilter": lambda fx: _paper_tracker(fx).filter,
+    "tracking.management.TrackManagement": lambda fx: _paper_tracker(fx).management,
+    "tracking.association.Association": lambda fx: _paper_tracker(fx).association,
+    "tracking.labels.OutputLabels": lambda fx: _paper_tracker(fx).labels,
+    "tracking.hypotheses.TrackNode": lambda fx: fx.node,
+    "tracking.hypotheses.NodeBlock": lambda fx: fx.last.step.block,
+    "tracking.stopped.ModeStates": lambda fx: fx.last.step.block.modes,
+    "tracking.srif.InformationState": lambda fx: fx.node.info,
+})
 """The instance whose methods are fuzzed, where the constructor's (unfitted) one cannot
-answer them."""
+answer them (the tracker's parts: those of a fresh paper tracker, whose methods the examples
+of :func:`_tracker_calls` fit; its nodes and blocks: real ones of the last scan)."""
 
 for _label in ("log_likelihood", "predict", "predict_joint_log_proba", "predict_log_proba",
                "predict_proba"):
@@ -976,6 +1417,7 @@ def main(argv=None):
 
     print(f"topotrack from {Path(topotrack.__file__).parent}")
     table, shown, unreached, left_out = {}, collections.defaultdict(list), [], []
+    unchecked = []
     total_start = time.perf_counter()
     with tempfile.TemporaryDirectory(prefix="fuzz-api-") as tmp:
         cwd = os.getcwd()
@@ -996,8 +1438,12 @@ def main(argv=None):
                         counts["left out"] += 1
                         left_out.append((label, LEFT_OUT[module.__name__][name]))
                         continue
+                    if getattr(obj, "_is_protocol", False):
+                        counts["left out"] += 1
+                        left_out.append((label, PROTOCOL))
+                        continue
                     instance = fuzz_callable(label, obj, counts, examples_, args.call_timeout,
-                                             args.budget, shown, unreached, fixtures)
+                                             args.budget, shown, unreached, fixtures, unchecked)
                     plt.close("all")
                     if not inspect.isclass(obj):
                         continue
@@ -1011,14 +1457,19 @@ def main(argv=None):
                     if instance is None:
                         continue
                     for attr, method in _methods(instance):
+                        if attr in LEFT_OUT.get(f"{module.__name__}.{name}", {}):
+                            counts["left out"] += 1
+                            left_out.append((f"{label}.{attr}",
+                                             LEFT_OUT[f"{module.__name__}.{name}"][attr]))
+                            continue
                         fuzz_callable(f"{label}.{attr}", method, counts, examples_,
                                       args.call_timeout, args.budget, shown, unreached,
-                                      fixtures)  # fmt: skip
+                                      fixtures, unchecked)  # fmt: skip
                         plt.close("all")
                 table[short] = counts
         finally:
             os.chdir(cwd)
-    columns = ("reached", "not reached", *KINDS, "skipped")
+    columns = ("reached", "not reached", "unchecked", *KINDS, "skipped")
     width = max(len(m) for m in table) + 2
     print(f"\n{'module':<{width}}" + "".join(f"{c:>12}" for c in columns))
     total = collections.Counter()
@@ -1028,7 +1479,8 @@ def main(argv=None):
     print(f"{'TOTAL':<{width}}" + "".join(f"{total[c]:>12}" for c in columns))
     calls = sum(total[k] for k in KINDS)
     print(f"\n{calls} bad calls on {total['reached']} callables reached "
-          f"({total['not reached']} not reached, {total['left out']} left out) in "
+          f"({total['unchecked']} of them unchecked, {total['not reached']} not reached, "
+          f"{total['left out']} left out) in "
           f"{time.perf_counter() - total_start:.0f} s")
     for kind in KINDS[1:]:
         if shown[kind]:
@@ -1038,6 +1490,10 @@ def main(argv=None):
     if unreached:
         print(f"\n-- not reached ({len(unreached)}):")
         for label, why in unreached:
+            print(f"   {label}: {why}")
+    if unchecked:
+        print(f"\n-- unchecked ({len(unchecked)}): reached, bad calls not made")
+        for label, why in unchecked:
             print(f"   {label}: {why}")
     if left_out:
         print(f"\n-- left out ({len(left_out)}):")
