@@ -23,6 +23,7 @@ topotrack._validation.ParameterError: clutter_rate must be a finite number > 0, 
 from __future__ import annotations
 
 import functools
+import math
 import numbers
 import os
 from collections.abc import Mapping
@@ -149,20 +150,25 @@ def check_real(value, name, *, minimum=None, maximum=None, open_minimum=False,
     >>> check_real(float("inf"), "max_time", allow_inf=True)
     inf
     """
-    kind = "a number" if allow_inf else "a finite number"
-    rule = " ".join(filter(None, [kind, _bounds(minimum, maximum, open_minimum, open_maximum)]))
+    # the rule is worded only for an error: the check of a valid value is a few comparisons
+    # (it runs on every scan of a tracker)
+    def refuse(got):
+        kind = "a number" if allow_inf else "a finite number"
+        rule = " ".join(filter(None, [kind, _bounds(minimum, maximum, open_minimum,
+                                                    open_maximum)]))
+        raise ParameterError(f"{name} must be {rule}, got {got}")
+
     if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real):
-        raise ParameterError(f"{name} must be {rule}, got {_got(value)}")
+        refuse(_got(value))
     x = float(value)
-    shown = repr(x) if isinstance(value, np.generic) else repr(value)
-    if np.isnan(x):
+    if math.isnan(x):
         if allow_nan:
             return x
-        raise ParameterError(f"{name} must be {rule}, got {shown}")
-    if (np.isinf(x) and not allow_inf) or not _in_range(
-        x, minimum, maximum, open_minimum, open_maximum
-    ):
-        raise ParameterError(f"{name} must be {rule}, got {shown}")
+        refuse(repr(x) if isinstance(value, np.generic) else repr(value))
+    if (math.isinf(x) and not allow_inf) or (
+        minimum is not None and not (x > minimum if open_minimum else x >= minimum)
+    ) or (maximum is not None and not (x < maximum if open_maximum else x <= maximum)):
+        refuse(repr(x) if isinstance(value, np.generic) else repr(value))
     return x
 
 
