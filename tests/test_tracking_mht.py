@@ -173,7 +173,7 @@ def test_bad_scans():
     empty = mht.step(Scan(time=0.0, measurements=np.empty((0, 2)), origins=np.empty(0, int),
                           volume=1e-2))
     assert empty.tracks == [] and empty.hypotheses == [(1.0, ())]
-    with pytest.raises(ValueError, match="must be finite"):
+    with pytest.raises(ValueError, match="^scan.measurements must hold finite numbers, got nan"):
         mht.step(Scan(time=1.0, measurements=np.array([[np.nan, -0.5]]), origins=np.array([0]),
                       volume=1e-2))
     with pytest.raises(ValueError, match="shape \\(m, 2\\)"):

@@ -18,10 +18,13 @@ re-filters under this tracker's motion model).
 
 from __future__ import annotations
 
+from topotrack._validation import ParameterError, check_positive
+
 from .behavior_term import BehaviorTerm, SpeedWindowModel
 from .contracts import MotionModel, check_part
 from .damped import DampedVelocity
 from .mht import MultipleHypothesisTracker
+from .scoring import check_terms
 
 __all__ = ["build_tracker"]
 
@@ -50,7 +53,8 @@ def build_tracker(sensor, *, motion=None, stopped_mode=None, behavior=None, upda
         A behavior model (the term is built on it, updating every ``update_interval``
         seconds) or a ready term; default ``None``, the kinematic tracker.
     update_interval : float, default=5.0
-        Seconds between behavior updates of a track (with a behavior model).
+        Seconds between behavior updates of a track (> 0): the term's, so only with a
+        behavior model (a ready term has its own, and without a model there is no term).
     terms : sequence of ScoreTerm, default=()
         More score terms (after the behavior term).
     max_hypotheses : int, default=10
@@ -75,6 +79,14 @@ def build_tracker(sensor, *, motion=None, stopped_mode=None, behavior=None, upda
     MultipleHypothesisTracker
     """
     motion = DampedVelocity() if motion is None else check_part(motion, MotionModel, "motion")
+    check_positive(update_interval, "update_interval")
+    if not isinstance(behavior, SpeedWindowModel) and not _is_default(update_interval, 5.0):
+        raise ParameterError(
+            f"update_interval must not be given without a behavior model (it is the behavior "
+            f"term's: a ready BehaviorTerm has its own, and without behavior= there is no term), "
+            f"got update_interval={update_interval!r} with behavior={behavior!r:.60}"
+        )
+    terms = check_terms(terms)
     all_terms = []
     if behavior is not None:
         if isinstance(behavior, BehaviorTerm):

@@ -196,7 +196,8 @@ def _members(protocol):
 def check_part(value, protocol, name):
     """Return ``value`` if it has every member of ``protocol``; else a :class:`ParameterError`.
 
-    The error names the parameter, the contract and the members ``value`` lacks.
+    The error names the parameter (``name``), the contract and the members ``value`` lacks.
+    ``protocol`` is one of this module's contracts (a :class:`typing.Protocol` class).
 
     Examples
     --------
@@ -208,6 +209,12 @@ def check_part(value, protocol, name):
     ...
     topotrack._validation.ParameterError: motion must be a motion model ... covariance, transition
     """
+    if not (isinstance(protocol, type) and getattr(protocol, "_is_protocol", False)):
+        raise ParameterError(f"protocol must be a contract (a typing.Protocol class such as "
+                             f"MotionModel), got {type(protocol).__name__} {protocol!r:.60}")
+    if not isinstance(name, str) or not name:
+        raise ParameterError(f"name must be the parameter's name (a non-empty str), got "
+                             f"{type(name).__name__} {name!r:.60}")  # fmt: skip
     missing = [m for m in _members(protocol) if not hasattr(value, m)]
     if missing:
         text = repr(value)

@@ -58,7 +58,8 @@ class TrackManagement:
     birth_rate : float, default=0.05
         Expected new targets per scan; :math:`\\beta_{NT}` = rate / ``scan.volume``.
     initial_speed_sigma : float, default=10.0
-        Standard deviation (m/s) of each velocity component of a new track.
+        Standard deviation (m/s) of each velocity component of a new track, in
+        [1e-150, 1e150] (its information :math:`1/\\sigma^2` a normal float).
     confirm_threshold : float, default=CONFIRM_THRESHOLD
     delete_threshold : float, default=DELETE_THRESHOLD
         Below ``confirm_threshold``.
@@ -90,7 +91,8 @@ class TrackManagement:
                  confirm_threshold=CONFIRM_THRESHOLD, delete_threshold=DELETE_THRESHOLD,
                  deletion_drop=15.0, max_hypotheses=10, n_scan=None, merge_threshold=0.0):
         self.birth_rate = check_positive(birth_rate, "birth_rate")
-        self.initial_speed_sigma = check_positive(initial_speed_sigma, "initial_speed_sigma")
+        self.initial_speed_sigma = check_real(initial_speed_sigma, "initial_speed_sigma",
+                                              minimum=1e-150, maximum=1e150)  # fmt: skip
         self.confirm_threshold = check_real(confirm_threshold, "confirm_threshold")
         self.delete_threshold = check_real(delete_threshold, "delete_threshold")
         if not self.delete_threshold < self.confirm_threshold:
@@ -108,8 +110,12 @@ class TrackManagement:
 
     # ------------------------------------------------------------------ births
     def birth_log_ratio(self, clutter_rate):
-        """A new track's kinematic score :math:`\\ln(1 + \\beta_{NT} / \\beta_{FA})`."""
-        return float(np.log1p(self.birth_rate / clutter_rate))
+        """A new track's kinematic score :math:`\\ln(1 + \\beta_{NT} / \\beta_{FA})`.
+
+        ``clutter_rate`` is the expected number of false alarms per scan (a finite number > 0;
+        the ratio of the densities is that of the rates, the scan's volume cancelling).
+        """
+        return float(np.log1p(self.birth_rate / check_positive(clutter_rate, "clutter_rate")))
 
     def births(self, filter, Z, t, scan, *, terms, first_id, ln_ratio):
         """New-track nodes for every measurement row of ``Z`` (back-projection, batched).

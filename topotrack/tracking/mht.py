@@ -54,7 +54,13 @@ from __future__ import annotations
 import numpy as np
 from scipy.stats import chi2
 
-from topotrack._validation import ParameterError, check_positive, check_probability
+from topotrack._validation import (
+    ParameterError,
+    check_array,
+    check_positive,
+    check_probability,
+    check_real,
+)
 
 from .association import Association, Expanded
 from .contracts import MeasurementModel, check_part
@@ -315,33 +321,42 @@ class MultipleHypothesisTracker:
         return self
 
     def run(self, scans):
-        """Process ``scans`` from a fresh start; returns a list of :class:`ScanResult`."""
+        """Process ``scans`` (a sequence of :class:`~topotrack.tracking.Scan`) from a fresh
+        start; returns a list of :class:`ScanResult`."""
+        if isinstance(scans, (str, bytes)) or not hasattr(scans, "__iter__"):
+            raise ParameterError(f"scans must be a sequence of Scan, got {type(scans).__name__} "
+                                 f"{scans!r:.60}")  # fmt: skip
         self.reset()
         return [self.step(scan) for scan in scans]
 
     def _check_scan(self, scan):
-        """The one check of a scan, as it enters: ``(Z (m, d), t)``."""
+        """The one check of a scan, as it enters: ``(Z (m, d), t)``.
+
+        A scan is anything with ``time``, ``measurements`` and ``volume``
+        (:class:`~topotrack.tracking.Scan`): the time a finite number, not before the last
+        scan's; the measurements real numbers (m, d), finite; the volume a finite number > 0.
+        """
+        missing = [a for a in ("time", "measurements", "volume") if not hasattr(scan, a)]
+        if missing:
+            raise ParameterError(f"scan must be a Scan (time, measurements, volume), got "
+                                 f"{type(scan).__name__} {scan!r:.60} without "
+                                 f"{', '.join(missing)}")  # fmt: skip
         d = self.sensor.ndim_measurement
-        Z = np.asarray(scan.measurements, dtype=float)
+        Z = check_array(scan.measurements, "scan.measurements")
         if Z.ndim != 2 or Z.shape[1] != d:
             if Z.size == 0:
                 Z = np.empty((0, d))
             else:
-                raise ValueError(
+                raise ParameterError(
                     f"scan.measurements must have shape (m, {d}), got "
                     f"{np.shape(scan.measurements)}"
                 )
-        if not np.all(np.isfinite(Z)):
-            raise ValueError("scan.measurements must be finite, got NaN or inf")
-        t = float(scan.time)
-        if not np.isfinite(t):
-            raise ValueError(f"scan.time must be finite, got {scan.time!r}")
+        t = check_real(scan.time, "scan.time")
         if self.time_ is not None and t < self.time_:
-            raise ValueError(
+            raise ParameterError(
                 f"scan.time must not go backwards: got {t!r} after {self.time_!r}"
             )
-        if not (np.isfinite(scan.volume) and scan.volume > 0):
-            raise ValueError(f"scan.volume must be a finite number > 0, got {scan.volume!r}")
+        check_positive(scan.volume, "scan.volume")
         return Z, t
 
     def step(self, scan):

@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from topotrack._validation import ParameterError
+from topotrack._validation import ParameterError, check_array, check_positive
 
 __all__ = ["MultiRateTerm", "ScoreTerm", "TypeTerm", "check_terms", "score_children"]
 
@@ -161,9 +161,9 @@ class TypeTerm(ScoreTerm):
     """
 
     def __init__(self, *, confusion, prior=None, false_target=None):
-        C = np.asarray(confusion, dtype=float)
-        if C.ndim != 2 or np.any(C < 0) or not np.allclose(C.sum(axis=1), 1.0):
-            raise ValueError(f"confusion must be a 2-D array of probability rows, got {C!r}")
+        C = check_array(confusion, "confusion")
+        if C.ndim != 2 or C.size == 0 or np.any(C < 0) or not np.allclose(C.sum(axis=1), 1.0):
+            raise ParameterError(f"confusion must be a 2-D array of probability rows, got {C!r}")
         self.confusion = C
         nt, nf = C.shape
         self.prior = self._probs("prior", prior, nt)
@@ -173,9 +173,10 @@ class TypeTerm(ScoreTerm):
     def _probs(name, p, n):
         if p is None:
             return np.full(n, 1.0 / n)
-        p = np.asarray(p, dtype=float)
+        p = check_array(p, name)
         if p.shape != (n,) or np.any(p <= 0) or not np.isclose(p.sum(), 1.0):
-            raise ValueError(f"{name} must be {n} positive probabilities summing to 1, got {p!r}")
+            raise ParameterError(f"{name} must be {n} positive probabilities summing to 1, "
+                                 f"got {p!r}")
         return p
 
     def _feature(self, scan, index):
@@ -217,11 +218,8 @@ class MultiRateTerm(ScoreTerm):
     """
 
     def __init__(self, *, update_interval, window):
-        for name, v in (("update_interval", update_interval), ("window", window)):
-            if not np.isfinite(v) or v <= 0:
-                raise ValueError(f"{name} must be a finite number > 0, got {v!r}")
-        self.update_interval = float(update_interval)
-        self.window = float(window)
+        self.update_interval = check_positive(update_interval, "update_interval")
+        self.window = check_positive(window, "window")
 
     def initial_state(self):
         """The ``inner`` state of a new track."""
