@@ -18,6 +18,12 @@ from topotrack._validation import ParameterError, check_array, check_real, check
 
 __all__ = ["ConstantDetection", "SpeedDetectionModel"]
 
+V_REF_CLOSED_FORM = (1e-150, 1e150)
+"""The range of :math:`v_0` in which :meth:`SpeedDetectionModel.expected`'s closed form has
+normal floats (:math:`v_0^2` among them); outside it the same expectation is computed from the
+covariances' eigenvalues without :math:`v_0^2`, and inside it nothing changes (the filter's
+compiled pass, which has the closed form only, is used inside it)."""
+
 
 def _check_velocity_law(velocity_mean, velocity_covariance):
     mu = check_array(velocity_mean, "velocity_mean")
@@ -50,7 +56,10 @@ class SpeedDetectionModel:
         \mathbb E[e^{-|v|^2/v_0^2}] = \det(I + 2\Sigma/v_0^2)^{-1/2}
         \exp\!\left(-\mu^T (v_0^2 I + 2\Sigma)^{-1} \mu\right),
 
-    which tends to :math:`P_D(|\mu|)` as :math:`\Sigma \to 0`.
+    which tends to :math:`P_D(|\mu|)` as :math:`\Sigma \to 0`. An extreme :math:`v_0`
+    gives its limit: :math:`P_{\min}` at every speed as :math:`v_0 \to \infty` (the car
+    must go faster than any speed to be seen well), and as :math:`v_0 \to 0`
+    :math:`P_{\max}` except where the velocity is surely 0.
 
     Parameters
     ----------
@@ -86,6 +95,10 @@ class SpeedDetectionModel:
     def pd(self, speed):
         """:math:`P_D(v)` for speeds ``speed`` (any shape, m/s >= 0; inf gives ``p_max``)."""
         v = check_array(speed, "speed", allow_inf=True, minimum=0.0)
+        if not V_REF_CLOSED_FORM[0] <= self.v_ref:  # (v / v0)^2 overflows to inf: its limit
+            with np.errstate(over="ignore"):
+                return self.p_min + (self.p_max - self.p_min) * (
+                    1.0 - np.exp(-((v / self.v_ref) ** 2)))
         return self.p_min + (self.p_max - self.p_min) * (1.0 - np.exp(-((v / self.v_ref) ** 2)))
 
     def expected(self, velocity_mean, velocity_covariance):
@@ -96,12 +109,35 @@ class SpeedDetectionModel:
         expectation a number outside [0, 1]).
         """
         mu, S = _check_velocity_law(velocity_mean, velocity_covariance)
+        if not V_REF_CLOSED_FORM[0] <= self.v_ref <= V_REF_CLOSED_FORM[1]:
+            return self.p_min + (self.p_max - self.p_min) * (1.0 - _kernel_mean(mu, S,
+                                                                                 self.v_ref))
         v2 = self.v_ref**2
         det = np.linalg.det(np.eye(2) + 2.0 * S / v2)
         sol = np.linalg.solve(v2 * np.eye(2) + 2.0 * S, mu[..., None])[..., 0]
         quad = np.sum(mu * sol, axis=-1)
         e = np.exp(-quad) / np.sqrt(det)
         return self.p_min + (self.p_max - self.p_min) * (1.0 - e)
+
+
+def _kernel_mean(mu, S, v0):
+    r""":math:`\mathbb E[e^{-|v|^2/v_0^2}]`, :math:`v \sim \mathcal N(\mu, \Sigma)`, for any
+    :math:`v_0 > 0` (no :math:`v_0^2` is formed).
+
+    With :math:`\Sigma = V \operatorname{diag}(\lambda) V^T` and :math:`w = V^T \mu`, the
+    closed form is :math:`\prod_i (1 + 2\lambda_i/v_0^2)^{-1/2}
+    \exp(-w_i^2 / (v_0^2 + 2\lambda_i))`; a factor with :math:`v_0^2 + 2\lambda_i = 0` (a
+    velocity component surely :math:`w_i`) is 1 if :math:`w_i = 0`, else 0.
+    """
+    lam, V = np.linalg.eigh(S)
+    lam = np.maximum(lam, 0.0)  # a semidefinite covariance's round-off
+    w = np.einsum("...ji,...j->...i", V, mu)
+    with np.errstate(over="ignore", under="ignore", divide="ignore", invalid="ignore"):
+        log_det = -0.5 * np.log1p(2.0 * lam / v0 / v0)
+        den = v0 * v0 + 2.0 * lam
+        quad = np.where(den > 0, w * w / np.where(den > 0, den, 1.0),
+                        np.where(w == 0, 0.0, np.inf))
+    return np.exp(np.sum(log_det - quad, axis=-1))
 
 
 class ConstantDetection:

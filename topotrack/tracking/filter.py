@@ -48,7 +48,7 @@ from topotrack._validation import ParameterError, check_bool, check_integer, che
 
 from . import _kernels, _scan
 from .contracts import MeasurementModel, ModeModel, MotionModel, check_part
-from .detection import ConstantDetection, SpeedDetectionModel
+from .detection import V_REF_CLOSED_FORM, ConstantDetection, SpeedDetectionModel
 from .hypotheses import NodeBlock
 from .srif import predict_batch_factored, predict_factors, update_nonlinear_batch
 from .stopped import ModeStates, StoppedMode, collapse
@@ -307,11 +307,13 @@ class TwoModeFilter:
         self.stopped_mode = None if stopped_mode is None else check_part(
             stopped_mode, ModeModel, "stopped_mode")
         self.negative_information = check_bool(negative_information, "negative_information")
-        if self.negative_information and not all(
-                hasattr(sensor.detection, a) for a in ("p_max", "p_min", "v_ref")):
+        if self.negative_information and not (
+                all(hasattr(sensor.detection, a) for a in ("p_max", "p_min", "v_ref"))
+                and V_REF_CLOSED_FORM[0] <= sensor.detection.v_ref <= V_REF_CLOSED_FORM[1]):
             raise ParameterError(
                 "negative_information needs a detection model whose P_D falls with speed "
-                "(p_max, p_min, v_ref: a SpeedDetectionModel), got sensor.detection = "
+                "(p_max, p_min, v_ref: a SpeedDetectionModel, v_ref in "
+                f"[{V_REF_CLOSED_FORM[0]:g}, {V_REF_CLOSED_FORM[1]:g}]), got sensor.detection = "
                 f"{sensor.detection!r}: with a constant P_D a miss says nothing of the state"
             )
         self.max_iterations = check_integer(max_iterations, "max_iterations", minimum=1)
@@ -326,14 +328,18 @@ class TwoModeFilter:
         They do for the shipped models: a measurement model with ``compiled_model`` (the EO
         sensor on planar terrain, Cartesian, range-bearing), a
         :class:`~topotrack.tracking.SpeedDetectionModel` or
-        :class:`~topotrack.tracking.ConstantDetection`, no stopped mode or a
+        :class:`~topotrack.tracking.ConstantDetection` (a ``v_ref`` in
+        :data:`~topotrack.tracking.detection.V_REF_CLOSED_FORM`), no stopped mode or a
         :class:`~topotrack.tracking.StoppedMode`, and no negative information; otherwise
         they run the NumPy methods (the same numbers to rounding).
         """
         sensor = self.sensor
+        det = sensor.detection
         return (callable(getattr(sensor, "compiled_model", None))
                 and getattr(sensor, "ndim_measurement", None) == 2
-                and type(sensor.detection) in (SpeedDetectionModel, ConstantDetection)
+                and (type(det) is ConstantDetection or (
+                    type(det) is SpeedDetectionModel
+                    and V_REF_CLOSED_FORM[0] <= det.v_ref <= V_REF_CLOSED_FORM[1]))
                 and (self.stopped_mode is None or type(self.stopped_mode) is StoppedMode)
                 and not self.negative_information)
 

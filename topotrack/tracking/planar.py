@@ -53,6 +53,11 @@ def _check_points(points):
     return p[:, :2]
 
 
+def _check_time(t):
+    """A time (seconds): the models are the same at every time, but a time is a finite number."""
+    return check_real(t, "t")
+
+
 def _check_rng(rng):
     if not isinstance(rng, np.random.Generator):
         raise ParameterError(f"rng must be a numpy.random.Generator, got "
@@ -72,6 +77,12 @@ class _PlanarSensor:
         self.center = check_array(center, "center", shape=(2,))
         self.footprint_half_width = check_real(footprint_half_width, "footprint_half_width",
                                                minimum=0.0, open_minimum=True)  # fmt: skip
+        w = self.footprint_half_width
+        area = (2.0 * w) * (2.0 * w)  # as volume computes it
+        if not (np.isfinite(area) and area > 0):
+            raise ParameterError(f"footprint_half_width must give a footprint whose area (2 w)^2 "
+                                 f"is a finite number > 0 (w in about [1e-154, 6.7e153] m), got "
+                                 f"{footprint_half_width!r}")  # fmt: skip
         self.detection = ConstantDetection() if detection is None else check_part(
             detection, DetectionModel, "detection")
 
@@ -129,11 +140,13 @@ class CartesianSensor(_PlanarSensor):
 
     def measure(self, states, t):
         """:math:`h(x) = (p_x, p_y)` of states (..., 4): (..., 2)."""
+        _check_time(t)
         return _check_states(states)[..., :2].copy()
 
     def jacobian(self, states, t):
         """:math:`\\partial h / \\partial x = (I_2\\; 0)` for states (..., 4): (..., 2, 4)."""
         states = _check_states(states)
+        _check_time(t)
         J = np.zeros(states.shape[:-1] + (2, 4))
         J[..., 0, 0] = J[..., 1, 1] = 1.0
         return J
@@ -150,6 +163,7 @@ class CartesianSensor(_PlanarSensor):
 
     def back_project(self, measurements, t):
         """The ground positions (..., 2) of position measurements (..., 2): themselves."""
+        _check_time(t)
         z = check_array(measurements, "measurements")
         if z.shape[-1:] != (2,):
             raise ParameterError(f"measurements must have shape (..., 2), got shape {z.shape}")
@@ -157,10 +171,12 @@ class CartesianSensor(_PlanarSensor):
 
     def volume(self, t):
         """Area (m^2) of the footprint square."""
+        _check_time(t)
         return float((2.0 * self.footprint_half_width) ** 2)
 
     def sample_clutter(self, t, rng):
         """A Poisson(``clutter_rate``) number of false alarms (k, 2), uniform in the square."""
+        _check_time(t)
         rng = _check_rng(rng)
         k = int(rng.poisson(self.clutter_rate))
         w = self.footprint_half_width
@@ -168,6 +184,7 @@ class CartesianSensor(_PlanarSensor):
 
     def simulate(self, points, t, rng):
         """Noisy positions (k, 2) of ground points (k, 2) or (k, 3): ``rng.standard_normal``."""
+        _check_time(t)
         p = _check_points(points)
         return p + _check_rng(rng).standard_normal(p.shape) @ self._cholesky.T
 
@@ -218,6 +235,17 @@ class RangeBearingSensor(_PlanarSensor):
                                         maximum=0.1, open_minimum=True)  # fmt: skip
         self.sigma_range = check_real(sigma_range, "sigma_range", minimum=0.0,
                                       open_minimum=True)  # fmt: skip
+        if not np.isfinite(self.sigma_range * self.sigma_range):
+            raise ParameterError(f"sigma_range must have a finite square (the range noise's "
+                                 f"variance), at most 1e154 m, got {sigma_range!r}")
+        v = self.volume(0.0)
+        if not (np.isfinite(v) and v > 0):
+            raise ParameterError(
+                f"position, center and footprint_half_width must give a bearing-range box of "
+                f"nonzero size (a clutter region of finite density), got position="
+                f"{self.position.tolist()}, center={self.center.tolist()}, footprint_half_width="
+                f"{self.footprint_half_width:g}: a volume of {v!r} rad m"
+            )
 
     def compiled_model(self, t):
         """``(kind, parameters)`` for the filter's compiled pass: the radar's position."""
@@ -239,6 +267,7 @@ class RangeBearingSensor(_PlanarSensor):
 
     def measure(self, states, t):
         """:math:`h(x)` (bearing, range) of states (..., 4): (..., 2)."""
+        _check_time(t)
         b, r, _ = self._polar(_check_states(states)[..., :2])
         return np.stack([b, r], axis=-1)
 
@@ -246,6 +275,7 @@ class RangeBearingSensor(_PlanarSensor):
         r""":math:`\partial h / \partial x`: rows :math:`(-d_y, d_x, 0, 0)/r^2` and
         :math:`(d_x, d_y, 0, 0)/r`, :math:`d = p - s`; states (..., 4) away from the radar."""
         _, r, d = self._polar(_check_states(states)[..., :2])
+        _check_time(t)
         if np.any(r == 0):
             raise ParameterError("states must not stand at the radar's position (bearing "
                                  f"undefined there), got a state at {self.position.tolist()}")
@@ -270,6 +300,7 @@ class RangeBearingSensor(_PlanarSensor):
 
     def back_project(self, measurements, t):
         """Ground positions :math:`s + r (\\cos b, \\sin b)` (..., 2) of (bearing, range)."""
+        _check_time(t)
         z = check_array(measurements, "measurements")
         if z.shape[-1:] != (2,) or np.any(z[..., 1] < 0):
             raise ParameterError(f"measurements must be (bearing, range >= 0) rows of shape "
@@ -283,6 +314,7 @@ class RangeBearingSensor(_PlanarSensor):
         Bearings are offsets from ``b_centre`` (the footprint centre's bearing), so the box
         never straddles the :math:`\\pm\\pi` cut.
         """
+        _check_time(t)
         w = self.footprint_half_width
         d = np.abs(self.position - self.center)
         r_lo = float(np.hypot(*np.maximum(d - w, 0.0)))
@@ -301,7 +333,7 @@ class RangeBearingSensor(_PlanarSensor):
 
     def sample_clutter(self, t, rng):
         """A Poisson(``clutter_rate``) number of false alarms (k, 2), uniform in the box."""
-        rng = _check_rng(rng)
+        rng = _check_rng(rng)  # the box checks t
         b_c, lo, hi, r_lo, r_hi = self.footprint_box(t)
         k = int(rng.poisson(self.clutter_rate))
         b = wrap_angle(b_c + rng.uniform(lo, hi, size=k))
@@ -313,6 +345,7 @@ class RangeBearingSensor(_PlanarSensor):
 
         The bearing is as the noise left it; :meth:`canonical` wraps it.
         """
+        _check_time(t)
         p = _check_points(points)
         b, r, _ = self._polar(p)
         return np.column_stack([b, r]) + _check_rng(rng).standard_normal((len(p), 2)) \

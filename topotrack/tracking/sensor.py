@@ -21,7 +21,13 @@ from __future__ import annotations
 
 import numpy as np
 
-from topotrack._validation import ParameterError, check_array, check_real
+from topotrack._validation import (
+    ParameterError,
+    check_array,
+    check_generator,
+    check_integer,
+    check_real,
+)
 
 from ._scan import EO as _EO
 from .contracts import DetectionModel, TerrainModel, check_part
@@ -172,6 +178,28 @@ class AirborneEOSensor:
             detection, DetectionModel, "detection")
         self.terrain = PlanarTerrain() if terrain is None else check_part(
             terrain, TerrainModel, "terrain")
+        self._check_geometry()
+
+    def _check_geometry(self):
+        """Refuse a scene the sensor cannot see: terrain at or above the platform over the
+        footprint, or a footprint of no angular size (a float's view of a scene too far away
+        or too small, whose clutter density would be infinite)."""
+        w = self.footprint_half_width
+        points = self.center + np.array([[0.0, 0.0], [-w, -w], [w, -w], [w, w], [-w, w]])
+        heights = np.asarray(self.terrain.height(points[:, 0], points[:, 1]), dtype=float)
+        if not np.all(heights < self.altitude):
+            raise ParameterError(
+                f"terrain must lie below the platform's altitude ({self.altitude:g} m) over the "
+                f"footprint, got heights {heights.tolist()!r:.80} at its centre and corners"
+            )
+        v = self.volume(0.0)
+        if not (np.isfinite(v) and v > 0):
+            raise ParameterError(
+                f"orbit_radius, altitude, center and footprint_half_width must give a footprint "
+                f"of nonzero angular size (a clutter region of finite density), got "
+                f"orbit_radius={self.orbit_radius:g}, altitude={self.altitude:g}, center="
+                f"{self.center.tolist()}, footprint_half_width={w:g}: a volume of {v!r} rad^2"
+            )
 
     def __repr__(self):
         return (f"AirborneEOSensor(sigma_angle={self.sigma_angle:g}, frame_rate="
@@ -216,7 +244,27 @@ class AirborneEOSensor:
             )
 
     def measure_points(self, xy, t, heights=None):
-        """Noise-free (az, el) of ground points ``xy`` (..., 2) at ``t``, optional ``heights``."""
+        """Noise-free (az, el) (..., 2) of ground points ``xy`` (..., 2) at a finite time ``t``.
+
+        ``heights`` (broadcast to ``xy.shape[:-1]``) are the points' heights, default the
+        terrain's; all finite.
+        """
+        xy = check_array(xy, "xy")
+        if xy.shape[-1:] != (2,):
+            raise ParameterError(f"xy must have shape (..., 2), got shape {xy.shape}")
+        if heights is not None:
+            heights = check_array(heights, "heights")
+            try:
+                fits = np.broadcast_shapes(heights.shape, xy.shape[:-1]) == xy.shape[:-1]
+            except ValueError:
+                fits = False
+            if not fits:
+                raise ParameterError(f"heights must broadcast to shape {xy.shape[:-1]} (one "
+                                     f"per point), got shape {heights.shape}")  # fmt: skip
+        return self._points(xy, check_real(t, "t"), heights)
+
+    def _points(self, xy, t, heights=None):
+        """:meth:`measure_points` without the checks, for the sensor's own calls."""
         dx, dy, dz = self._deltas(xy, t, heights)
         return np.stack([np.arctan2(dy, dx), np.arctan2(dz, np.hypot(dx, dy))], axis=-1)
 
@@ -225,7 +273,7 @@ class AirborneEOSensor:
         states = check_array(states, "states")
         if states.shape[-1:] != (4,):
             raise ParameterError(f"states must have shape (..., 4), got shape {states.shape}")
-        return self.measure_points(states[..., :2], check_real(t, "t"))
+        return self._points(states[..., :2], check_real(t, "t"))
 
     def jacobian(self, states, t):
         r""":math:`\partial h / \partial x` for states (..., 4): (..., 2, 4).
@@ -302,7 +350,7 @@ class AirborneEOSensor:
             raise ParameterError(f"rng must be a numpy.random.Generator, got "
                                  f"{type(rng).__name__} {rng!r:.60}")  # fmt: skip
         t = check_real(t, "t")
-        z = self.measure_points(p[:, :2], t, p[:, 2] if p.shape[1] == 3 else None)
+        z = self._points(p[:, :2], t, p[:, 2] if p.shape[1] == 3 else None)
         return z + rng.standard_normal(z.shape) @ self.noise_cholesky.T
 
     def back_project(self, measurement, t, *, iterations=20):
@@ -312,8 +360,10 @@ class AirborneEOSensor:
         :math:`u = (\cos e \cos a, \cos e \sin a, \sin e)`, is intersected with the
         terrain by Newton's method on
         :math:`f(\lambda) = s_z + \lambda u_z - g(s_x + \lambda u_x, s_y + \lambda u_y)`
-        (exact in one step on planar terrain). Returns shape (..., 2).
+        (exact in one step on planar terrain), at most ``iterations`` (>= 1) steps. Returns
+        shape (..., 2).
         """
+        iterations = check_integer(iterations, "iterations", minimum=1)
         zm = check_array(measurement, "measurement")
         if zm.shape[-1:] != (2,):
             raise ParameterError(f"measurement must have shape (..., 2), got shape {zm.shape}")
@@ -343,12 +393,13 @@ class AirborneEOSensor:
         """Angular box ``(az_centre, az_lo, az_hi, el_lo, el_hi)`` bounding the ground footprint.
 
         ``az_lo`` and ``az_hi`` are offsets from ``az_centre`` (wrapped), so the box
-        never straddles the :math:`\\pm\\pi` cut.
+        never straddles the :math:`\\pm\\pi` cut. ``t`` is a finite time (seconds).
         """
+        t = check_real(t, "t")
         w = self.footprint_half_width
         corners = self.center + np.array([[-w, -w], [w, -w], [w, w], [-w, w]])
-        ang = self.measure_points(corners, t)
-        az_c = float(self.measure_points(self.center, t)[0])
+        ang = self._points(corners, t)
+        az_c = float(self._points(self.center, t)[0])
         off = _wrap(ang[:, 0] - az_c)
         return az_c, float(off.min()), float(off.max()), float(ang[:, 1].min()), float(
             ang[:, 1].max()
@@ -360,7 +411,11 @@ class AirborneEOSensor:
         return (hi - lo) * (ehi - elo)
 
     def sample_clutter(self, t, rng):
-        """A Poisson(``clutter_rate``) number of false alarms (k, 2), uniform in the box."""
+        """A Poisson(``clutter_rate``) number of false alarms (k, 2), uniform in the box.
+
+        ``rng`` is a NumPy generator (the draws: ``rng.poisson``, then ``rng.uniform``).
+        """
+        check_generator(rng)
         az_c, lo, hi, elo, ehi = self.footprint_box(t)
         k = int(rng.poisson(self.clutter_rate))
         az = _wrap(az_c + rng.uniform(lo, hi, size=k))
