@@ -36,6 +36,7 @@ from topotrack._validation import (
     check_array,
     check_bool,
     check_increasing,
+    check_integer,
     check_integer_array,
     check_positive,
     check_real,
@@ -56,25 +57,76 @@ __all__ = [
 ]
 
 
+def _sequence(value, name, what):
+    """``value`` as a list if it is a sequence (not a str or a dict); ``what`` its items."""
+    if isinstance(value, (str, bytes, dict)) or not hasattr(value, "__iter__"):
+        raise ParameterError(f"{name} must be a sequence of {what}, got "
+                             f"{type(value).__name__} {value!r:.60}")  # fmt: skip
+    return list(value)
+
+
+def _check_results(results):
+    """``results`` as a list of ScanResults: each with ``tracks``, each track with
+    ``track_id``, ``state`` and ``confirmed``."""
+    results = _sequence(results, "results", "ScanResult")
+    for k, r in enumerate(results):
+        tracks = getattr(r, "tracks", None)
+        if isinstance(tracks, (str, bytes)) or not hasattr(tracks, "__iter__"):
+            raise ParameterError(f"results must be ScanResults (with tracks), got "
+                                 f"{type(r).__name__} {r!r:.60} at index {k}")  # fmt: skip
+        for t in tracks:
+            missing = [a for a in ("track_id", "state", "confirmed") if not hasattr(t, a)]
+            if missing:
+                raise ParameterError(f"results' tracks must be TrackReports (track_id, state, "
+                                     f"confirmed), got {type(t).__name__} without "
+                                     f"{', '.join(missing)} at scan {k}")  # fmt: skip
+    return results
+
+
+def _check_positions(frames, name):
+    """Every position of ``frames`` a pair of finite real numbers."""
+    pos = [p for fr in frames for p in fr.values()]
+    if not pos:
+        return
+    try:
+        stacked = np.array([np.asarray(p) for p in pos])
+    except ValueError:
+        stacked = None
+    if stacked is None or stacked.shape != (len(pos), 2):
+        raise ParameterError(f"{name} must be positions (x, y), got "
+                             f"{next(p for p in pos if np.shape(p) != (2,))!r:.60}")
+    check_array(stacked, name)
+
+
 def track_frames(results, *, confirmed_only=True):
-    """Per scan, ``{track_id: (x, y)}`` of the best hypothesis's tracks."""
-    return [
-        {t.track_id: np.asarray(t.state[:2], dtype=float) for t in r.tracks
-         if t.confirmed or not confirmed_only}
-        for r in results
-    ]
+    """Per scan, ``{track_id: (x, y)}`` of the best hypothesis's tracks.
+
+    ``results`` are :class:`~topotrack.tracking.ScanResult` s (each track's ``state`` begins
+    with its position, finite); ``confirmed_only`` keeps the confirmed tracks only.
+    """
+    results = _check_results(results)
+    confirmed_only = check_bool(confirmed_only, "confirmed_only")
+    raw = [{t.track_id: t.state[:2] for t in r.tracks if t.confirmed or not confirmed_only}
+           for r in results]
+    _check_positions(raw, "results' track states")
+    return [{h: np.asarray(p, dtype=float) for h, p in fr.items()} for fr in raw]
 
 
 def _check(truth, frames, max_distance):
-    truth = np.asarray(truth, dtype=float)
+    frames = _sequence(frames, "frames", "dicts {track_id: (x, y)}")
+    for k, fr in enumerate(frames):
+        if not isinstance(fr, dict):
+            raise ParameterError(f"frames must be dicts {{track_id: (x, y)}}, got "
+                                 f"{type(fr).__name__} {fr!r:.60} at index {k}")  # fmt: skip
+    _check_positions(frames, "frames' positions")
+    truth = check_array(truth, "truth", allow_nan=True)
     if truth.ndim != 3 or truth.shape[2] != 2 or truth.shape[1] != len(frames):
-        raise ValueError(
+        raise ParameterError(
             f"truth must have shape (n_truth, {len(frames)}, 2) for {len(frames)} frames, "
             f"got {truth.shape}"
         )
-    if not (np.isfinite(max_distance) and max_distance > 0):
-        raise ValueError(f"max_distance must be a finite number > 0, got {max_distance!r}")
-    return truth
+    check_positive(max_distance, "max_distance")
+    return truth, frames
 
 
 def clear_mot_matches(truth, frames, *, max_distance):
@@ -101,7 +153,7 @@ def clear_mot_matches(truth, frames, *, max_distance):
     >>> m.tolist(), s
     ([[7], [8]], 1)
     """
-    truth = _check(truth, frames, max_distance)
+    truth, frames = _check(truth, frames, max_distance)
     n = truth.shape[0]
     K = len(frames)
     matches = np.full((K, n), -1, dtype=int)
@@ -163,7 +215,7 @@ def idf1(truth, frames, *, max_distance):
     >>> score, match
     (0.5, {0: 7})
     """
-    truth = _check(truth, frames, max_distance)
+    truth, frames = _check(truth, frames, max_distance)
     M, ids = _idtp_matrix(truth, frames, max_distance)
     n_truth = int(np.sum(np.all(np.isfinite(truth), axis=2)))
     n_track = sum(len(fr) for fr in frames)
@@ -259,12 +311,13 @@ def evaluate_tracking(*, truth_times, truth_positions, results, max_distance=5.0
     if tp.shape[1] != tt.size or tp.shape[2] not in (2, 3):
         raise ParameterError(f"truth_positions must have shape (n, {tt.size}, 2 or 3) for "
                              f"{tt.size} truth times, got shape {tp.shape}")  # fmt: skip
-    if isinstance(results, (str, bytes)) or len(results) == 0:
+    results = _check_results(results)
+    if len(results) == 0:
         raise ParameterError(
             "results must hold the ScanResult of at least one scan (an empty run has nothing "
             f"to score), got {results!r:.60}"
         )
-    times = check_increasing([r.time for r in results], "results' scan times")
+    times = check_increasing([getattr(r, "time", None) for r in results], "results' scan times")
     max_distance = check_positive(max_distance, "max_distance")
     if t_intersection is not None:
         check_real(t_intersection, "t_intersection")
@@ -314,6 +367,7 @@ def track_history(node):
     >>> track_history(NS(time=0.5, measurement=-1, parent=NS(time=0.25, measurement=0, parent=a)))
     ([0.0, 0.25, 0.5], [2, 0, -1])
     """
+    _check_node(node, "node")
     times, rows = [], []
     while node is not None:
         times.append(float(node.time))
@@ -322,12 +376,61 @@ def track_history(node):
     return times[::-1], rows[::-1]
 
 
+def _check_node(node, name):
+    """A track node: ``time``, ``measurement`` (a row, -1 for a miss) and ``parent``."""
+    missing = [a for a in ("time", "measurement", "parent") if not hasattr(node, a)]
+    if missing:
+        raise ParameterError(f"{name} must be a track node (a TrackNode: time, measurement, "
+                             f"parent), got {type(node).__name__} {node!r:.60} without "
+                             f"{', '.join(missing)}")  # fmt: skip
+    return node
+
+
+def _check_tracks(tracks):
+    """One hypothesis's tracks: a sequence of track nodes with ids."""
+    tracks = _sequence(tracks, "tracks", "track nodes")
+    for i, node in enumerate(tracks):
+        _check_node(node, f"tracks[{i}]")
+        if not hasattr(node, "track_id"):
+            raise ParameterError(f"tracks[{i}] must be a track node with a track_id, got "
+                                 f"{type(node).__name__} {node!r:.60}")  # fmt: skip
+    return tracks
+
+
+def _check_scans(scans):
+    """The scans of a run (at least one): each with a finite ``time`` and integer ``origins``
+    (-1 clutter)."""
+    scans = _sequence(scans, "scans", "Scan")
+    if not scans:
+        raise ParameterError("scans must hold at least one Scan (a run without scans has "
+                             "nothing to judge), got an empty sequence")
+    for k, scan in enumerate(scans):
+        if not (hasattr(scan, "time") and hasattr(scan, "origins")):
+            raise ParameterError(f"scans must be Scans (time, origins), got "
+                                 f"{type(scan).__name__} {scan!r:.60} at index {k}")  # fmt: skip
+        check_real(scan.time, f"scans[{k}].time")
+        check_integer_array(scan.origins, f"scans[{k}].origins", ndim=1, minimum=-1)
+    return scans
+
+
+def _check_occlusion(t_before, t_after, n_vehicles, n_last):
+    """The verdicts' numbers: finite times ``t_before <= t_after``, counts >= 1."""
+    t_before = check_real(t_before, "t_before")
+    t_after = check_real(t_after, "t_after")
+    if not t_before <= t_after:
+        raise ParameterError(f"t_before must be <= t_after ({t_after!r}), got {t_before!r}")
+    if n_vehicles is not None:
+        n_vehicles = check_integer(n_vehicles, "n_vehicles", minimum=1)
+    return t_before, t_after, n_vehicles, check_integer(n_last, "n_last", minimum=1)
+
+
 def detection_holders(tracks, scans):
     """``{(scan index, row): track_id}``: the measurements the ``tracks`` took, by scan.
 
     ``tracks`` are the track nodes of one hypothesis (each the last node of its chain);
     ``scans`` the scans they were built from (a track's node times are scan times).
     """
+    tracks, scans = _check_tracks(tracks), _check_scans(scans)
     index = {float(scan.time): k for k, scan in enumerate(scans)}
     held = {}
     for node in tracks:
@@ -422,10 +525,9 @@ def history_verdict(tracks, scans, *, t_before, t_after, n_vehicles=None, n_last
     ...                 t_before=2.0, t_after=2.0, n_last=2).verdict
     'swapped'
     """
-    if isinstance(n_last, bool) or not isinstance(n_last, (int, np.integer)) or n_last < 1:
-        raise ValueError(f"n_last must be an integer >= 1, got {n_last!r}")
-    if not t_before <= t_after:
-        raise ValueError(f"t_before must be <= t_after ({t_after!r}), got {t_before!r}")
+    t_before, t_after, n_vehicles, n_last = _check_occlusion(t_before, t_after, n_vehicles,
+                                                             n_last)
+    tracks, scans = _check_tracks(tracks), _check_scans(scans)
     held = detection_holders(tracks, scans)
     if n_vehicles is None:
         n_vehicles = 1 + max((int(np.max(s.origins)) for s in scans if len(s.origins)),
@@ -475,11 +577,9 @@ class HistoryJudge:
     """
 
     def __init__(self, scans, *, t_before, t_after, n_vehicles=None, n_last=5):
-        if isinstance(n_last, bool) or not isinstance(n_last, (int, np.integer)) or n_last < 1:
-            raise ValueError(f"n_last must be an integer >= 1, got {n_last!r}")
-        if not t_before <= t_after:
-            raise ValueError(f"t_before must be <= t_after ({t_after!r}), got {t_before!r}")
-        self.scans = list(scans)
+        t_before, t_after, n_vehicles, n_last = _check_occlusion(t_before, t_after, n_vehicles,
+                                                                 n_last)
+        self.scans = _check_scans(scans)
         self.n_last = int(n_last)
         self._index = {float(s.time): k for k, s in enumerate(self.scans)}
         self._origins = [np.asarray(s.origins).tolist() for s in self.scans]
@@ -532,8 +632,9 @@ class HistoryJudge:
 
         ``k`` is a scan index (default the last scan); the tracks' nodes must not be newer.
         """
-        k = len(self.scans) - 1 if k is None else int(k)
-        summaries = [(int(nd.track_id), self._summary(nd)) for nd in tracks]
+        k = len(self.scans) - 1 if k is None else check_integer(
+            k, "k", minimum=0, maximum=len(self.scans) - 1)
+        summaries = [(int(nd.track_id), self._summary(nd)) for nd in _check_tracks(tracks)]
         before, after = [], []
         for v in range(self.n_vehicles):
             pre = self._pre[v]
