@@ -107,7 +107,8 @@ def test_collapse_matches_a_sampled_mixture_batched():
     np.testing.assert_array_equal(P2, P)
 
 
-@pytest.mark.parametrize("bad", [np.inf, "1", None])
-def test_stopped_mode_rejects_non_numbers(bad):
-    with pytest.raises(ValueError, match=f"go_time must be a finite number > 0, got {bad!r}"):
+@pytest.mark.parametrize(("bad", "got"), [(np.inf, "inf"), ("1", "str '1'"),
+                                          (None, "NoneType None")])
+def test_stopped_mode_rejects_non_numbers(bad, got):
+    with pytest.raises(ValueError, match=f"^go_time must be a finite number > 0, got {got}$"):
         StoppedMode(go_time=bad)

@@ -50,6 +50,7 @@ from topotrack._validation import (
     ParameterError,
     check_array,
     check_bool,
+    check_increasing,
     check_integer,
     check_real,
 )
@@ -195,10 +196,10 @@ class WindowSmoother:
         from .smoother import smooth_node_windows, smooth_nodes
 
         if all(hasattr(nd, "block") and nd.block.cov is not None for nd in nodes):
-            return [(times, track_speeds(means)) for times, means in
+            return [(times, _speeds(means)) for times, means in
                     smooth_node_windows(nodes, window, self.motion,
                                         filter_motion=self.filter_motion)]
-        return [(history.times, track_speeds(smoothed.means))
+        return [(history.times, _speeds(smoothed.means))
                 for history, smoothed in smooth_nodes(nodes, window, self.motion,
                                                       filter_motion=self.filter_motion,
                                                       check=False)]
@@ -208,7 +209,7 @@ class WindowSmoother:
         from .smoother import smooth_batch
 
         s = smooth_batch(dt, means, covariances, self.motion, filter_motion=self.filter_motion)
-        return track_speeds(s.means)
+        return _speeds(s.means)
 
 
 # ----------------------------------------------------------------- speeds
@@ -220,10 +221,15 @@ def track_speeds(states):
     >>> track_speeds(np.array([[0.0, 0.0, 3.0, 4.0], [1.0, 1.0, 0.0, 0.0]]))
     array([5., 0.])
     """
-    s = np.asarray(states, dtype=float)
+    s = check_array(states, "states")
     if s.ndim < 1 or s.shape[-1] != 4:
-        raise ValueError(f"states must have shape (..., 4), got {s.shape}")
-    return np.hypot(s[..., 2], s[..., 3])
+        raise ParameterError(f"states must have shape (..., 4), got {s.shape}")
+    return _speeds(s)
+
+
+def _speeds(states):
+    """:func:`track_speeds` without the checks, for the term's own estimates."""
+    return np.hypot(states[..., 2], states[..., 3])
 
 
 def window_speeds(times, states, *, window, n_samples):
@@ -259,7 +265,7 @@ def window_speeds(times, states, *, window, n_samples):
     ValueError: window (3.0 s) must not be longer than the track history, which spans 2.0 s
     """
     window, n_samples = _check_window(window, n_samples)
-    times = check_array(times, "times", ndim=1)
+    times = check_increasing(times, "times", min_size=0)
     states = check_array(states, "states")
     if states.shape != (times.size, 4):
         raise ValueError(
@@ -277,7 +283,7 @@ def window_speeds(times, states, *, window, n_samples):
             f"{n_samples} samples of the model's window: the tracker's frame rate does not "
             "match the model's"
         )
-    return track_speeds(states[-n_samples:])
+    return _speeds(states[-n_samples:])
 
 
 def _spans(node, window):
@@ -471,9 +477,22 @@ class BehaviorTerm(ScoreTerm):
         return np.interp(grid, times, speeds)
 
     def step(self, posterior, times, states):
-        """``(llr, new posterior)`` for one window of filtered (unsmoothed) states."""
-        times = check_array(times, "times", ndim=1)
-        s = track_speeds(states)
+        """``(llr, new posterior)`` for one window of filtered (unsmoothed) states.
+
+        ``posterior`` (2,) are the probabilities of (normal, speeder) before it (summing to
+        1); ``times`` (w,) strictly increasing, spanning the window; ``states`` (w, 4) the
+        track's estimates then, finite.
+        """
+        posterior = check_array(posterior, "posterior", shape=(2,), minimum=0.0, maximum=1.0)
+        if not np.isclose(posterior.sum(), 1.0):
+            raise ParameterError(f"posterior must be 2 probabilities summing to 1, got "
+                                 f"{posterior.tolist()!r}")  # fmt: skip
+        times = check_increasing(times, "times", min_size=0)
+        states = check_array(states, "states")
+        if states.shape != (times.size, 4):
+            raise ParameterError(f"states must have shape ({times.size}, 4) (one row per time "
+                                 f"of times), got shape {states.shape}")  # fmt: skip
+        s = _speeds(states)
         if times.size < 2 or times[-1] - times[0] < self.window - 1e-6:
             raise ValueError(f"times must span the window ({self.window:g} s), got "
                              f"{times.size} times")  # fmt: skip
@@ -497,7 +516,7 @@ class BehaviorTerm(ScoreTerm):
                 due.append(c)
                 if self.smoother is None:
                     times, states = node.history(self.window)
-                    speeds.append(self._model_window(times, track_speeds(states)))
+                    speeds.append(self._model_window(times, _speeds(states)))
                 continue
             # not due, or the track is younger than a window: nothing, try again next scan
             out[c] = (0.0, BehaviorState(last, post, False) if updated else state)

@@ -19,6 +19,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from topotrack._validation import check_array, check_instance, check_real
+
 from .srif import InformationState
 from .stopped import ModeStates
 
@@ -56,8 +58,21 @@ class NodeBlock:
 
     @classmethod
     def single(cls, info, mean, modes=None):
-        """A block of one node from an InformationState (or None), its mean and mode states."""
+        """A block of one node from an InformationState (or None), its mean and mode states.
+
+        ``mean`` is the state estimate (n,) (or None), ``modes`` a
+        :class:`~topotrack.tracking.stopped.ModeStates` of one track (or None); all finite.
+        """
         R = z = cov = None
+        if info is not None:
+            check_instance(info, "info", InformationState,
+                           "an InformationState (e.g. from_moments(mean, covariance)) or None")
+        if mean is not None:
+            mean = check_array(mean, "mean", ndim=1, min_size=1)
+        if modes is not None:
+            check_instance(modes, "modes", ModeStates, "a ModeStates (one track's) or None")
+            for name, x in zip(modes._fields, modes, strict=True):
+                check_array(x, f"modes.{name}")
         if info is not None:
             R, z = np.asarray(info.R)[None], np.asarray(info.z)[None]
             known = info.__dict__.get("covariance")
@@ -172,7 +187,11 @@ class TrackNode:
         return None if modes is None else modes.take(self.row)
 
     def history(self, window):
-        """``(times (w,), states (w, 4))`` of the track over the last ``window`` s, oldest first."""
+        """``(times (w,), states (w, 4))`` of the track over the last ``window`` s, oldest first.
+
+        ``window`` is a number >= 0 of seconds (``inf``: the whole history).
+        """
+        window = check_real(window, "window", minimum=0.0, allow_inf=True)
         times, states = [], []
         node = self
         while node is not None and node.time >= self.time - window - 1e-9:

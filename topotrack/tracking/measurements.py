@@ -6,7 +6,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from topotrack._validation import check_seed
+from topotrack._validation import (
+    ParameterError,
+    check_array,
+    check_integer_array,
+    check_seed,
+)
 
 from .contracts import MeasurementModel, check_part
 
@@ -14,6 +19,9 @@ __all__ = ["CLUTTER", "Scan", "simulate_scans"]
 
 CLUTTER = -1
 """Origin label of a false alarm."""
+
+MAX_FRAMES = 10**7
+"""The most frames :func:`simulate_scans` makes (``sensor.frame_rate`` times the truth's span)."""
 
 
 @dataclass(frozen=True, eq=False)
@@ -48,8 +56,9 @@ class Scan:
 
 
 def _check_truth(times, positions):
-    times = np.asarray(times, dtype=float)
-    positions = np.asarray(positions, dtype=float)
+    # real numbers (a str, bool or object array is refused, not cast); finite below
+    times = check_array(times, "times", allow_nan=True, allow_inf=True)
+    positions = check_array(positions, "positions", allow_nan=True, allow_inf=True)
     if times.ndim != 1 or times.size < 2:
         raise ValueError(f"times must be a 1-D array of length >= 2, got shape {times.shape}")
     if not np.all(np.isfinite(times)) or np.any(np.diff(times) <= 0):
@@ -124,32 +133,45 @@ def simulate_scans(
     n_targets = positions.shape[0]
     with_types = type_confusion is not None
     if with_types:
-        C = np.asarray(type_confusion, dtype=float)
-        types = np.asarray(target_types, dtype=int)
-        if C.ndim != 2 or np.any(C < 0) or not np.allclose(C.sum(axis=1), 1.0):
-            raise ValueError("type_confusion must be a 2-D array of probability rows")
-        if types.shape != (n_targets,) or types.min() < 0 or types.max() >= C.shape[0]:
-            raise ValueError(
+        C = check_array(type_confusion, "type_confusion")
+        if C.ndim != 2 or C.size == 0 or np.any(C < 0) or not np.allclose(C.sum(axis=1), 1.0):
+            raise ParameterError("type_confusion must be a 2-D array of probability rows")
+        if target_types is None:
+            raise ParameterError("target_types must be given with type_confusion (the true "
+                                 "type of each vehicle), got None")
+        types = check_integer_array(target_types, "target_types")
+        if types.shape != (n_targets,) or (n_targets and (types.min() < 0 or
+                                                          types.max() >= C.shape[0])):
+            raise ParameterError(
                 f"target_types must be {n_targets} integers in [0, {C.shape[0]}), got {types!r}"
             )
         if false_target_features is None:
             fa = np.full(C.shape[1], 1.0 / C.shape[1])
         else:
-            fa = np.asarray(false_target_features, dtype=float)
+            fa = check_array(false_target_features, "false_target_features")
             if fa.shape != (C.shape[1],) or np.any(fa < 0) or not np.isclose(fa.sum(), 1.0):
-                raise ValueError(
+                raise ParameterError(
                     f"false_target_features must be {C.shape[1]} probabilities summing to 1"
                 )
-    n_frames = int(np.floor((times[-1] - times[0]) * sensor.frame_rate + 1e-9)) + 1
+    span = (times[-1] - times[0]) * sensor.frame_rate
+    if not span < MAX_FRAMES:
+        raise ParameterError(
+            f"sensor.frame_rate and times must give at most MAX_FRAMES = {MAX_FRAMES:g} frames, "
+            f"got {sensor.frame_rate!r} frames per second over {times[-1] - times[0]:g} s"
+        )
+    n_frames = int(np.floor(span + 1e-9)) + 1
     frame_times = times[0] + np.arange(n_frames) / sensor.frame_rate
     velocities = np.gradient(positions[:, :, :2], times, axis=1)
-    # every frame's truth at once: (n_frames, n_targets, columns)
-    at = np.stack([np.stack([np.interp(frame_times, times, positions[i, :, c])
-                             for c in range(positions.shape[2])], axis=-1)
-                   for i in range(n_targets)], axis=1)
-    speed = np.stack([np.hypot(np.interp(frame_times, times, velocities[i, :, 0]),
-                               np.interp(frame_times, times, velocities[i, :, 1]))
-                      for i in range(n_targets)], axis=1)
+    # every frame's truth at once: (n_frames, n_targets, columns); no targets: clutter only
+    at = np.empty((n_frames, 0, positions.shape[2]))
+    speed = np.empty((n_frames, 0))
+    if n_targets:
+        at = np.stack([np.stack([np.interp(frame_times, times, positions[i, :, c])
+                                 for c in range(positions.shape[2])], axis=-1)
+                       for i in range(n_targets)], axis=1)
+        speed = np.stack([np.hypot(np.interp(frame_times, times, velocities[i, :, 0]),
+                                   np.interp(frame_times, times, velocities[i, :, 1]))
+                          for i in range(n_targets)], axis=1)
     scans = []
     for f, t in enumerate(frame_times):
         p = at[f]

@@ -9,7 +9,7 @@ import math
 import numpy as np
 from scipy.optimize import linear_sum_assignment
 
-from topotrack._validation import check_integer
+from topotrack._validation import ParameterError, check_array, check_integer
 
 __all__ = ["ENUMERATE_LIMIT", "k_best_assignments"]
 
@@ -51,6 +51,7 @@ def k_best_assignments(cost, k):
     Parameters
     ----------
     cost : (n, m) array
+        Real numbers; ``inf`` forbids a pair (no NaN, no ``-inf``).
     k : int
         At least 1.
 
@@ -66,11 +67,12 @@ def k_best_assignments(cost, k):
     >>> [(c, a.tolist()) for c, a in k_best_assignments(C, 3)]
     [(4.0, [1, 0]), (5.0, [0, 1])]
     """
-    C = np.array(cost, dtype=float)
+    C = np.array(check_array(cost, "cost", allow_nan=True, allow_inf=True))  # a copy
     if C.ndim != 2 or C.shape[0] > C.shape[1]:
-        raise ValueError(f"cost must be a 2-D array with rows <= columns, got shape {C.shape}")
+        raise ParameterError(f"cost must be a 2-D array with rows <= columns, got shape "
+                             f"{C.shape}")  # fmt: skip
     if np.any(np.isnan(C)) or np.any(C == -np.inf):
-        raise ValueError("cost must not contain NaN or -inf")
+        raise ParameterError("cost must not contain NaN or -inf")
     k = check_integer(k, "k", minimum=1)
     n = C.shape[0]
     if n == 0:

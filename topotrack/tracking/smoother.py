@@ -95,7 +95,7 @@ from typing import NamedTuple
 import numpy as np
 from numba import njit
 
-from topotrack._validation import ParameterError, check_array, check_increasing
+from topotrack._validation import ParameterError, check_array, check_bool, check_increasing
 
 from . import srif
 
@@ -242,8 +242,9 @@ def history_moments(node, window):
 
 def _check_moments(means, covariances, batched):
     """``means`` ([m,] w, n) and ``covariances`` ([m,] w, n, n) as float arrays, checked."""
-    means = np.asarray(means, dtype=float)
-    covs = np.asarray(covariances, dtype=float)
+    # real numbers (a str, bool or object array is refused, not cast); finite below
+    means = check_array(means, "means", allow_nan=True, allow_inf=True)
+    covs = check_array(covariances, "covariances", allow_nan=True, allow_inf=True)
     ndim = 3 if batched else 2
     if means.ndim != ndim or means.shape[-2] < 1 or means.shape[-1] < 1:
         shape = "(m, w, n)" if batched else "(w, n)"
@@ -290,7 +291,7 @@ def _step_matrices(motion, dts, n):
 
 
 def _check_times(times, w):
-    times = np.asarray(times, dtype=float)
+    times = check_array(times, "times", allow_nan=True, allow_inf=True)
     if times.shape != (w,):
         raise ValueError(f"times must have shape ({w},) for {w} estimates, got {times.shape}")
     if not np.all(np.isfinite(times)) or np.any(np.diff(times) <= 0):
@@ -725,6 +726,10 @@ def smooth_nodes(nodes, window, motion, *, filter_motion=None, check=True):
     ...                                                          ConstantVelocity())]
     [(3, (3, 4)), (3, (3, 4))]
     """
+    check = check_bool(check, "check")
+    if isinstance(nodes, (str, bytes)) or not hasattr(nodes, "__iter__"):
+        raise ParameterError(f"nodes must be a sequence of TrackNode, got {type(nodes).__name__} "
+                             f"{nodes!r:.60}")  # fmt: skip
     if check:
         _check_motion(motion, 4)
         if filter_motion is not None:

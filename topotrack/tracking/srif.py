@@ -91,6 +91,13 @@ def stacked_covariances(states):
     The computed ones are kept on their states, as :attr:`InformationState.covariance`
     keeps its value.
     """
+    if isinstance(states, (str, bytes)) or not hasattr(states, "__len__"):
+        raise ParameterError(f"states must be a list of InformationState, got "
+                             f"{type(states).__name__} {states!r:.60}")  # fmt: skip
+    for i, state in enumerate(states):
+        if not isinstance(state, InformationState):
+            raise ParameterError(f"states must be InformationStates, got "
+                                 f"{type(state).__name__} {state!r:.60} at index {i}")
     n = len(states[0].z) if states else 0
     out = np.empty((len(states), n, n))
     todo = []
@@ -122,7 +129,10 @@ def _check_state(state, name="state"):
 def _check_pairs(R, z):
     """A stack of pairs: ``R`` (N, n, n) upper triangular, ``z`` (N, n), all finite."""
     R = check_triangular(R, "R", ndim=3)
-    z = check_array(z, "z", shape=R.shape[:2])
+    z = check_array(z, "z", ndim=2)
+    if z.shape != R.shape[:2]:
+        raise ParameterError(f"z must have shape {R.shape[:2]} (one row per R of shape "
+                             f"{R.shape}), got shape {z.shape}")  # fmt: skip
     return R, z
 
 
@@ -235,12 +245,14 @@ def _check_measurement(y, L, m_expected=None):
     y = check_array(y, "measurement", ndim=1)
     if m_expected is not None and y.size != m_expected:
         raise ParameterError(
-            f"measurement must be a vector of length {m_expected}, got shape {y.shape}"
+            f"measurement must be a vector of length {m_expected} (the rows of "
+            f"measurement_matrix), got shape {y.shape}"
         )
     L = check_array(L, "noise_cholesky")
     if L.shape != (y.size, y.size):
         raise ParameterError(
-            f"noise_cholesky must have shape ({y.size}, {y.size}), got shape {L.shape}"
+            f"noise_cholesky must have shape ({y.size}, {y.size}) for a measurement of shape "
+            f"{y.shape}, got shape {L.shape}"
         )
     return y, check_triangular(L, "noise_cholesky", lower=True)
 
@@ -356,6 +368,7 @@ def update_nonlinear(
     iterations : int
     """
     _check_state(state)
+    _check_functions(measurement_function, jacobian, residual)
     y, L = _check_measurement(measurement, noise_cholesky)
     max_iterations = check_integer(max_iterations, "max_iterations", minimum=1)
     tolerance = check_real(tolerance, "tolerance", minimum=0.0)
@@ -387,6 +400,15 @@ def update_nonlinear(
     return post, _log_likelihood(state, post, L, e2), it
 
 
+def _check_functions(measurement_function, jacobian, residual):
+    """The measurement model's functions: callables (``residual`` may be None)."""
+    for name, f in (("measurement_function", measurement_function), ("jacobian", jacobian),
+                    ("residual", residual)):
+        if not callable(f) and not (name == "residual" and f is None):
+            raise ParameterError(f"{name} must be a function (callable), got "
+                                 f"{type(f).__name__} {f!r:.60}")  # fmt: skip
+
+
 def _triangularize_batch(A):
     """:func:`_triangularize` over a stack (N, rows, cols) of matrices (compiled Householder)."""
     return _kernels.triangularize(np.ascontiguousarray(A, dtype=float))
@@ -414,7 +436,11 @@ def predict_factors(transition, noise_covariance):
 
 
 def predict_batch_factored(R, z, transition_inverse, noise_root):
-    """:func:`predict_batch` from :func:`predict_factors`' ``(F^{-1}, R_w)``."""
+    """:func:`predict_batch` from :func:`predict_factors`' ``(F^{-1}, R_w)``.
+
+    The factors are taken as :func:`predict_factors` made them (checked there: the filter
+    calls this for every time step of every scan with its own).
+    """
     R, z = _check_pairs(R, z)
     N, n = z.shape
     RFinv = R @ transition_inverse
@@ -459,6 +485,7 @@ def update_nonlinear_batch(
     iterations : (N,) int
     """
     R, z = _check_pairs(R, z)
+    _check_functions(measurement_function, jacobian, residual)
     L = check_triangular(noise_cholesky, "noise_cholesky", lower=True, ndim=2)
     N, n = z.shape
     m = L.shape[0]

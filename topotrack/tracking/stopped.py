@@ -63,7 +63,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from topotrack._validation import ParameterError, check_array
+from topotrack._validation import ParameterError, check_array, check_bool, check_positive
 
 __all__ = ["ModeStates", "StoppedMode", "collapse"]
 
@@ -123,18 +123,15 @@ class StoppedMode:
 
     def __init__(self, *, stop_time=20.0, go_time=20.0, speed_sigma=0.2, position_noise=0.01,
                  max_deceleration=8.0, stop_speed=2.0):
-        for name, v in (("stop_time", stop_time), ("go_time", go_time),
-                        ("speed_sigma", speed_sigma), ("position_noise", position_noise),
-                        ("max_deceleration", max_deceleration), ("stop_speed", stop_speed)):
-            if isinstance(v, bool) or not isinstance(v, (int, float, np.number)) \
-                    or not np.isfinite(v) or v <= 0:
-                raise ValueError(f"{name} must be a finite number > 0, got {v!r}")
-        self.stop_time = float(stop_time)
-        self.go_time = float(go_time)
-        self.speed_sigma = float(speed_sigma)
-        self.position_noise = float(position_noise)
-        self.max_deceleration = float(max_deceleration)
-        self.stop_speed = float(stop_speed)
+        self.stop_time = check_positive(stop_time, "stop_time")
+        self.go_time = check_positive(go_time, "go_time")
+        self.speed_sigma = check_positive(speed_sigma, "speed_sigma")
+        if not np.isfinite(self.speed_sigma * self.speed_sigma):
+            raise ParameterError(f"speed_sigma must have a finite square (the stopped mode's "
+                                 f"velocity variance), at most 1e154 m/s, got {speed_sigma!r}")
+        self.position_noise = check_positive(position_noise, "position_noise")
+        self.max_deceleration = check_positive(max_deceleration, "max_deceleration")
+        self.stop_speed = check_positive(stop_speed, "stop_speed")
 
     def switch(self, dt):
         """``(pi_ms, pi_sm)``: probabilities of stopping and of leaving within ``dt`` (>= 0) s."""
@@ -213,9 +210,12 @@ def collapse(weight, mean_a, cov_a, mean_b, cov_b, *, check=True):
     >>> float(m[0, 0]), float(P[0, 0, 0])
     (1.0, 2.0)
     """
-    if check:
+    if check_bool(check, "check"):
         w = check_array(weight, "weight", ndim=1, minimum=0.0, maximum=1.0)
-        mean_a = check_array(mean_a, "mean_a", shape=(w.size, None))
+        mean_a = check_array(mean_a, "mean_a", ndim=2)
+        if mean_a.shape[0] != w.size:
+            raise ParameterError(f"mean_a must have one row per weight ({w.size}), got shape "
+                                 f"{mean_a.shape}")  # fmt: skip
         mean_b = check_array(mean_b, "mean_b", shape=mean_a.shape)
         cov_a = check_array(cov_a, "cov_a", shape=mean_a.shape + mean_a.shape[1:])
         cov_b = check_array(cov_b, "cov_b", shape=cov_a.shape)

@@ -6,9 +6,28 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from topotrack._validation import check_array, check_positive, check_real
+from topotrack._validation import ParameterError, check_array, check_positive, check_real
 
 __all__ = ["Truth", "crossing_truth", "stop_and_go_truth"]
+
+MAX_SAMPLES = 10**7
+"""The most truth samples (``duration / dt + 1``) a synthetic truth may have."""
+
+
+def _sample_times(duration, dt, names, got):
+    """``0, dt, ..., duration``: at least two samples (``dt <= duration``), at most
+    :data:`MAX_SAMPLES`; ``names`` are the parameters that set the duration, ``got`` their
+    values."""
+    if dt > duration:
+        raise ParameterError(f"dt must be at most the duration ({duration:g} s: at least two "
+                             f"samples), got {dt!r}")  # fmt: skip
+    if duration / dt + 1 > MAX_SAMPLES:
+        raise ParameterError(
+            f"{names} must give at most MAX_SAMPLES = {MAX_SAMPLES:g} samples at dt = {dt:g} s "
+            f"(a duration of at most {dt * (MAX_SAMPLES - 1):g} s), got {got}: "
+            f"{duration:g} s"
+        )
+    return np.arange(0.0, duration + dt / 2, dt)
 
 
 @dataclass(frozen=True, eq=False)
@@ -47,7 +66,7 @@ def crossing_truth(*, speed=10.0, angle=np.pi / 2, duration=30.0, dt=0.1, offset
     duration = check_positive(duration, "duration")
     dt = check_positive(dt, "dt")
     offset = check_real(offset, "offset")
-    times = np.arange(0.0, duration + dt / 2, dt)
+    times = _sample_times(duration, dt, "duration", f"duration={duration!r}")
     s = speed * (times - duration / 2)
     d1 = np.array([np.cos(angle), np.sin(angle)])
     n1 = np.array([-d1[1], d1[0]])
@@ -85,7 +104,9 @@ def stop_and_go_truth(
         profiles.append((v, t0, t_brake, d_brake))
     t_stop_end = max(t0 + tb for _, t0, tb, _ in profiles) + stop
     duration = t_stop_end + max(tb for _, _, tb, _ in profiles) + approach / min(speeds)
-    times = np.arange(0.0, duration + dt / 2, dt)
+    times = _sample_times(duration, dt, "speeds, stop, decel and approach",
+                          f"speeds={speeds.tolist()!r:.40}, stop={stop!r}, decel={decel!r}, "
+                          f"approach={approach!r}")
     positions = []
     for i, (v, t0, tb, db) in enumerate(profiles):
         x = np.empty_like(times)
