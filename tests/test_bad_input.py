@@ -959,3 +959,243 @@ def test_a_flag_is_true_or_false_not_a_truthy_string():
     with pytest.raises(ValueError, match=r"^values must hold real numbers, got an array of "
                                          r"dtype <U3$"):
         stability_curve(["1.0", "2.0", "1.5"], [0.1])
+
+
+# ------------------------ the tracker: what the fuzz reached in topotrack.tracking (issue 26)
+
+
+def _tracker_bits():
+    from topotrack.tracking import CartesianSensor, RangeBearingSensor, Scan, crossing_truth
+
+    sensor = AirborneEOSensor()
+    scan = Scan(time=0.5, measurements=np.array([[np.pi, -0.6]]), origins=np.array([0]),
+                volume=0.05)
+    return NS(sensor=sensor, cartesian=CartesianSensor(), radar=RangeBearingSensor(), scan=scan,
+              states=np.array([[10.0, -20.0, 5.0, 0.0], [-50.0, 30.0, 0.0, 2.0]]),
+              mht=MultipleHypothesisTracker(sensor=sensor, motion=ConstantVelocity()),
+              truth=crossing_truth(duration=4.0, dt=0.5), Scan=Scan)
+
+
+def _tracker_boundary_calls():
+    """The tracker's public boundary: each scan as it enters, and the sensors' times."""
+    b = _tracker_bits()
+
+    def scan(**fields):
+        return b.Scan(**{"time": 0.5, "measurements": b.scan.measurements,
+                         "origins": b.scan.origins, "volume": 0.05, **fields})
+
+    return [
+        # not a scan: an AttributeError inside step; a str time was parsed, a str or bool
+        # measurement array cast to numbers (the bools became elevations of +1 rad)
+        (lambda: b.mht.step(None), r"^scan must be a Scan \(time, measurements, volume\), got "
+                                   r"NoneType None without time, measurements, volume$"),
+        (lambda: b.mht.step(scan(time="0.5")), r"^scan.time must be a finite number, got "
+                                               r"str '0.5'$"),
+        (lambda: b.mht.step(scan(measurements=b.scan.measurements.astype(str))),
+         r"^scan.measurements must hold real numbers, got an array of dtype <U"),
+        (lambda: b.mht.step(scan(measurements=np.ones((1, 2), bool))),
+         r"^scan.measurements must hold real numbers, got an array of dtype bool$"),
+        (lambda: b.mht.run(None), r"^scans must be a sequence of Scan, got NoneType None$"),
+        # the sensors' times: NaN was taken (the planar sensors ignored it, the EO sensor
+        # returned NaN boxes and volumes and leaked NumPy's OverflowError from its clutter)
+        (lambda: b.cartesian.measure(b.states, np.nan), r"^t must be a finite number, got nan$"),
+        (lambda: b.radar.volume("0"), r"^t must be a finite number, got str '0'$"),
+        (lambda: b.sensor.footprint_box(np.nan), r"^t must be a finite number, got nan$"),
+        (lambda: b.sensor.volume(np.inf), r"^t must be a finite number, got inf$"),
+        (lambda: b.sensor.sample_clutter(np.nan, np.random.default_rng(0)),
+         r"^t must be a finite number, got nan$"),
+        (lambda: b.sensor.measure_points(np.array([[np.nan, 0.0]]), 0.0),
+         r"^xy must hold finite numbers, got nan at index \(0, 0\)$"),
+        # an AttributeError and a TypeError from inside
+        (lambda: b.sensor.sample_clutter(0.0, None), r"^rng must be a numpy.random.Generator"),
+        (lambda: b.sensor.back_project(b.sensor.measure(b.states, 0.0), 0.0, iterations=2.5),
+         r"^iterations must be an integer >= 1, got float 2.5$"),
+    ]
+
+
+@pytest.mark.parametrize("k", range(13))
+def test_the_tracker_checks_each_scan_and_time_where_it_enters(k):
+    call, match = _tracker_boundary_calls()[k]
+    with pytest.raises(ValueError, match=match):
+        call()
+
+
+def _tracker_constructor_calls():
+    """Parts that were built and broke later, or took a number and dropped it."""
+    from topotrack.tracking import (
+        CartesianSensor,
+        MultiRateTerm,
+        RangeBearingSensor,
+        StoppedMode,
+        TrackManagement,
+        TypeTerm,
+        build_tracker,
+    )
+    from topotrack.tracking.contracts import MotionModel, check_part
+
+    sensor = AirborneEOSensor()
+    return [
+        # a scene the sensor cannot see: every scan's volume was 0 (refused by the tracker
+        # only at its first scan), or every measurement looked up
+        (lambda: AirborneEOSensor(orbit_radius=1e300),
+         r"^orbit_radius, altitude, center and footprint_half_width must give a footprint of "
+         r"nonzero angular size .* a volume of 0.0 rad\^2$"),
+        (lambda: AirborneEOSensor(terrain=PlanarTerrain(height0=5000.0)),
+         r"^terrain must lie below the platform's altitude \(3000 m\) over the footprint"),
+        (lambda: RangeBearingSensor(position=(1e300, 0.0)),
+         r"^position, center and footprint_half_width must give a bearing-range box of "
+         r"nonzero size"),
+        # volume() was Python's OverflowError; the noise covariance overflowed in the filter
+        (lambda: CartesianSensor(footprint_half_width=1e300),
+         r"^footprint_half_width must give a footprint whose area \(2 w\)\^2 is a finite "
+         r"number > 0"),
+        (lambda: RangeBearingSensor(sigma_range=1e300),
+         r"^sigma_range must have a finite square"),
+        # a ZeroDivisionError in the compiled births at the first scan; an OverflowError when
+        # the filter asked the stopped mode for its mean P_D
+        (lambda: TrackManagement(initial_speed_sigma=1e300),
+         r"^initial_speed_sigma must be a finite number in \[1e-150, 1e\+150\], got 1e\+300$"),
+        (lambda: StoppedMode(speed_sigma=1e300), r"^speed_sigma must have a finite square"),
+        # build_tracker dropped update_interval without a behavior model (NaN included)
+        (lambda: build_tracker(sensor, update_interval=np.nan),
+         r"^update_interval must be a finite number > 0, got nan$"),
+        (lambda: build_tracker(sensor, update_interval=2.0),
+         r"^update_interval must not be given without a behavior model"),
+        (lambda: build_tracker(sensor, terms=None),
+         r"^terms must be a sequence of ScoreTerm, got NoneType None$"),
+        # a str confusion matrix was parsed, an empty one divided by zero, a bool was a number
+        (lambda: TypeTerm(confusion=np.array([["0.9", "0.1"], ["0.2", "0.8"]])),
+         r"^confusion must hold real numbers, got an array of dtype <U3$"),
+        (lambda: TypeTerm(confusion=np.zeros((0, 2))),
+         r"^confusion must be a 2-D array of probability rows"),
+        (lambda: MultiRateTerm(update_interval=True, window=10.0),
+         r"^update_interval must be a finite number > 0, got bool True$"),
+        # the contract check: an AttributeError, and a name that was not one
+        (lambda: check_part(ConstantVelocity(), None, "motion"),
+         r"^protocol must be a contract \(a typing.Protocol class such as MotionModel\)"),
+        (lambda: check_part(ConstantVelocity(), MotionModel, 42),
+         r"^name must be the parameter's name \(a non-empty str\), got int 42$"),
+        (lambda: TrackManagement().birth_log_ratio(0),
+         r"^clutter_rate must be a finite number > 0, got 0$"),
+    ]
+
+
+@pytest.mark.parametrize("k", range(16))
+def test_the_tracker_parts_refuse_what_would_break_them_later(k):
+    call, match = _tracker_constructor_calls()[k]
+    with pytest.raises(ValueError, match=match):
+        call()
+
+
+def test_a_tracker_on_an_extreme_detection_speed_scale_has_its_limit():
+    # v_ref = 1e300 was an OverflowError in expected() and NaN hypothesis probabilities in
+    # the compiled pass; the limit is P_D = p_min at every speed (p_max as v_ref -> 0)
+    from topotrack.tracking import build_tracker, crossing_truth, simulate_scans
+
+    big, small = SpeedDetectionModel(v_ref=1e300), SpeedDetectionModel(v_ref=1e-300)
+    assert big.expected([3.0, 4.0], np.eye(2)) == big.p_min == big.pd(30.0)
+    assert small.expected([3.0, 4.0], np.eye(2)) == small.p_max == small.pd(1.0)
+    assert small.expected([0.0, 0.0], np.zeros((2, 2))) == small.p_min  # surely standing
+    # just outside the closed form's range, the other form agrees with it just inside
+    mu, S = np.array([1e150, -2e150]), np.diag([1e299, 4e299])
+    inside, outside = SpeedDetectionModel(v_ref=1e150), SpeedDetectionModel(v_ref=1.01e150)
+    assert outside.expected(mu, S) == pytest.approx(inside.expected(mu, S), rel=0.005)
+    assert inside.p_min < inside.expected(mu, S) < inside.p_max
+    truth = crossing_truth(duration=4.0, dt=0.5, offset=30.0)
+    sensor = AirborneEOSensor(detection=big, clutter_rate=1.0)
+    results = build_tracker(sensor).run(simulate_scans(times=truth.times,
+                                                       positions=truth.positions,
+                                                       sensor=sensor, seed=0))
+    assert all(np.isfinite(p) for r in results for p, _ in r.hypotheses)
+
+
+def _tracker_reader_calls():
+    """What reads the tracker's output: verdicts, metrics, the smoother, the SRIF, Murty."""
+    from topotrack.tracking import crossing_truth, metrics, simulate_scans, srif, stop_and_go_truth
+    from topotrack.tracking.behavior_term import track_speeds, window_speeds
+    from topotrack.tracking.hypotheses import NodeBlock, TrackNode
+    from topotrack.tracking.murty import k_best_assignments
+    from topotrack.tracking.smoother import smooth
+
+    scans = [NS(time=0.0, origins=np.array([0]))]
+    truth = crossing_truth(duration=4.0, dt=0.5)
+    node = TrackNode(track_id=0, time=0.0, info=from_moments(np.zeros(4), np.eye(4)),
+                     mean=np.zeros(4))
+    return [
+        # TypeErrors and an AttributeError from inside; n_vehicles=1e300 ran for ever
+        (lambda: metrics.history_verdict([], scans, t_before=0.0, t_after=0.0, n_vehicles=2.5),
+         r"^n_vehicles must be an integer >= 1, got float 2.5$"),
+        (lambda: metrics.HistoryJudge(scans, t_before=0.0, t_after=0.0, n_vehicles=1e300),
+         r"^n_vehicles must be an integer >= 1, got float 1e\+300$"),
+        (lambda: metrics.HistoryJudge(scans, t_before="0", t_after=0.0),
+         r"^t_before must be a finite number, got str '0'$"),
+        (lambda: metrics.track_history(3.0), r"^node must be a track node \(a TrackNode"),
+        # str truth was parsed; a str distance leaked NumPy's isfinite; "no" was truthy
+        (lambda: metrics.clear_mot_matches(np.zeros((1, 1, 2)).astype(str), [{}],
+                                           max_distance=1.0),
+         r"^truth must hold real numbers, got an array of dtype <U"),
+        (lambda: metrics.idf1(np.zeros((1, 1, 2)), [{}], max_distance="1"),
+         r"^max_distance must be a finite number > 0, got str '1'$"),
+        (lambda: metrics.track_frames([], confirmed_only="no"),
+         r"^confirmed_only must be True or False, got str 'no'$"),
+        (lambda: evaluate_tracking(truth_times=[0.0, 1.0], truth_positions=np.zeros((1, 2, 2)),
+                                   results=None),
+         r"^results must be a sequence of ScanResult, got NoneType None$"),
+        # a NaN track state was scored as a track matching nothing (IDF1 0, RMSE NaN)
+        (lambda: evaluate_tracking(
+            truth_times=[0.0, 1.0], truth_positions=np.zeros((1, 2, 2)),
+            results=[NS(time=0.0, tracks=[NS(track_id=1, state=np.full(4, np.nan),
+                                             confirmed=True)])]),
+         r"^results' track states must hold finite numbers, got nan at index \(0, 0\)$"),
+        # str arrays were parsed as numbers
+        (lambda: smooth([0.0, 1.0], np.zeros((2, 4)).astype(str), np.stack([np.eye(4)] * 2),
+                        ConstantVelocity()), r"^means must hold real numbers"),
+        (lambda: k_best_assignments(np.array([["1", "2"]]), 1),
+         r"^cost must hold real numbers, got an array of dtype <U1$"),
+        (lambda: track_speeds(np.zeros((2, 4)).astype(str)), r"^states must hold real numbers"),
+        (lambda: simulate_scans(times=truth.times.astype(str), positions=truth.positions,
+                                sensor=AirborneEOSensor(), seed=0),
+         r"^times must hold real numbers, got an array of dtype <U"),
+        # TypeErrors and AttributeErrors from inside
+        (lambda: update_nonlinear(STATE, None, lambda x: np.eye(2), [0.0, 0.0], np.eye(2)),
+         r"^measurement_function must be a function \(callable\), got NoneType None$"),
+        (lambda: srif.stacked_covariances(None),
+         r"^states must be a list of InformationState, got NoneType None$"),
+        (lambda: NodeBlock.single(3.0, np.zeros(4)), r"^info must be an InformationState"),
+        (lambda: node.history("1"), r"^window must be a number >= 0, got str '1'$"),
+        (lambda: window_speeds(np.arange(21.0)[::-1] * 0.5, np.zeros((21, 4)), window=10.0,
+                               n_samples=21),
+         r"^times must be strictly increasing, got 9.5 after 10.0 at index 1$"),
+        # NumPy's "Maximum allowed size exceeded", and a truth of one sample
+        (lambda: crossing_truth(duration=1e300),
+         r"^duration must give at most MAX_SAMPLES = 1e\+07 samples at dt = 0.1 s"),
+        (lambda: crossing_truth(duration=4.0, dt=10.0),
+         r"^dt must be at most the duration \(4 s: at least two samples\), got 10.0$"),
+        (lambda: stop_and_go_truth(stop=1e300),
+         r"^speeds, stop, decel and approach must give at most MAX_SAMPLES"),
+        (lambda: simulate_scans(times=truth.times, positions=truth.positions,
+                                sensor=AirborneEOSensor(frame_rate=1e300), seed=0),
+         r"^sensor.frame_rate and times must give at most MAX_FRAMES = 1e\+07 frames"),
+        # named the argument compared with, not the one that was wrong
+        (lambda: collapse(np.zeros(0), np.zeros((3, 4)), np.zeros((3, 4, 4)), np.zeros((3, 4)),
+                          np.zeros((3, 4, 4))),
+         r"^mean_a must have one row per weight \(0\), got shape \(3, 4\)$"),
+    ]
+
+
+@pytest.mark.parametrize("k", range(23))
+def test_what_reads_the_tracker_names_a_bad_argument(k):
+    call, match = _tracker_reader_calls()[k]
+    with pytest.raises(ValueError, match=match):
+        call()
+
+
+def test_a_scene_without_vehicles_is_scans_of_clutter():
+    # was NumPy's "need at least one array to stack"
+    from topotrack.tracking import crossing_truth, simulate_scans
+
+    truth = crossing_truth(duration=4.0, dt=0.5)
+    scans = simulate_scans(times=truth.times, positions=truth.positions[:0],
+                           sensor=AirborneEOSensor(clutter_rate=3.0), seed=0)
+    assert len(scans) == 21 and all((s.origins == -1).all() for s in scans)
+    assert sum(len(s.measurements) for s in scans) > 0
