@@ -22,7 +22,13 @@ How it works:
    call fails, whose example cannot be built, or that takes longer than ``--call-timeout``
    seconds (:data:`SLOW` for the ones that run SUMO) is *not reached*: counted apart and
    listed at the end with the reason (this is how a name that is new, or whose example no
-   longer fits after a change of the API, shows up: the run goes on).
+   longer fits after a change of the API, shows up: the run goes on). A valid call has at
+   least :data:`VALID_TIMEOUT` seconds (the first call of a compiled path compiles it). The
+   tracker's examples are the products of one real scan done part by part
+   (:func:`_last_scan`), its sensors' ground states (:func:`_tracker_calls`).
+   A name in :data:`UNCHECKED` (the tracker's inner per-scan calls, which run unchecked on
+   the arrays it made, and the plain records its steps build and read) gets its valid call
+   only: it counts as reached and ``unchecked``, and is listed with the reason.
 3. Each parameter is then replaced, one at a time, by **bad values** derived from its
    valid value (:func:`mutations`): for a number NaN, +inf, -1, 0, 2.5 where an integer
    was, 1e300, the number as a string, a bool; for an array the array with a NaN, with an
@@ -168,6 +174,12 @@ UNCHECKED = {
         "sensor.AirborneEOSensor", "planar.CartesianSensor", "planar.RangeBearingSensor")],
         _INNER.format("(its filter, in the NumPy path) for every (track, measurement) pair "
                       "of every scan")),
+    **dict.fromkeys([f"tracking.{s}.compiled_model" for s in (
+        "sensor.AirborneEOSensor", "planar.CartesianSensor", "planar.RangeBearingSensor")],
+        _INNER.format("(its filter's compiled pass) at every scan's time")),
+    "tracking.srif.predict_batch_factored": _INNER.format(
+        "(its filter, in the NumPy path) for every time step of every scan, with the factors "
+        "srif.predict_factors made and checked; it checks its stack R, z"),
     **dict.fromkeys(["tracking.sensor.PlanarTerrain.height",
                      "tracking.sensor.PlanarTerrain.gradient",
                      "tracking.stopped.StoppedMode.predict"],
@@ -198,6 +210,9 @@ SLOW = {  # seconds for the valid call and each bad one: these run SUMO or a tra
 }
 
 
+VALID_TIMEOUT = 60.0
+"""Seconds for each valid call at least (the first call of a compiled path compiles it)."""
+
 KNOWN_VALID = {"n_jobs": (-1,)}
 """Values a mutation may produce that are valid for every parameter of that name (joblib's
 ``n_jobs=-1`` is every core: on a loaded machine its workers take longer to start than the
@@ -219,8 +234,9 @@ def _rng():
 def examples():
     """Valid example arguments by parameter name (a guess per name, not per function).
 
-    The tracker's names are looked up defensively (the tracker's API is being refactored):
-    an example that cannot be built is left out, and the names needing it are not reached.
+    The tracker's names are looked up defensively: an example that cannot be built is left
+    out, and the names needing it are not reached (its callables have their own examples in
+    :func:`_tracker_calls`).
     """
     table = _generic_examples()
     try:
@@ -466,7 +482,9 @@ def fuzz_callable(label, function, counts, examples_, timeout, budget, shown, un
                     if p.default is not p.empty}
     except (TypeError, ValueError):
         defaults = {}
-    valid, err = _call(function, (), kwargs, timeout)
+    # the valid call may compile a numba path (its cache is rebuilt after an edit of the
+    # module): it gets a minute, the bad calls their limit
+    valid, err = _call(function, (), kwargs, max(timeout, VALID_TIMEOUT))
     if err is not None:
         counts["not reached"] += 1
         what = "over the time limit" if isinstance(err, Hang) else \
