@@ -1051,9 +1051,14 @@ def _tracker_constructor_calls():
          r"number > 0"),
         (lambda: RangeBearingSensor(sigma_range=1e300),
          r"^sigma_range must have a finite square"),
-        # a ZeroDivisionError in the compiled births at the first scan; an OverflowError when
-        # the filter asked the stopped mode for its mean P_D
+        # a ZeroDivisionError in the compiled births at the first scan (the behavior
+        # training's: an OverflowError); an OverflowError when the filter asked the stopped
+        # mode for its mean P_D
         (lambda: TrackManagement(initial_speed_sigma=1e300),
+         r"^initial_speed_sigma must be a finite number in \[1e-150, 1e\+150\], got 1e\+300$"),
+        (lambda: __import__("topotrack.experiments.behavior_training", fromlist=["x"])
+         .training_filter(np.zeros((2, 4, 2)), np.full((2, 4), 10.0), sensor, ConstantVelocity(),
+                          np.random.default_rng(0), initial_speed_sigma=1e300),
          r"^initial_speed_sigma must be a finite number in \[1e-150, 1e\+150\], got 1e\+300$"),
         (lambda: StoppedMode(speed_sigma=1e300), r"^speed_sigma must have a finite square"),
         # build_tracker dropped update_interval without a behavior model (NaN included)
@@ -1080,7 +1085,7 @@ def _tracker_constructor_calls():
     ]
 
 
-@pytest.mark.parametrize("k", range(16))
+@pytest.mark.parametrize("k", range(17))
 def test_the_tracker_parts_refuse_what_would_break_them_later(k):
     call, match = _tracker_constructor_calls()[k]
     with pytest.raises(ValueError, match=match):

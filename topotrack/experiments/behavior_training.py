@@ -50,7 +50,13 @@ from topotrack.experiments.scenario import (
 )
 from topotrack.tracking.behavior_term import track_speeds
 from topotrack.tracking.contracts import MeasurementModel, MotionModel, check_part
-from topotrack.tracking.filter import TrackStates, TwoModeFilter, birth_information, covariances
+from topotrack.tracking.filter import (
+    INITIAL_SPEED_SIGMA_RANGE,
+    TrackStates,
+    TwoModeFilter,
+    birth_information,
+    covariances,
+)
 from topotrack.tracking.stopped import ModeStates
 
 __all__ = [
@@ -117,7 +123,9 @@ def training_filter(xy, v_true, sensor, motion, rng, initial_speed_sigma=10.0,
     check_part(sensor, MeasurementModel, "sensor")
     check_part(motion, MotionModel, "motion")
     check_generator(rng)
-    initial_speed_sigma = check_positive(initial_speed_sigma, "initial_speed_sigma")
+    initial_speed_sigma = check_real(initial_speed_sigma, "initial_speed_sigma",
+                                     minimum=INITIAL_SPEED_SIGMA_RANGE[0],
+                                     maximum=INITIAL_SPEED_SIGMA_RANGE[1])
     check_integer(max_iterations, "max_iterations", minimum=1)
     return_covariances = check_bool(return_covariances, "return_covariances")
     dt = np.full(N, 1.0 / sensor.frame_rate)

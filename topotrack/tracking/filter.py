@@ -54,6 +54,7 @@ from .srif import predict_batch_factored, predict_factors, update_nonlinear_batc
 from .stopped import ModeStates, StoppedMode, collapse
 
 __all__ = [
+    "INITIAL_SPEED_SIGMA_RANGE",
     "Estimate",
     "Prediction",
     "ScanStep",
@@ -65,6 +66,11 @@ __all__ = [
     "information_from_moments",
     "miss_posterior",
 ]
+
+
+INITIAL_SPEED_SIGMA_RANGE = (1e-150, 1e150)
+"""The range (m/s) of a new track's velocity spread :func:`birth_information` can start from:
+its information :math:`1/\\sigma^2` must be a normal float (1e300 divided by zero)."""
 
 
 def covariances(R):
@@ -85,7 +91,7 @@ def birth_information(sensor, Z, t, initial_speed_sigma):
     The position is the measurement back-projected to the ground (``sensor.back_project``)
     with the information of one measurement, :math:`J^T (L L^T)^{-1} J` with :math:`J` the
     position columns of the sensor's Jacobian there; the velocity is zero with
-    ``initial_speed_sigma`` (m/s) per axis.
+    ``initial_speed_sigma`` (m/s) per axis, in :data:`INITIAL_SPEED_SIGMA_RANGE`.
     """
     xy = sensor.back_project(Z, t)
     x0 = np.column_stack([xy, np.zeros((len(Z), 2))])

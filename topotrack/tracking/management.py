@@ -36,6 +36,7 @@ from topotrack._validation import (
     check_real,
 )
 
+from .filter import INITIAL_SPEED_SIGMA_RANGE
 from .hypotheses import Hypothesis, NodeBlock, TrackNode
 
 __all__ = ["CONFIRM_THRESHOLD", "DELETE_THRESHOLD", "TrackManagement"]
@@ -59,7 +60,8 @@ class TrackManagement:
         Expected new targets per scan; :math:`\\beta_{NT}` = rate / ``scan.volume``.
     initial_speed_sigma : float, default=10.0
         Standard deviation (m/s) of each velocity component of a new track, in
-        [1e-150, 1e150] (its information :math:`1/\\sigma^2` a normal float).
+        :data:`~topotrack.tracking.filter.INITIAL_SPEED_SIGMA_RANGE` ([1e-150, 1e150]: its
+        information :math:`1/\\sigma^2` a normal float).
     confirm_threshold : float, default=CONFIRM_THRESHOLD
     delete_threshold : float, default=DELETE_THRESHOLD
         Below ``confirm_threshold``.
@@ -91,8 +93,9 @@ class TrackManagement:
                  confirm_threshold=CONFIRM_THRESHOLD, delete_threshold=DELETE_THRESHOLD,
                  deletion_drop=15.0, max_hypotheses=10, n_scan=None, merge_threshold=0.0):
         self.birth_rate = check_positive(birth_rate, "birth_rate")
-        self.initial_speed_sigma = check_real(initial_speed_sigma, "initial_speed_sigma",
-                                              minimum=1e-150, maximum=1e150)  # fmt: skip
+        self.initial_speed_sigma = check_real(
+            initial_speed_sigma, "initial_speed_sigma", minimum=INITIAL_SPEED_SIGMA_RANGE[0],
+            maximum=INITIAL_SPEED_SIGMA_RANGE[1])
         self.confirm_threshold = check_real(confirm_threshold, "confirm_threshold")
         self.delete_threshold = check_real(delete_threshold, "delete_threshold")
         if not self.delete_threshold < self.confirm_threshold:
