@@ -1204,3 +1204,17 @@ def test_a_scene_without_vehicles_is_scans_of_clutter():
                            sensor=AirborneEOSensor(clutter_rate=3.0), seed=0)
     assert len(scans) == 21 and all((s.origins == -1).all() for s in scans)
     assert sum(len(s.measurements) for s in scans) > 0
+
+
+def test_tracker_components_names_any_tracker_and_refuses_what_is_none():
+    # None was an AttributeError; a tracker on another sensor than the EO one too (it read
+    # sigma_angle, p_min and v_ref off every sensor)
+    from topotrack.experiments.scenario import tracker_components
+    from topotrack.tracking import CartesianSensor, build_tracker
+
+    with pytest.raises(ValueError, match=r"^mht must be a MultipleHypothesisTracker \(from "
+                                         r"make_tracker or build_tracker\), got NoneType None$"):
+        tracker_components(None)
+    parts = dict(tracker_components(build_tracker(CartesianSensor())))
+    assert parts["sensor"].startswith("CartesianSensor(covariance=")
+    assert parts["detection"] == "ConstantDetection(probability=0.9)"

@@ -24,12 +24,14 @@ from __future__ import annotations
 
 import re
 
+from topotrack._validation import check_instance
 from topotrack.behavior_model import SMOOTHED_READING
 from topotrack.datasets import load_behavior_models
 from topotrack.tracking import (
     AirborneEOSensor,
     BehaviorTerm,
     DampedVelocity,
+    MultipleHypothesisTracker,
     StoppedMode,
     build_tracker,
     srif,
@@ -190,11 +192,17 @@ def tracker_components(mht):
     >>> dict(tracker_components(mht))["motion model"]
     'DampedVelocity(time_constant=3, noise_intensity=20) + StoppedMode'
     """
+    check_instance(mht, "mht", MultipleHypothesisTracker,
+                   "a MultipleHypothesisTracker (from make_tracker or build_tracker)")
     s, m, det = mht.sensor, mht.motion, mht.sensor.detection
+    # the paper's sensor and detection by their numbers; any other part by its repr
+    sensor = (f"{type(s).__name__}(sigma_angle={s.sigma_angle:g}, frame_rate={s.frame_rate:g})"
+              if hasattr(s, "sigma_angle") else repr(s))
+    detection = (f"{type(det).__name__}(p_min={det.p_min:g}, v_ref={det.v_ref:g})"
+                 if hasattr(det, "p_min") and hasattr(det, "v_ref") else repr(det))
     out = [
-        ("sensor", f"{type(s).__name__}(sigma_angle={s.sigma_angle:g}, "
-                   f"frame_rate={s.frame_rate:g})"),
-        ("detection", f"{type(det).__name__}(p_min={det.p_min:g}, v_ref={det.v_ref:g})"),
+        ("sensor", sensor),
+        ("detection", detection),
         ("kinematic estimation", f"{srif.__name__}.{srif.update_nonlinear_batch.__name__} "
                                  "(SRIF, Gauss-Newton)"),
         ("motion model", f"{type(m).__name__}(" + ", ".join(
