@@ -194,12 +194,13 @@ def tracker_components(mht):
     'DampedVelocity(time_constant=3, noise_intensity=20) + StoppedMode'
     """
     check_instance(mht, "mht", MultipleHypothesisTracker,
-                   "a MultipleHypothesisTracker (e.g. from make_tracker)")
+                   "a MultipleHypothesisTracker (from make_tracker or build_tracker)")
     s, m, det = mht.sensor, mht.motion, mht.sensor.detection
+    # the paper's sensor and detection by their numbers; any other part by its repr
     sensor = (f"{type(s).__name__}(sigma_angle={s.sigma_angle:g}, frame_rate={s.frame_rate:g})"
               if hasattr(s, "sigma_angle") else repr(s))
     detection = (f"{type(det).__name__}(p_min={det.p_min:g}, v_ref={det.v_ref:g})"
-                 if hasattr(det, "v_ref") else repr(det))
+                 if hasattr(det, "p_min") and hasattr(det, "v_ref") else repr(det))
     out = [
         ("sensor", sensor),
         ("detection", detection),

@@ -36,19 +36,10 @@ from topotrack._validation import (
     check_real,
 )
 
+from .filter import INITIAL_SPEED_SIGMA_RANGE
 from .hypotheses import Hypothesis, NodeBlock, TrackNode
 
-__all__ = ["CONFIRM_THRESHOLD", "DELETE_THRESHOLD", "MAX_SPEED_SIGMA", "TrackManagement",
-           "check_speed_sigma"]
-
-MAX_SPEED_SIGMA = 1e150
-"""The largest ``initial_speed_sigma`` (m/s): a new track's velocity information is
-``1 / sigma^2``, which must not vanish in floating point."""
-
-
-def check_speed_sigma(value, name="initial_speed_sigma"):
-    """A new track's velocity spread, m/s: a finite number in (0, :data:`MAX_SPEED_SIGMA`]."""
-    return check_real(value, name, minimum=0.0, open_minimum=True, maximum=MAX_SPEED_SIGMA)
+__all__ = ["CONFIRM_THRESHOLD", "DELETE_THRESHOLD", "TrackManagement"]
 
 _TRACK_ID = operator.attrgetter("track_id")
 
@@ -68,7 +59,9 @@ class TrackManagement:
     birth_rate : float, default=0.05
         Expected new targets per scan; :math:`\\beta_{NT}` = rate / ``scan.volume``.
     initial_speed_sigma : float, default=10.0
-        Standard deviation (m/s) of each velocity component of a new track.
+        Standard deviation (m/s) of each velocity component of a new track, in
+        :data:`~topotrack.tracking.filter.INITIAL_SPEED_SIGMA_RANGE` ([1e-150, 1e150]: its
+        information :math:`1/\\sigma^2` a normal float).
     confirm_threshold : float, default=CONFIRM_THRESHOLD
     delete_threshold : float, default=DELETE_THRESHOLD
         Below ``confirm_threshold``.
@@ -100,7 +93,9 @@ class TrackManagement:
                  confirm_threshold=CONFIRM_THRESHOLD, delete_threshold=DELETE_THRESHOLD,
                  deletion_drop=15.0, max_hypotheses=10, n_scan=None, merge_threshold=0.0):
         self.birth_rate = check_positive(birth_rate, "birth_rate")
-        self.initial_speed_sigma = check_speed_sigma(initial_speed_sigma)
+        self.initial_speed_sigma = check_real(
+            initial_speed_sigma, "initial_speed_sigma", minimum=INITIAL_SPEED_SIGMA_RANGE[0],
+            maximum=INITIAL_SPEED_SIGMA_RANGE[1])
         self.confirm_threshold = check_real(confirm_threshold, "confirm_threshold")
         self.delete_threshold = check_real(delete_threshold, "delete_threshold")
         if not self.delete_threshold < self.confirm_threshold:
@@ -118,8 +113,12 @@ class TrackManagement:
 
     # ------------------------------------------------------------------ births
     def birth_log_ratio(self, clutter_rate):
-        """A new track's kinematic score :math:`\\ln(1 + \\beta_{NT} / \\beta_{FA})`."""
-        return float(np.log1p(self.birth_rate / clutter_rate))
+        """A new track's kinematic score :math:`\\ln(1 + \\beta_{NT} / \\beta_{FA})`.
+
+        ``clutter_rate`` is the expected number of false alarms per scan (a finite number > 0;
+        the ratio of the densities is that of the rates, the scan's volume cancelling).
+        """
+        return float(np.log1p(self.birth_rate / check_positive(clutter_rate, "clutter_rate")))
 
     def births(self, filter, Z, t, scan, *, terms, first_id, ln_ratio):
         """New-track nodes for every measurement row of ``Z`` (back-projection, batched).
