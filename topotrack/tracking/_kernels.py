@@ -163,6 +163,41 @@ def srif_update_step(R, z, H, y, Linv):
 
 
 @njit(cache=True)
+def information_one(x, P, R, z, U, e, col):
+    """``R`` (n, n) upper with :math:`R^T R = P^{-1}` and ``z = R x``, into ``R`` and ``z``.
+
+    One Gaussian of :func:`information_from_moments`; ``U`` (n, n), ``e`` and ``col`` (n,)
+    are scratch. Raises ``ValueError`` if ``P`` is not positive definite.
+    """
+    n = x.shape[0]
+    U[:, :] = 0.0
+    for j in range(n - 1, -1, -1):
+        s = P[j, j]
+        for q in range(j + 1, n):
+            s -= U[j, q] * U[j, q]
+        if not s > 0.0:
+            raise ValueError("covariance must be positive definite")
+        U[j, j] = np.sqrt(s)
+        for i in range(j):
+            s = P[i, j]
+            for q in range(j + 1, n):
+                s -= U[i, q] * U[j, q]
+            U[i, j] = s / U[j, j]
+    R[:, :] = 0.0
+    for j in range(n):
+        e[:] = 0.0
+        e[j] = 1.0
+        back_substitute(U, e, col)
+        for i in range(n):
+            R[i, j] = col[i]
+    for i in range(n):
+        s = 0.0
+        for j in range(i, n):
+            s += R[i, j] * x[j]
+        z[i] = s
+
+
+@njit(cache=True)
 def information_from_moments(mean, cov):
     r"""``(R, z)`` of stacked Gaussians: upper-triangular :math:`R^T R = P^{-1}`, :math:`z = R x`.
 
@@ -180,27 +215,5 @@ def information_from_moments(mean, cov):
     e = np.zeros(n)
     col = np.empty(n)
     for k in range(N):
-        P = cov[k]
-        for j in range(n - 1, -1, -1):
-            s = P[j, j]
-            for q in range(j + 1, n):
-                s -= U[j, q] * U[j, q]
-            if not s > 0.0:
-                raise ValueError("covariance must be positive definite")
-            U[j, j] = np.sqrt(s)
-            for i in range(j):
-                s = P[i, j]
-                for q in range(j + 1, n):
-                    s -= U[i, q] * U[j, q]
-                U[i, j] = s / U[j, j]
-        for j in range(n):
-            e[:] = 0.0
-            e[j] = 1.0
-            back_substitute(U, e, col)
-            R[k, :, j] = col
-        for i in range(n):
-            s = 0.0
-            for j in range(i, n):
-                s += R[k, i, j] * mean[k, j]
-            z[k, i] = s
+        information_one(mean[k], cov[k], R[k], z[k], U, e, col)
     return R, z

@@ -22,6 +22,7 @@ import numpy as np
 from numba import njit
 
 from ._kernels import back_substitute, householder_rows
+from ._kernels import information_one as _information
 
 __all__ = ["EO", "CARTESIAN", "RANGE_BEARING", "births", "scan_step"]
 
@@ -129,37 +130,6 @@ def _covariance(R, P, Rinv, e, col):
             for q in range(n):
                 s += Rinv[i, q] * Rinv[j, q]
             P[i, j] = s
-
-
-@njit(cache=True)
-def _information(x, P, R, z, U, e, col):
-    """``R`` upper with ``R^T R = P^{-1}`` (``R = U^{-1}``, ``P = U U^T``) and ``z = R x``."""
-    n = x.shape[0]
-    U[:, :] = 0.0
-    for j in range(n - 1, -1, -1):
-        s = P[j, j]
-        for q in range(j + 1, n):
-            s -= U[j, q] * U[j, q]
-        if not s > 0.0:
-            raise ValueError("covariance must be positive definite")
-        U[j, j] = np.sqrt(s)
-        for i in range(j):
-            s = P[i, j]
-            for q in range(j + 1, n):
-                s -= U[i, q] * U[j, q]
-            U[i, j] = s / U[j, j]
-    R[:, :] = 0.0
-    for j in range(n):
-        e[:] = 0.0
-        e[j] = 1.0
-        back_substitute(U, e, col)
-        for i in range(n):
-            R[i, j] = col[i]
-    for i in range(n):
-        s = 0.0
-        for j in range(i, n):
-            s += R[i, j] * x[j]
-        z[i] = s
 
 
 @njit(cache=True)

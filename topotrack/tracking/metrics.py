@@ -486,6 +486,20 @@ def _holder(keys, held):
     return best[0] if len(best) == 1 else None
 
 
+def _classify(before, after):
+    """The verdict of each vehicle's holder ``before`` and ``after`` (None: no holder).
+
+    ``"lost"`` if a vehicle has no holder or a holder after was no vehicle's before;
+    ``"other"`` if two vehicles share a holder; ``"right"`` if every vehicle keeps its
+    holder; ``"swapped"`` otherwise.
+    """
+    if None in before or None in after or not set(after) <= set(before):
+        return "lost"
+    if len(set(before)) < len(before) or len(set(after)) < len(after):
+        return "other"
+    return "right" if list(after) == list(before) else "swapped"
+
+
 def history_verdict(tracks, scans, *, t_before, t_after, n_vehicles=None, n_last=5):
     r"""Judge a hypothesis's track histories through an occlusion, by measurement origins.
 
@@ -540,14 +554,7 @@ def history_verdict(tracks, scans, *, t_before, t_after, n_vehicles=None, n_last
         post = [(k, j) for k, j, t in dets if t >= t_after][-n_last:]
         before.append(_holder(pre, held))
         after.append(_holder(post, held))
-    if None in before or None in after or not set(after) <= set(before):
-        verdict = "lost"
-    elif len(set(before)) < len(before) or len(set(after)) < len(after):
-        verdict = "other"
-    elif after == before:
-        verdict = "right"
-    else:
-        verdict = "swapped"
+    verdict = _classify(before, after)
     strict = False
     if verdict == "right":
         owner = {}
@@ -652,14 +659,7 @@ class HistoryJudge:
                 if c:
                     counts[tid] = counts.get(tid, 0) + c
             after.append(_plurality(counts, len(post)))
-        if None in before or None in after or not set(after) <= set(before):
-            verdict = "lost"
-        elif len(set(before)) < len(before) or len(set(after)) < len(after):
-            verdict = "other"
-        elif after == before:
-            verdict = "right"
-        else:
-            verdict = "swapped"
+        verdict = _classify(before, after)
         strict = False
         if verdict == "right":
             owner = {}
