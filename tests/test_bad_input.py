@@ -920,7 +920,7 @@ def _reached_calls():
          r"^binner must be a fitted BinnedDiagram, got NoneType None$"),
         (lambda: classifier_figures.bin_means_figure(t.counts[:0], t.y, 0, t.binner,
                                                      names=["normal", "aggressive"]),
-         r"^y must hold one label per path \(0\)|^y must hold one label per path"),
+         r"^counts must hold at least 1 value, got shape \(0, 9\)$"),
         (lambda: tracking.plot_tracks(None, None, 0.0), r"^trial must be an IntersectionTrial"),
         (lambda: tracking.track_history(3.0), r"^node must be a track node"),
         (lambda: windows.plot_error_grid(None), r"^grid must be an ErrorGrid"),
@@ -931,7 +931,7 @@ def _reached_calls():
                                           "bottleneck": [0.1], "wasserstein": [0.1]},
                                          diagram=[[0.0, 1.0]], noisy_diagram=np.zeros((0, 2)),
                                          matching=[[0, 1, 0.5]]),
-         r"^matching\[:, 1\] must hold indices of b"),
+         r"^matching\[:, 1\] must hold -1 only \(noisy_diagram has no points, n_b = 0\)"),
         # errors of scikit-learn or NumPy that did not name the argument
         (lambda: fitted.predict(np.zeros((0, 9))), r"^X must be a 2-D array of bin counts"),
         (lambda: fitted.score(t.counts, t.y[:3]), r"^y must hold one label per row of X \(12\)"),
@@ -1237,3 +1237,145 @@ def test_tracker_components_names_any_tracker_and_refuses_what_is_none():
     parts = dict(tracker_components(build_tracker(CartesianSensor())))
     assert parts["sensor"].startswith("CartesianSensor(covariance=")
     assert parts["detection"] == "ConstantDetection(probability=0.9)"
+
+
+# --------------- the fuzz's fifth pass (issue 26): the last names it reaches, what it found
+
+
+def _trial_and_run():
+    """A stand-in intersection trial (two cars, three samples) and a tracker's run on it."""
+    fields = dict.fromkeys(("speeds", "behavior", "behavior_names", "driver_params", "lanes",
+                            "turns", "roads"))
+    trial = NS(times=np.arange(3.0), positions=np.zeros((2, 3, 3)), t_intersection=1.0,
+               **fields)
+    return trial, NS(tracker="kinematic", results=[NS(time=0.0)], best_tracks=[[]])
+
+
+def _fifth_pass_calls(tmp_path):
+    import matplotlib.pyplot as plt
+
+    from topotrack.distances import check_matching
+    from topotrack.experiments.learning_curves import behavior_diagrams
+    from topotrack.experiments.scenario import parse_tracker
+    from topotrack.plotting import (
+        association,
+        classifier_figures,
+        classifiers,
+        interactive,
+        persistence,
+        tracking,
+    )
+    from topotrack.reproduce import nan_in_outputs, shown_figures
+
+    t = _tiny()
+    trial, run = _trial_and_run()
+    rows = [{"v_ref": 1.0, "tracker": "kinematic", "success_rate": 0.8, "success_low": 0.6,
+             "success_high": 0.9}]
+    curves = [{"features": "speed", "model": "poisson", "bin": 0, "count": 3,
+               "mean_predicted": 0.1, "fraction_positive": 0.0}]
+    not_json = tmp_path / "notes.ipynb"
+    not_json.write_text("not a notebook")
+    return [
+        # names the fuzz could not reach before: an AttributeError, a TypeError or NumPy's and
+        # matplotlib's errors from inside, or a NaN box
+        (lambda: association.sweeps_figure([], sigma_urad=300, n_trials=2),
+         r"^panels must be a non-empty list of \(what, x, xlabel, summary\) tuples, got an "
+         r"empty list$"),
+        (lambda: association.sweeps_figure(None, sigma_urad=300, n_trials=2),
+         r"^panels must be a non-empty list .*, got NoneType None$"),
+        (lambda: association.sweeps_figure([("a", "v_ref", "v", rows)], sigma_urad="300",
+                                           n_trials=2),
+         r"^sigma_urad must be a finite number >= 0, got str '300'$"),
+        (lambda: interactive.png_bytes(None), r"^fig must be a matplotlib Figure, got NoneType$"),
+        (lambda: persistence.noise_figure(np.arange(3.0), np.zeros(3), None),
+         r"^copy must be a NoisyCopy \(from topotrack.experiments.stability.noisy_copy\), got "
+         r"NoneType$"),
+        (lambda: tracking.case_figure(None, {"a": run}, 0.0),
+         r"^trial must be an IntersectionTrial"),
+        (lambda: tracking.case_figure(trial, None, 0.0),
+         r"^runs must be a non-empty mapping of column title to TrialRun, got NoneType$"),
+        (lambda: tracking.case_figure(trial, {"a": run}, 0.0, figsize=(np.nan, 9.0)),
+         r"^figsize must hold finite numbers, got nan at index 0$"),
+        (lambda: tracking.zoom_box(3.0), r"^trial must be an IntersectionTrial"),
+        (lambda: tracking.zoom_box(trial, margin=np.nan),
+         r"^margin must be a finite number >= 0, got nan$"),
+        (lambda: tracking.zoom_box(trial, before="25"),
+         r"^before must be a finite number >= 0, got str '25'$"),
+        (lambda: shown_figures(42), r"^path must be a file path \(str or os.PathLike\), got 42$"),
+        (lambda: shown_figures(not_json),
+         r"^path must be a notebook \(a .ipynb JSON file with cells\), got '.*notes.ipynb' "
+         r"\(JSONDecodeError"),
+        (lambda: nan_in_outputs(None), r"^outputs must be a list of dicts, got NoneType None$"),
+        # NumPy's and matplotlib's errors that did not name the argument
+        (lambda: classifier_figures.calibration_figure(curves, width=np.nan),
+         r"^width must be a finite number > 0, got nan$"),
+        (lambda: classifier_figures.calibration_figure(curves, width=0),
+         r"^width must be a finite number > 0, got 0$"),
+        (lambda: tracking.plot_tracks(trial, run, 0.0, aspect=""),
+         r"^aspect must be 'equal' or 'auto', got str ''$"),
+        # a TypeError from inside, or a message naming another argument or reading oddly
+        (lambda: classifier_figures.calibration_figure(curves, width="7"),
+         r"^width must be a finite number > 0, got str '7'$"),
+        (lambda: classifiers.plot_reliability(curves, "speed", fontsize="8", ax=plt.figure()
+                                              .add_subplot()),
+         r"^fontsize must be a finite number > 1, got str '8'$"),
+        (lambda: check_matching([[0, -1, 0.5]], 0, 0),
+         r"^matching\[:, 0\] must hold -1 only \(a has no points, n_a = 0\), got 0.0 in row 0$"),
+        (lambda: behavior_diagrams(np.zeros((2, 5, 2)), np.zeros(0)),
+         r"^times must have one entry per sample of positions \(5\), got shape \(0,\)$"),
+        (lambda: classifier_figures.profiles_figure(np.arange(30.0), t.signals[:0], t.y,
+                                                    names=["normal", "aggressive"]),
+         r"^signals must hold at least 1 value, got shape \(0, 30\)$"),
+        (lambda: classifier_figures.class_parameters_figure(np.ones((2, 9)), t.binner, names=[],
+                                                            label="rate"),
+         r"^names must be the class names by label \(data.target_names: at least one\), got "
+         r"\[\]$"),
+        (lambda: parse_tracker(tracker=""), r"^tracker must be 'kinematic' or 'behavior"),
+        (lambda: parse_tracker(tracker=42), r"^tracker must be 'kinematic' or .* got 42$"),
+    ]
+
+
+@pytest.mark.parametrize("k", range(25))
+def test_what_the_fuzz_reached_last_is_named(k, tmp_path):
+    import matplotlib.pyplot as plt
+
+    call, match = _fifth_pass_calls(tmp_path)[k]
+    try:
+        with pytest.raises(ValueError, match=match):
+            call()
+    finally:
+        plt.close("all")
+
+
+def test_the_valid_neighbours_of_the_fifth_pass_still_work(tmp_path):
+    import matplotlib.pyplot as plt
+
+    from topotrack.plotting import interactive, tracking
+    from topotrack.reproduce import nan_in_outputs
+
+    trial, _ = _trial_and_run()
+    assert tracking.zoom_box(trial, before=0, after=0, margin=0) == ((0.0, 0.0), (0.0, 0.0))
+    assert interactive.png_bytes(plt.figure(figsize=(1, 1)))[:4] == b"\x89PNG"
+    assert nan_in_outputs([]) == []
+    plt.close("all")
+
+
+def test_an_essential_point_is_valid_and_its_distances_are_infinite_not_nan():
+    # what the fuzz counted as "nan": inf in the last death (an essential point) is valid,
+    # its distance to a diagram without one +inf as documented, never NaN; an inf birth is
+    # refused (a NaN would come of it)
+    from topotrack.distances import bottleneck, wasserstein
+    from topotrack.features import check_diagram, skew, unskew
+
+    a = np.array([[0.0, 1.0], [0.2, 0.5], [0.1, np.inf]])
+    b = a[:2] + 0.05
+    d, matching = bottleneck(a, b, matching=True)
+    assert d == np.inf and matching[-1].tolist() == [2.0, -1.0, np.inf]
+    assert wasserstein(a, b) == np.inf and wasserstein(b, a) == np.inf
+    assert bottleneck(a, a) == 0.0 and wasserstein(a, a) == 0.0
+    assert skew(a)[-1].tolist() == [0.1, np.inf] and unskew(skew(a))[-1].tolist() == [0.1, np.inf]
+    for bad in ([[np.inf, np.inf]], [[np.inf, 1.0]]):
+        with pytest.raises(ValueError, match=r"^diagram births must be finite"):
+            check_diagram(bad)
+        with pytest.raises(ValueError, match=r"^a must not have birth \+inf"):
+            bottleneck(bad, b)

@@ -263,6 +263,9 @@ def behavior_functions(positions, times, *, kinds=("speed", "acceleration", "tur
             f"times must have shape (n,) or (n_tracks, n) = {positions.shape[:2]}, "
             f"got shape {times.shape}"
         )
+    if times.shape[-1] != positions.shape[1]:
+        raise ParameterError(f"times must have one entry per sample of positions "
+                             f"({positions.shape[1]}), got shape {times.shape}")  # fmt: skip
     _check_dims(positions, (positions.shape[0], times.shape[-1]))
     for i in range(positions.shape[0]) if grid is None else ():
         check_increasing(times[i], f"times[{i}]", min_size=0)

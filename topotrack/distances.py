@@ -47,11 +47,12 @@ __all__ = ["bottleneck", "check_matching", "wasserstein"]
 # --------------------------------------------------------------------------------------------
 
 
-def check_matching(matching, n_a, n_b, *, name="matching"):
+def check_matching(matching, n_a, n_b, *, name="matching", a_name="a", b_name="b"):
     """``matching`` as a (K, 3) float array of rows ``[i, j, d]`` between diagrams of ``n_a``
     and ``n_b`` points: ``i`` an index of ``a`` or -1, ``j`` of ``b`` or -1 (whole
     numbers), ``d`` a distance >= 0 (``inf`` allowed): what :func:`bottleneck` and
-    :func:`wasserstein` return with ``matching=True``.
+    :func:`wasserstein` return with ``matching=True``. ``a_name`` and ``b_name`` are the
+    caller's names of the two diagrams, for the error.
 
     Examples
     --------
@@ -70,13 +71,15 @@ got 3.0 in row 0
     if m.ndim != 2 or m.shape[1] != 3:
         raise ParameterError(f"{name} must have shape (K, 3), rows [i, j, d], got shape "
                              f"{m.shape}")  # fmt: skip
-    for col, n, side in ((0, n_a, "a"), (1, n_b, "b")):
+    for col, n, side, count in ((0, n_a, a_name, "n_a"), (1, n_b, b_name, "n_b")):
         idx = m[:, col]
         bad = ~np.isfinite(idx) | (idx != np.round(idx)) | (idx < -1) | (idx >= n)
         if bad.any():
             k = int(np.argmax(bad))
-            raise ParameterError(f"{name}[:, {col}] must hold indices of {side} (0 to {n - 1}) "
-                                 f"or -1, got {float(idx[k])!r} in row {k}")  # fmt: skip
+            rule = f"indices of {side} (0 to {n - 1}) or -1" if n else \
+                f"-1 only ({side} has no points, {count} = 0)"
+            raise ParameterError(f"{name}[:, {col}] must hold {rule}, got {float(idx[k])!r} in "
+                                 f"row {k}")  # fmt: skip
     if (m[:, 2] < 0).any() or np.isnan(m[:, 2]).any():
         k = int(np.argmax(~(m[:, 2] >= 0)))
         raise ParameterError(f"{name}[:, 2] must hold distances >= 0, got {float(m[k, 2])!r} in "

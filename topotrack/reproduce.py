@@ -38,7 +38,7 @@ from pathlib import Path
 import yaml
 
 from topotrack import paths, report
-from topotrack._validation import ParameterError, check_path, check_positive
+from topotrack._validation import ParameterError, check_path, check_positive, check_records
 
 __all__ = [
     "DEFAULT_CELL_TIMEOUT",
@@ -329,7 +329,12 @@ def shown_figures(path):
     """
     import json
 
-    cells = json.loads(Path(path).read_text())["cells"]
+    path = check_path(path)
+    try:
+        cells = json.loads(path.read_text())["cells"]
+    except (json.JSONDecodeError, UnicodeDecodeError, KeyError, TypeError) as err:
+        raise ParameterError(f"path must be a notebook (a .ipynb JSON file with cells), got "
+                             f"{str(path)!r} ({type(err).__name__}: {err})") from err
     shown = {}
     for k, cell in enumerate(cells):
         if cell["cell_type"] == "markdown":
@@ -361,6 +366,7 @@ def nan_in_outputs(outputs):
     >>> nan_in_outputs([{"output_type": "display_data", "data": {"text/markdown": "| NaN |"}}])
     ['| NaN |']
     """
+    outputs = check_records(outputs, "outputs")
     found = []
 
     def scan(text, pattern):

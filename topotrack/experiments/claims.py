@@ -81,7 +81,8 @@ def stability_claims(table, *, diagram, noisy_diagram, matching, units="MPH"):
                             for k in ("sup_norm", "bottleneck", "wasserstein", "noise"))
     diagram = check_diagram(diagram, name="diagram")
     noisy_diagram = check_diagram(noisy_diagram, name="noisy_diagram")
-    matching = check_matching(matching, len(diagram), len(noisy_diagram))
+    matching = check_matching(matching, len(diagram), len(noisy_diagram), a_name="diagram",
+                              b_name="noisy_diagram")
     if not (sup.shape == d_b.shape == w_2.shape == noise.shape) or sup.size == 0:
         raise ValueError("table must hold equally long, non-empty noise, sup_norm, bottleneck, "
                          "wasserstein columns")

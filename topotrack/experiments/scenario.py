@@ -24,7 +24,7 @@ from __future__ import annotations
 
 import re
 
-from topotrack._validation import check_instance, check_path
+from topotrack._validation import ParameterError, check_instance, check_path
 from topotrack.behavior_model import SMOOTHED_READING
 from topotrack.datasets import load_behavior_models
 from topotrack.tracking import (
@@ -98,8 +98,8 @@ def make_sensor(*, sigma_angle, frame_rate=2.0, clutter_rate=2.0, detection=None
 _TRACKER = re.compile(r"^(kinematic|behavior)(?:-(summary|samples))?(?:-w(\d+(?:\.\d+)?))?$")
 
 
-def parse_tracker(name):
-    """``(kind, features, window)`` of a tracker name.
+def parse_tracker(tracker):
+    """``(kind, features, window)`` of a tracker name ``tracker``.
 
     ``kind`` is ``"kinematic"`` or ``"behavior"``, ``features`` ``None``,
     ``"persistence"``, ``"summary"`` or ``"samples"``, ``window`` seconds or ``None``.
@@ -111,18 +111,18 @@ def parse_tracker(name):
     >>> parse_tracker("kinematic")
     ('kinematic', None, None)
     """
-    m = _TRACKER.match(str(name)) if isinstance(name, str) else None
+    m = _TRACKER.match(tracker) if isinstance(tracker, str) else None
     if m is None or (m.group(1) == "kinematic" and (m.group(2) or m.group(3))):
-        raise ValueError(
+        raise ParameterError(
             "tracker must be 'kinematic' or 'behavior[-summary|-samples][-w<seconds>]' "
-            f"(e.g. 'behavior-w20'), got {name!r}"
+            f"(e.g. 'behavior-w20'), got {tracker!r}"
         )
     if m.group(1) == "kinematic":
         return "kinematic", None, None
     features = m.group(2) or "persistence"
     window = float(m.group(3)) if m.group(3) else DEFAULT_WINDOW
     if not window > 0:
-        raise ValueError(f"tracker's window (-w<seconds>) must be > 0 s, got {name!r}")
+        raise ValueError(f"tracker's window (-w<seconds>) must be > 0 s, got {tracker!r}")
     return "behavior", features, window
 
 

@@ -15,7 +15,13 @@ import math
 import matplotlib.pyplot as plt
 import numpy as np
 
-from topotrack._validation import ParameterError, check_real, check_records
+from topotrack._validation import (
+    ParameterError,
+    check_instance,
+    check_integer,
+    check_real,
+    check_records,
+)
 from topotrack.plotting import axis_label, new_axes
 
 __all__ = [
@@ -196,6 +202,14 @@ def sweeps_figure(panels, *, sigma_urad, n_trials, dodge=0.03):
     >>> fig.axes[0].get_title()
     'detection curve, 300 µrad, 40 trials per level'
     """
+    rule = "a non-empty list of (what, x, xlabel, summary) tuples"
+    check_instance(panels, "panels", (list, tuple), rule)
+    bad = [k for k, p in enumerate(panels) if not (isinstance(p, (list, tuple)) and len(p) == 4)]
+    if not panels or bad:
+        got = "an empty list" if not panels else f"{type(panels[bad[0]]).__name__} at {bad[0]}"
+        raise ParameterError(f"panels must be {rule}, got {got}")
+    sigma_urad = check_real(sigma_urad, "sigma_urad", minimum=0.0)
+    n_trials = check_integer(n_trials, "n_trials", minimum=1)
     fig, axes = plt.subplots(1, len(panels), figsize=(6.0 * len(panels), 4.2), squeeze=False)
     for ax, (what, x, xlabel, summary) in zip(axes[0], panels, strict=True):
         plot_success_rates(summary, x=x, ax=ax, dodge=dodge, xlabel=xlabel,

@@ -28,6 +28,7 @@ from topotrack._validation import (
     check_array,
     check_integer,
     check_labels,
+    check_positive,
     check_records,
 )
 from topotrack.experiments import best_errors
@@ -90,10 +91,10 @@ def _classes_of(y, classes, names, n=None):
 
 
 def _check_names(names):
-    if isinstance(names, (str, bytes)) or not hasattr(names, "__len__") or not all(
-            isinstance(n, str) for n in names):
-        raise ParameterError(f"names must be the class names by label (data.target_names), got "
-                             f"{names!r}"[:200])  # fmt: skip
+    if isinstance(names, (str, bytes)) or not hasattr(names, "__len__") or not len(names) or \
+            not all(isinstance(n, str) for n in names):
+        raise ParameterError(f"names must be the class names by label (data.target_names: at "
+                             f"least one), got {names!r}"[:200])  # fmt: skip
     return names
 
 
@@ -125,7 +126,7 @@ def profiles_figure(times, signals, y, *, names, classes=(0, 1), n_show=5, quant
     -------
     Figure
     """
-    signals = np.atleast_2d(check_array(signals, "signals"))
+    signals = np.atleast_2d(check_array(signals, "signals", min_size=1))
     times = check_array(times, "times", ndim=1)
     n_show = check_integer(n_show, "n_show", minimum=1)
     if signals.ndim != 2 or times.shape != (signals.shape[1],):
@@ -166,7 +167,7 @@ def bin_means_figure(counts, y, c, binner, *, names, quantity="speed", units="m/
     ``counts`` is ``binner.transform(diagrams)``, one row per path.
     """
     binner = check_binner(binner)
-    counts = check_array(np.asarray(counts), "counts", ndim=2, minimum=0.0)
+    counts = check_array(np.asarray(counts), "counts", ndim=2, minimum=0.0, min_size=1)
     if counts.shape[1] != int(np.prod(binner.feature_shape_)):
         raise ParameterError(f"counts must have one column per bin of the binner "
                              f"({int(np.prod(binner.feature_shape_))}), got shape "
@@ -308,6 +309,7 @@ def calibration_figure(curves, features=BINNED_FEATURES, *, width=7.0):
         raise ParameterError(f"features must be a non-empty sequence of feature-set names, got "
                              f"{features!r}")  # fmt: skip
     check_records(curves, "curves", min_size=1)
+    width = check_positive(width, "width")
     n_rows = -(-len(features) // 2)
     fig, axes = plt.subplots(n_rows, 2, figsize=(width, 0.44 * width * n_rows + 0.9),
                              squeeze=False, sharex=True, sharey=True, layout="constrained")

@@ -14,7 +14,13 @@ import re
 import matplotlib.patches as mpatches
 import numpy as np
 
-from topotrack._validation import ParameterError, check_array, check_positive, check_records
+from topotrack._validation import (
+    ParameterError,
+    check_array,
+    check_positive,
+    check_real,
+    check_records,
+)
 from topotrack.features import check_diagrams
 from topotrack.plotting import COLORS, axis_label, new_axes
 from topotrack.plotting.persistence import plot_bin_image, plot_diagram
@@ -339,7 +345,8 @@ def plot_reliability(curves, features, *, ax=None, models=None, legend=None, n_b
         Number of probability bins of ``curves``; default the largest bin index + 1,
         at least 10.
     fontsize : float, default=8
-        Size of the panel's notes (the tallest bar, all predictions near 0 or 1).
+        Size of the panel's notes (the tallest bar, all predictions near 0 or 1), points
+        (> 1: the tallest bar's note is a point smaller).
 
     Returns
     -------
@@ -347,6 +354,8 @@ def plot_reliability(curves, features, *, ax=None, models=None, legend=None, n_b
     """
     rows, models = _rows_of(curves, features, models, "curves", keys=(
         "bin", "count", "mean_predicted", "fraction_positive"))
+    # the note under the bars is set a point smaller
+    fontsize = check_real(fontsize, "fontsize", minimum=1.0, open_minimum=True)
     ax = new_axes(ax)
     k_bins = n_bins or max(10, 1 + max(int(r["bin"]) for r in rows))
     ax.plot([0, 1], [0, 1], color=COLORS["diagonal"], lw=1, ls="--", label="perfectly calibrated")

@@ -24,7 +24,11 @@ __all__ = ["slider_figure", "png_bytes"]
 
 def png_bytes(fig):
     """The figure as PNG bytes, at the house style's resolution and tight box."""
+    from topotrack._validation import ParameterError
     from topotrack.plotting import STYLE
+
+    if not hasattr(fig, "savefig"):
+        raise ParameterError(f"fig must be a matplotlib Figure, got {type(fig).__name__}")
 
     buffer = io.BytesIO()
     fig.savefig(buffer, format="png", dpi=STYLE["figure.dpi"], bbox_inches="tight")

@@ -12,6 +12,7 @@ from matplotlib.colors import LogNorm
 
 from topotrack._validation import ParameterError, check_array, check_positive, check_record
 from topotrack.distances import check_matching
+from topotrack.experiments.stability import NoisyCopy
 from topotrack.features import check_diagram
 from topotrack.plotting import COLORS, axis_label, new_axes
 
@@ -286,6 +287,10 @@ def noise_figure(times, values, copy, *, units="", ylabel="value", lim=None, zoo
     -------
     Figure
     """
+    if not isinstance(copy, NoisyCopy):
+        raise ParameterError(f"copy must be a NoisyCopy (from "
+                             f"topotrack.experiments.stability.noisy_copy), got "
+                             f"{type(copy).__name__}")  # fmt: skip
     clean, noisy = colors or (COLORS["clean"], COLORS["noisy"])
     fig, (ax0, ax1) = plt.subplots(1, 2, figsize=(11, 4.6),
                                    gridspec_kw={"width_ratios": [1.4, 1]})  # fmt: skip

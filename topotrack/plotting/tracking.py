@@ -5,6 +5,8 @@ Every helper takes ``ax=None`` and returns the axes; none changes global style.
 
 from __future__ import annotations
 
+from collections.abc import Mapping
+
 import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.patches import FancyArrowPatch, FancyBboxPatch, Rectangle
@@ -489,6 +491,9 @@ def zoom_box(trial, *, before=25.0, after=30.0, margin=3.5):
     the rear car to ``after`` metres past the front one, north ``margin`` metres beyond the
     outer lanes (about 10 m for two lanes 3.2 m apart).
     """
+    trial, _ = _check_trial(trial)
+    before, after, margin = (check_real(v, name, minimum=0.0) for v, name in (
+        (before, "before"), (after, "after"), (margin, "margin")))
     k = int(np.argmin(np.abs(trial.times - trial.t_intersection)))
     x, y = trial.positions[:, k, 0], trial.positions[:, k, 1]
     return ((float(x.min()) - before, float(x.max()) + after),
@@ -545,6 +550,9 @@ def plot_tracks(trial, run, t, *, ax=None, keep=None, colors=None, xlim=(-50.0, 
     run = _check_run(run)
     t = check_real(t, "t")
     xlim, ylim = _check_limits(xlim, "xlim"), _check_limits(ylim, "ylim", optional=True)
+    if not isinstance(aspect, str) or aspect not in ("equal", "auto"):
+        raise ParameterError(f"aspect must be 'equal' or 'auto', got {type(aspect).__name__} "
+                             f"{aspect!r}")  # fmt: skip
     ax = new_axes(ax, figsize=(5.0, 4.5))
     colors = track_colors([run]) if colors is None else colors
     if ylim is None:
@@ -630,7 +638,14 @@ def case_figure(trial, runs, t, *, keep=None, colors=None, zoom=None, figsize=(1
     -------
     Figure
     """
-    runs = dict(runs)
+    _check_trial(trial, keep)
+    if not isinstance(runs, Mapping) or not runs:
+        got = "an empty mapping" if isinstance(runs, Mapping) else type(runs).__name__
+        raise ParameterError(f"runs must be a non-empty mapping of column title to TrialRun, "
+                             f"got {got}")
+    runs = {label: _check_run(run, f"runs[{label!r}]") for label, run in runs.items()}
+    figsize = tuple(float(v) for v in check_array(figsize, "figsize", shape=(2,), minimum=0.0,
+                                                  open_minimum=True))  # fmt: skip
     colors = track_colors(list(runs.values())) if colors is None else colors
     zx, zy = zoom_box(trial) if zoom is None else zoom
     fig = plt.figure(figsize=figsize, layout="constrained")
