@@ -45,7 +45,9 @@ How it works:
                   ``UnboundLocalError``, ``AssertionError`` or ``RecursionError`` (a traceback
                   type, wherever raised);
    ``numpy``      an error raised inside NumPy, SciPy, scikit-learn... that does not name it;
-   ``nan``        no error, and the result holds NaN or inf where the valid call's did not;
+   ``nan``        no error, and the result holds NaN or inf where the valid call's did not
+                  (unless :data:`VALID_INF` says why that inf is right, and there is no NaN:
+                  then ``accepted``);
    ``accepted``   no error otherwise (the bad value was taken: a silent coercion, or a value
                   that is in fact valid there, e.g. -1 for ``n_jobs``);
    ``hang``       no answer within ``--call-timeout`` seconds (SIGALRM), twice (the first
@@ -150,6 +152,9 @@ UNCHECKED = {
                                               "the pair (the tracker's nodes)",
         "synthetic.Truth": "crossing_truth and stop_and_go_truth build it",
     }.items()},
+    "experiments.stability.NoisyCopy": (
+        "record: holds what it is given (a NamedTuple of noisy_copy's results); noisy_copy "
+        "builds it, plotting.persistence.noise_figure, which reads it, checks it"),
     **dict.fromkeys([f"tracking.filter.TwoModeFilter.{m}" for m in (
         "births", "gate", "miss", "predict", "step", "update")] + [
         "tracking.filter.birth_information", "tracking.filter.covariances",
@@ -217,6 +222,31 @@ KNOWN_VALID = {"n_jobs": (-1,)}
 """Values a mutation may produce that are valid for every parameter of that name (joblib's
 ``n_jobs=-1`` is every core: on a loaded machine its workers take longer to start than the
 call timeout, which read as a hang)."""
+
+
+_ESSENTIAL = ("the mutation puts +inf in the last death (a finite birth): an essential point, "
+              "valid; {}")
+VALID_INF = {
+    **dict.fromkeys([f"distances.{f}({d}=array with inf)" for f in ("bottleneck", "wasserstein")
+                     for d in ("a", "b")], _ESSENTIAL.format(
+        "the other diagram has none, so the distance is +inf as documented (diagrams with "
+        "different numbers of essential points are infinitely far apart)")),
+    "distances.check_matching(matching=array with inf)": (
+        "the mutation puts +inf in the last row's distance d: documented as allowed (an "
+        "essential point matched to the diagonal, as bottleneck returns it)"),
+    "features.skew(diagram=array with inf)": _ESSENTIAL.format("its lifetime is +inf"),
+    "features.unskew(skewed=array with inf)": (
+        "the mutation puts +inf in the last lifetime (a finite birth): an essential point, "
+        "valid; its death is +inf"),
+    **dict.fromkeys(["features.check_diagram(diagram=array with inf)",
+                     "features.check_diagrams(X=array with inf)"],
+                    _ESSENTIAL.format("returned as given")),
+}
+"""Bad calls whose infinite result is the right one, with the reason: an essential point
+(death +inf) is a valid point of a diagram, and its distances can be +inf. Such a call counts
+as ``accepted`` (not ``nan``) only if its result holds no NaN (a NaN, out of a birth of inf or
+inf - inf, is never right); the mutations that put inf in a birth are refused by the
+functions."""
 
 
 class Hang(Exception):
@@ -330,6 +360,21 @@ def _has_bad(result, depth=0):
         return any(_has_bad(r, depth + 1) for r in result[:50])
     if isinstance(result, dict):
         return any(_has_bad(r, depth + 1) for r in list(result.values())[:50])
+    return False
+
+
+def _has_nan(result, depth=0):
+    """Whether a result holds NaN (as :func:`_has_bad`, infinities aside)."""
+    if depth > 2:
+        return False
+    if isinstance(result, (float, np.floating)):
+        return math.isnan(result)
+    if isinstance(result, np.ndarray) and result.dtype.kind in "fc":
+        return bool(np.isnan(result).any())
+    if isinstance(result, (list, tuple)):
+        return any(_has_nan(r, depth + 1) for r in result[:50])
+    if isinstance(result, dict):
+        return any(_has_nan(r, depth + 1) for r in list(result.values())[:50])
     return False
 
 
@@ -510,14 +555,20 @@ def fuzz_callable(label, function, counts, examples_, timeout, budget, shown, un
             result, err = _call(function, (), args, timeout)
             if isinstance(err, Hang):  # once more: the first call of a path may compile it
                 result, err = _call(function, (), args, timeout)
+            call = f"{label}({pname}={what})"
+            valid_inf = None
             if err is None:
                 kind = "nan" if (not valid_bad and _has_bad(result)) else "accepted"
+                if kind == "nan" and call in VALID_INF and not _has_nan(result):
+                    kind, valid_inf = "accepted", VALID_INF[call]
             else:
                 kind = _classify(err, pname, err.__traceback__)
             counts[kind] += 1
             if kind != "clear":
                 text = "" if err is None else f": {type(err).__name__}: {str(err)[:90]}"
-                shown[kind].append(f"{label}({pname}={what}){text}")
+                if valid_inf:
+                    text = f" (inf, valid: {valid_inf})"
+                shown[kind].append(f"{call}{text}")
     return valid
 
 
@@ -702,6 +753,15 @@ class Fixtures:
         d_f, d_g = sublevel_diagram(f), sublevel_diagram(g)
         _, matching = bottleneck(d_f, d_g, matching=True)
         return stability_curve(f, [0.05, 0.1], n_trials=2), d_f, d_g, matching
+
+    # the tutorial's noise figure: a function and one noisy copy of it
+    def _noisy_values(self):
+        return 10.0 + np.cumsum(_rng().normal(0, 0.5, 40))
+
+    def _noisy(self):
+        from topotrack.experiments.stability import noisy_copy
+
+        return noisy_copy(self.noisy_values, 0.1)
 
     # the Monte Carlo statistics, on synthetic trial records
     def _trial_records(self):
@@ -913,6 +973,13 @@ CALLS = {
         str(__import__("topotrack.reproduce", fromlist=["x"]).list_notebooks()[0].path),
         as_version=4)},
     "reproduce.relative_paths": lambda fx: {"text": f"{fx.tmp}/x.png and /usr/lib/y"},
+    "reproduce.figure_markdown": lambda fx: {"stem": "speeds", "alt": "two speed profiles",
+                                             "notebook": "01"},
+    "reproduce.shown_figures": lambda fx: {"path": str(__import__(
+        "topotrack.reproduce", fromlist=["x"]).list_notebooks()[0].path)},
+    "reproduce.nan_in_outputs": lambda fx: {"outputs": [
+        {"output_type": "stream", "text": "the ratio is 0.5\n"},
+        {"output_type": "display_data", "data": {"text/markdown": "| 0.5 |"}}]},
     # simulation and data sets
     "datasets.file_sha256": lambda fx: {"path": str(fx.file)},
     "datasets.write_npz": lambda fx: {"path": str(fx.tmp / "fuzz.npz"),
@@ -972,6 +1039,8 @@ CALLS = {
     "experiments.claims.stability_claims": lambda fx: dict(zip(
         ("table", "diagram", "noisy_diagram", "matching"), fx.stability, strict=True)),
     "experiments.claims.window_claims": lambda fx: {"summary": fx.window_summary},
+    "experiments.stability.NoisyCopy": lambda fx: fx.noisy._asdict(),
+    "experiments.stability.noisy_copy": lambda fx: {"values": fx.noisy_values, "noise": 0.1},
     "experiments.classifier_study.StudyCondition": lambda fx: _fields(fx.condition),
     "experiments.classifier_study.best_by_condition": lambda fx: {"rows": fx.study_rows},
     "experiments.classifier_study.bin_contrasts": lambda fx: {"fitted": fx.fitted},
@@ -1026,7 +1095,7 @@ CALLS = {
     "experiments.learning_curves.best_errors": lambda fx: {"records_or_summary": fx.summary},
     "experiments.learning_curves.learning_curves": lambda fx: {
         "diagrams": fx.diagrams, "y": fx.y, "splits": fx.splits},
-    "experiments.scenario.parse_tracker": lambda fx: {"name": "behavior-summary-w10"},
+    "experiments.scenario.parse_tracker": lambda fx: {"tracker": "behavior-summary-w10"},
     "experiments.scenario.tracker_components": lambda fx: {"mht": fx.mht},
     "experiments.statistics.mcnemar_exact": lambda fx: {"b": 3, "c": 1},
     "experiments.statistics.newcombe_paired_interval": lambda fx: {"a": 5, "b": 3, "c": 1,
@@ -1050,6 +1119,14 @@ CALLS = {
     "plotting.association.plot_fig26": lambda fx: {"summary": fx.trial_summary,
                                                    "crossings": fx.crossings},
     "plotting.association.plot_paired_difference": lambda fx: {"paired": fx.paired},
+    "plotting.association.sweeps_figure": lambda fx: {
+        "panels": [("angular noise", "sigma_angle", "σ (rad)", fx.trial_summary)],
+        "sigma_urad": 300.0, "n_trials": 6},
+    "plotting.interactive.slider_figure": lambda fx: {
+        "draw": lambda v: __import__("matplotlib.pyplot").pyplot.figure(),
+        "values": [0.5, 1.0], "value": 1.0, "show": False},
+    "plotting.interactive.png_bytes": lambda fx: {
+        "fig": __import__("matplotlib.pyplot").pyplot.figure(figsize=(1.0, 1.0))},
     "plotting.association.plot_success_rates": lambda fx: {"summary": fx.trial_summary,
                                                            "crossings": fx.crossings},
     "plotting.classifier_figures.baselines_figure": lambda fx: {
@@ -1092,6 +1169,8 @@ CALLS = {
     "plotting.persistence.plot_partition": lambda fx: {"binner": fx.binner,
                                                        "diagram": fx.diagrams["speed"][0]},
     "plotting.persistence.plot_stability": lambda fx: {"table": fx.stability[0]},
+    "plotting.persistence.noise_figure": lambda fx: {
+        "times": np.arange(40.0), "values": fx.noisy_values, "copy": fx.noisy},
     "plotting.persistence.plot_bin_image": lambda fx: {
         "image": fx.counts[0].reshape(fx.binner.feature_shape_), "binner": fx.binner},
     "plotting.study.plot_study": lambda fx: {"rows": fx.study_rows},
@@ -1099,6 +1178,10 @@ CALLS = {
     "plotting.tracking.tracker_stages": lambda fx: {"mht": fx.mht},
     "plotting.tracking.plot_p_speeder": lambda fx: {
         "trial": fx.trial[0], "run": fx.runs["behavior"], "t": _t_mid(fx)},
+    "plotting.tracking.case_figure": lambda fx: {
+        "trial": fx.trial[0], "runs": {"without topology": fx.runs["kinematic"],
+                                       "with topology": fx.runs["behavior"]}, "t": _t_mid(fx)},
+    "plotting.tracking.zoom_box": lambda fx: {"trial": fx.trial[0]},
     "plotting.tracking.plot_tracks": lambda fx: {
         "trial": fx.trial[0], "run": fx.runs["behavior"], "t": _t_mid(fx)},
     "plotting.tracking.plot_scenario": lambda fx: {"trial": fx.trial[0], "sensor": fx.trial[3],
