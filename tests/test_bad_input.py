@@ -1379,3 +1379,119 @@ def test_an_essential_point_is_valid_and_its_distances_are_infinite_not_nan():
             check_diagram(bad)
         with pytest.raises(ValueError, match=r"^a must not have birth \+inf"):
             bottleneck(bad, b)
+
+
+# --------------------- the Stone Soup bridge, peers, scenario and figures (the fifth pass)
+
+
+def _stonesoup_calls():
+    import datetime
+
+    from stonesoup.models.measurement.linear import LinearGaussian
+
+    from topotrack.experiments.stonesoup_peers import PeerSettings, measurement_of, run_peer
+    from topotrack.experiments.stonesoup_scenario import scenario_detections, scenario_trial
+    from topotrack.plotting.stonesoup import plot_scenario_scores, plot_scenario_tracks
+    from topotrack.tracking import CartesianSensor
+    from topotrack.tracking import stonesoup as bridge
+
+    model = LinearGaussian(ndim_state=4, mapping=(0, 2), noise_covar=np.eye(2))
+    eb = bridge.ElevationBearingSensor(platform_times=[0.0, 10.0],
+                                       platform_positions=[[4000, 0, 3000], [0, 4000, 3000]],
+                                       covariance=np.eye(2) * 1e-8)
+    settings = PeerSettings(kind="GNN", motion_noise=3.0, prob_detect=0.9)
+    run = NS(nodes=[], verdict=None)
+    t0 = datetime.datetime(2026, 1, 1)
+    return [
+        # an AttributeError, a TypeError or an IndexError from inside
+        (lambda: bridge.sensor_from_stonesoup(None, clutter_rate=1.0),
+         r"^model must be a Stone Soup measurement model .* got NoneType$"),
+        (lambda: bridge.sensor_from_stonesoup(model, clutter_rate=1.0,
+                                              position_mapping=[0.0, 2.0]),
+         r"^position_mapping must hold integers, got an array of dtype float64$"),
+        (lambda: bridge.clutter_of(None), r"^simulator must be a Stone Soup "
+                                          r"SimpleDetectionSimulator"),
+        (lambda: bridge.scans_from_detections(None, clutter_rate=1.0, clutter_volume=1.0),
+         r"^detections must be an iterable of \(timestamp, set of Detection\), got NoneType"),
+        (lambda: bridge.detections_from_scans(None, CartesianSensor()),
+         r"^scans must be a sequence of Scan, got NoneType None$"),
+        (lambda: bridge.nodes_from_tracks(None, None), r"^tracks must be a set of Stone Soup "
+                                                       r"Track, got NoneType None$"),
+        (lambda: bridge.nodes_from_tracks(set(), 3.0),
+         r"^converted must be a ConvertedScans \(from scans_from_detections\), got float$"),
+        (lambda: bridge.stonesoup_metrics(set(), set(), velocity_mapping=[1.5, 3.0]),
+         r"^velocity_mapping must hold integers"),
+        (lambda: bridge.stonesoup_metrics(None, set()), r"^tracks must be a set of Stone Soup"),
+        (lambda: bridge.tracks_from_results(None), r"^results must be a sequence of ScanResult"),
+        (lambda: bridge.tracks_from_nodes([], converted=3.0),
+         r"^converted must be a ConvertedScans"),
+        (lambda: bridge.truth_positions([], [0.0], start=None),
+         r"^start must be a datetime.datetime \(the time that is 0 s\), got NoneType None$"),
+        (lambda: bridge.truth_positions([], [0.0], start=t0, position_mapping=(0, 0)),
+         r"^position_mapping must be two distinct state indices \(x, y\), got \[0, 0\]$"),
+        (lambda: eb.sample_clutter(0.0, None), r"^rng must be a numpy.random.Generator"),
+        (lambda: measurement_of(None, CartesianSensor()),
+         r"^detection must be a Stone Soup Detection, got NoneType$"),
+        (lambda: run_peer(None, None, settings),
+         r"^scans must be a list of Scan or a ConvertedScans, got NoneType$"),
+        (lambda: plot_scenario_tracks(None, np.zeros((2, 3, 2))),
+         r"^runs must be a non-empty mapping of tracker name to ScenarioRun, got NoneType$"),
+        (lambda: plot_scenario_tracks({"a": run}, np.zeros((0, 3, 2))),
+         r"^truth_xy must have shape \(n >= 2, K >= 1, 2\)"),
+        (lambda: plot_scenario_tracks({"a": run}, np.zeros((2, 3, 2)), labels=[]),
+         r"^labels must name each of the 2 vehicles, got \[\]$"),
+        (lambda: plot_scenario_scores(None), r"^records must be a list of at least 1 dict"),
+        # a message naming another argument ("probability", "model")
+        (lambda: bridge.sensor_from_stonesoup(model, clutter_rate=1.0, detection_probability=0),
+         r"^detection_probability must be a finite number in \(0, 1\), got 0$"),
+        (lambda: bridge.sensor_from_stonesoup(model, clutter_rate=1.0, position_mapping=(2, 0)),
+         r"^model.mapping must be \(2, 0\) \(the state's x, y in that order: position_mapping\)"),
+        # NumPy's errors, a NaN result, a hang: refused before anything runs
+        (lambda: plot_scenario_tracks({"a": run}, np.zeros((2, 3, 2)), radius=0),
+         r"^radius must be a finite number > 0, got 0$"),
+        (lambda: bridge.stonesoup_metrics(set(), set(), ospa_order=1e300),
+         r"^ospa_order must keep ospa_cutoff \*\* ospa_order finite \(ospa_cutoff = 10.0\), "
+         r"got 1e\+300$"),
+        (lambda: bridge.stonesoup_state([np.nan, 0.0, 0.0, 0.0]),
+         r"^mean must hold finite numbers, got nan at index 0$"),
+        (lambda: bridge.stonesoup_state([]), r"^mean must hold at least 4 values, got shape "
+                                             r"\(0,\)$"),
+        (lambda: scenario_detections(0, sigma=1e300),
+         r"^sigma must have a finite square \(sigma\*\*2 is the noise variance\), got 1e\+300$"),
+        (lambda: scenario_detections(0, clutter_rate=1e300),
+         r"^clutter_rate must be a finite number in \[0, 100000\], got 1e\+300$"),
+        (lambda: PeerSettings(kind="GNN", motion_noise=1e300, prob_detect=0.9),
+         r"^motion_noise must be a finite number in \(0, 1e\+12\], got 1e\+300$"),
+        (lambda: scenario_trial(0, trackers=None),
+         r"^trackers must be a non-empty sequence of names from \('topotrack MHT'"),
+        (lambda: scenario_trial(0, motion_noise=1e300),
+         r"^motion_noise must be a finite number in \(0, 1e\+12\], got 1e\+300$"),
+    ]
+
+
+@pytest.mark.parametrize("k", range(31))
+def test_the_stone_soup_bridge_names_a_bad_argument(k):
+    pytest.importorskip("stonesoup")
+    import matplotlib.pyplot as plt
+
+    call, match = _stonesoup_calls()[k]
+    try:
+        with pytest.raises(ValueError, match=match):
+            call()
+    finally:
+        plt.close("all")
+
+
+def test_a_truth_path_with_a_gap_has_finite_velocities():
+    # a NaN position (the truth absent) gave its neighbours NaN velocities (central
+    # differences through it): the differences are now over the times present
+    pytest.importorskip("stonesoup")
+    from topotrack.tracking import stonesoup as bridge
+
+    t = np.arange(5.0)
+    p = np.column_stack([10.0 * t, 0.0 * t])[None].copy()
+    p[0, 2] = np.nan
+    (path,) = bridge.paths_from_truth(t, p)
+    vectors = np.array([s.state_vector.ravel() for s in path.states])
+    assert len(path.states) == 4 and np.isfinite(vectors).all()
+    np.testing.assert_allclose(vectors[:, 1], 10.0, rtol=1e-12)  # vx: 10 m/s throughout

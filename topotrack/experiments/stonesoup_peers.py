@@ -37,7 +37,13 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.stats import chi2
 
-from topotrack._validation import ParameterError, check_integer, check_positive, check_probability
+from topotrack._validation import (
+    ParameterError,
+    check_integer,
+    check_positive,
+    check_probability,
+    check_real,
+)
 from topotrack.tracking import AirborneEOSensor, BehaviorTerm
 from topotrack.tracking.stonesoup import (
     ConvertedScans,
@@ -47,13 +53,27 @@ from topotrack.tracking.stonesoup import (
     stonesoup_state,
 )
 
-__all__ = ["KINDS", "PeerRun", "PeerSettings", "measurement_of", "run_peer"]
+__all__ = ["KINDS", "MAX_MOTION_NOISE", "PeerRun", "PeerSettings", "measurement_of", "run_peer"]
 
 KINDS = ("GNN", "JPDA")
 """The Stone Soup trackers :func:`run_peer` builds."""
 
 START = datetime.datetime(2026, 1, 1)
 Z_SIGMA, VZ_SIGMA = 1e-2, 1e-3  # m, m/s: the EO target's height pinned at the ground
+
+
+MAX_MOTION_NOISE = 1e12
+"""The largest ``motion_noise`` (m^2/s^3) a peer is given: above it, at the scenario's 2 Hz,
+the states' covariances grow so far past the measurement noise that the behavior term's
+smoother (information form) no longer finds them positive definite (measured on scenario 0:
+1e12 runs, 1e20 fails; 3 is the scenario's value)."""
+
+
+def check_motion_noise(value, name="motion_noise"):
+    """``value`` as a float if it is a motion noise intensity in (0, :data:`MAX_MOTION_NOISE`]:
+    the one rule of the peers' and the scenario's ``motion_noise`` (an argument check, not in
+    ``__all__``)."""
+    return check_real(value, name, minimum=0.0, open_minimum=True, maximum=MAX_MOTION_NOISE)
 
 
 @dataclass(frozen=True)
@@ -64,7 +84,8 @@ class PeerSettings:
     ----------
     kind : {"GNN", "JPDA"}
     motion_noise : float
-        :math:`q`, m^2/s^3, of Stone Soup's ``ConstantVelocity`` on each ground axis.
+        :math:`q`, m^2/s^3, of Stone Soup's ``ConstantVelocity`` on each ground axis, in
+        (0, :data:`MAX_MOTION_NOISE`].
     prob_detect : float
         :math:`P_D` of the hypothesiser.
     gate_probability : float, default=0.9999
@@ -90,7 +111,7 @@ class PeerSettings:
     def __post_init__(self):
         if self.kind not in KINDS:
             raise ParameterError(f"kind must be one of {KINDS}, got {self.kind!r}")
-        check_positive(self.motion_noise, "motion_noise")
+        check_motion_noise(self.motion_noise)
         check_probability(self.prob_detect, "prob_detect", open_low=True, open_high=True)
         check_probability(self.gate_probability, "gate_probability", open_low=True,
                           open_high=True)
@@ -138,6 +159,9 @@ def measurement_of(detection, sensor):
     Stone Soup's order, except for :class:`~topotrack.tracking.AirborneEOSensor`, whose
     (azimuth, elevation) is Stone Soup's (elevation, bearing) swapped.
     """
+    if not hasattr(detection, "state_vector"):
+        raise ParameterError(f"detection must be a Stone Soup Detection, got "
+                             f"{type(detection).__name__}")  # fmt: skip
     z = np.asarray(detection.state_vector, dtype=float).ravel()
     return z[::-1].copy() if isinstance(sensor, AirborneEOSensor) else z
 
@@ -254,6 +278,9 @@ def run_peer(scans, sensor, settings, *, clutter_rate=None, budget=None):
                                                           converted.detections, strict=True)]
         scans = converted.scans
     else:
+        if isinstance(scans, (str, bytes)) or not hasattr(scans, "__iter__"):
+            raise ParameterError(f"scans must be a list of Scan or a ConvertedScans, got "
+                                 f"{type(scans).__name__}")  # fmt: skip
         scans = list(scans)
         if not scans:
             raise ParameterError("scans must hold at least one scan, got none")

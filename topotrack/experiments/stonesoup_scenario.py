@@ -27,19 +27,21 @@ both stopped must hold it after green) and by Stone Soup's OSPA and SIAP
 from __future__ import annotations
 
 import datetime
+import math
 import time
 from dataclasses import dataclass
 
 import numpy as np
 
-from topotrack._validation import check_positive, check_probability, check_real
+from topotrack._validation import ParameterError, check_positive, check_probability, check_real
 from topotrack.datasets import load_behavior_models
 from topotrack.experiments.intersection_trial import simulate_trial, stop_time
 from topotrack.experiments.scenario import make_behavior_term, make_tracker
-from topotrack.experiments.stonesoup_peers import PeerSettings, run_peer
+from topotrack.experiments.stonesoup_peers import PeerSettings, check_motion_noise, run_peer
 from topotrack.tracking import ConstantVelocity
 from topotrack.tracking import stonesoup as bridge
 from topotrack.tracking.metrics import history_verdict
+from topotrack.tracking.sensor import MAX_CLUTTER_RATE
 
 __all__ = ["TRACKERS", "ScenarioRun", "replay", "scenario_detections", "scenario_trial"]
 
@@ -91,9 +93,13 @@ def scenario_detections(seed, *, sigma=1.5, detection_probability=0.9, clutter_r
     from stonesoup.simulator.simple import SimpleDetectionSimulator
 
     sigma = check_positive(sigma, "sigma")
+    if not math.isfinite(sigma * sigma):  # the noise covariance is sigma**2 per axis
+        raise ParameterError(f"sigma must have a finite square (sigma**2 is the noise "
+                             f"variance), got {sigma!r}")  # fmt: skip
     detection_probability = check_probability(detection_probability, "detection_probability",
                                               open_low=True, open_high=True)
-    clutter_rate = check_real(clutter_rate, "clutter_rate", minimum=0.0)
+    clutter_rate = check_real(clutter_rate, "clutter_rate", minimum=0.0,
+                              maximum=MAX_CLUTTER_RATE)
     frame_rate = check_positive(frame_rate, "frame_rate")
     trial, keep, _, _ = simulate_trial(seed, frame_rate=frame_rate)
     tt, pos = trial.times[keep], trial.positions[:, keep, :2]
@@ -145,6 +151,11 @@ def scenario_trial(seed, *, sigma=1.5, detection_probability=0.9, clutter_rate=2
     ``siap_c``, ``siap_a``, ``siap_s``, ``siap_r``, ``ms`` per scan); ``runs`` maps each
     tracker to its :class:`ScenarioRun`.
     """
+    if isinstance(trackers, (str, bytes)) or not hasattr(trackers, "__iter__") or \
+            not (trackers := tuple(trackers)) or any(t not in TRACKERS for t in trackers):
+        raise ParameterError(f"trackers must be a non-empty sequence of names from {TRACKERS}, "
+                             f"got {trackers!r:.120}")  # fmt: skip
+    check_motion_noise(motion_noise)  # before the detections and the first trackers run
     conv, trial = scenario_detections(seed, sigma=sigma,
                                       detection_probability=detection_probability,
                                       clutter_rate=clutter_rate)

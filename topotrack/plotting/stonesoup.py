@@ -9,9 +9,12 @@ completeness, over the trials of
 
 from __future__ import annotations
 
+from collections.abc import Mapping
+
 import matplotlib.pyplot as plt
 import numpy as np
 
+from topotrack._validation import ParameterError, check_array, check_positive, check_records
 from topotrack.experiments.statistics import wilson_interval
 
 __all__ = ["plot_scenario_scores", "plot_scenario_tracks"]
@@ -51,12 +54,28 @@ def plot_scenario_tracks(runs, truth_xy, *, labels=("vehicle 0", "vehicle 1"), c
     -------
     Figure
     """
+    if not isinstance(runs, Mapping) or not runs:
+        raise ParameterError(f"runs must be a non-empty mapping of tracker name to ScenarioRun, "
+                             f"got {type(runs).__name__}")  # fmt: skip
+    for name, run in runs.items():
+        if not all(hasattr(run, a) for a in ("nodes", "verdict")):
+            raise ParameterError(f"runs[{name!r}] must be a ScenarioRun (from scenario_trial), "
+                                 f"got {type(run).__name__}")  # fmt: skip
+    truth_xy = check_array(truth_xy, "truth_xy", allow_nan=True)
+    if truth_xy.ndim != 3 or truth_xy.shape[0] < 2 or truth_xy.shape[1] < 1 or \
+            truth_xy.shape[2] != 2:
+        raise ParameterError(f"truth_xy must have shape (n >= 2, K >= 1, 2) (the vehicles' "
+                             f"positions at the scans), got shape {truth_xy.shape}")
+    if isinstance(labels, (str, bytes)) or not hasattr(labels, "__len__") or \
+            len(labels) < truth_xy.shape[0]:
+        raise ParameterError(f"labels must name each of the {truth_xy.shape[0]} vehicles, got "
+                             f"{labels!r:.80}")  # fmt: skip
+    radius = check_positive(radius, "radius")
     names = list(runs)
     if axes is None:
         fig, axes = plt.subplots(2, 2, figsize=(10.0, 6.4), sharex=True, sharey=True)
         axes = axes.ravel()
     fig = axes[0].figure
-    truth_xy = np.asarray(truth_xy, dtype=float)
     if center is None:
         k = int(np.nanargmin(np.linalg.norm(truth_xy[0] - truth_xy[1], axis=1)))
         center = truth_xy[:, k].mean(axis=0)
@@ -102,6 +121,8 @@ def plot_scenario_scores(records, *, trackers=None, axes=None):
     ``records`` are :func:`~topotrack.experiments.stonesoup_scenario.scenario_trial`'s
     (``tracker``, ``correct``, ``ospa``, ``siap_c``). Returns the figure.
     """
+    records = check_records(records, "records", min_size=1,
+                            keys=("tracker", "correct", "ospa", "siap_c"))
     trackers = list(dict.fromkeys(r["tracker"] for r in records)) if trackers is None \
         else list(trackers)
     if axes is None:

@@ -71,7 +71,10 @@ from topotrack._validation import (
     ParameterError,
     check_array,
     check_bool,
+    check_generator,
+    check_integer_array,
     check_positive,
+    check_probability,
     check_real,
     check_spd,
 )
@@ -113,6 +116,7 @@ VELOCITY_MAPPING = (1, 3)
 UNKNOWN_ORIGIN = -2
 """Origin of a plain ``Detection`` (neither ``TrueDetection`` nor ``Clutter``): unknown."""
 
+_LOG_MAX_FLOAT = math.log(np.finfo(float).max)
 _OURS = (0, 2, 1, 3)  # Stone Soup (x, vx, y, vy) indices of our (px, py, vx, vy)
 
 
@@ -135,6 +139,38 @@ def _seconds(timestamp, start):
 
 def _timestamp(t, start):
     return start + datetime.timedelta(seconds=float(t))
+
+
+def _check_start(start, name="start", *, optional=True):
+    """``start`` if it is a ``datetime.datetime`` (or None, where ``optional``)."""
+    if (start is None and optional) or isinstance(start, datetime.datetime):
+        return start
+    raise ParameterError(f"{name} must be a datetime.datetime (the time that is 0 s), got "
+                         f"{type(start).__name__} {start!r:.60}")  # fmt: skip
+
+
+def _check_index_pair(value, name):
+    """``value`` as a tuple of two distinct state indices >= 0 (a mapping: x, y in order)."""
+    arr = check_integer_array(value, name, ndim=1, minimum=0)
+    if arr.shape != (2,) or arr[0] == arr[1]:
+        raise ParameterError(f"{name} must be two distinct state indices (x, y), got "
+                             f"{arr.tolist()}")  # fmt: skip
+    return tuple(int(i) for i in arr)
+
+
+def _check_iterable(value, name, what):
+    """``value`` if it is an iterable (not a str): ``what`` says of what."""
+    if isinstance(value, (str, bytes)) or not hasattr(value, "__iter__"):
+        raise ParameterError(f"{name} must be {what}, got {type(value).__name__} "
+                             f"{value!r:.60}")  # fmt: skip
+    return value
+
+
+def _check_converted(converted, name="converted", *, optional=False):
+    if (converted is None and optional) or isinstance(converted, ConvertedScans):
+        return converted
+    raise ParameterError(f"{name} must be a ConvertedScans (from scans_from_detections), got "
+                         f"{type(converted).__name__}")  # fmt: skip
 
 
 # --------------------------------------------------------------- the EO model
@@ -330,7 +366,7 @@ class ElevationBearingSensor:
     def sample_clutter(self, t, rng):
         """A Poisson(``clutter_rate``) number of false alarms (k, 2), uniform in the box."""
         b_c, lo, hi, elo, ehi = self.footprint_box(t)
-        k = int(rng.poisson(self.clutter_rate))
+        k = int(check_generator(rng).poisson(self.clutter_rate))
         el = rng.uniform(elo, ehi, size=k)
         b = wrap_angle(b_c + rng.uniform(lo, hi, size=k))
         return np.column_stack([el, b])
@@ -371,8 +407,8 @@ def _check_mapping(model, expected, name):
     mapping = tuple(int(m) for m in model.mapping)
     if mapping != tuple(expected):
         raise ParameterError(f"{name}.mapping must be {tuple(expected)} (the state's x, y"
-                             f"{', z' if len(expected) == 3 else ''} in that order), got "
-                             f"{mapping}")  # fmt: skip
+                             f"{', z' if len(expected) == 3 else ''} in that order: "
+                             f"position_mapping), got {mapping}")  # fmt: skip
     return mapping
 
 
@@ -423,11 +459,17 @@ def sensor_from_stonesoup(model, *, clutter_rate, detection_probability=0.9, fra
     )
 
     name = type(model).__name__
+    if not (callable(getattr(model, "covar", None)) and hasattr(model, "mapping")):
+        raise ParameterError(f"model must be a Stone Soup measurement model (LinearGaussian, "
+                             f"CartesianToBearingRange or CartesianToElevationBearing), got "
+                             f"{name}")  # fmt: skip
+    detection_probability = check_probability(detection_probability, "detection_probability",
+                                              open_low=True, open_high=True)
+    px, py = _check_index_pair(position_mapping, "position_mapping")
     common = dict(frame_rate=frame_rate, clutter_rate=clutter_rate, center=center,
                   footprint_half_width=footprint_half_width,
                   detection=ConstantDetection(probability=detection_probability))
     R = np.asarray(model.covar(), dtype=float)
-    px, py = (int(i) for i in position_mapping)
     if isinstance(model, LinearGaussian):
         _check_mapping(model, (px, py), "model")
         return CartesianSensor(covariance=R, **common)
@@ -571,6 +613,9 @@ def clutter_of(simulator):
     The volume is the product of the widths of its ``meas_range`` (measurement units), so
     ``clutter_rate / clutter_volume`` is its ``clutter_spatial_density``.
     """
+    if not all(hasattr(simulator, a) for a in ("clutter_rate", "meas_range")):
+        raise ParameterError(f"simulator must be a Stone Soup SimpleDetectionSimulator (with "
+                             f"clutter_rate and meas_range), got {type(simulator).__name__}")
     rate = check_real(simulator.clutter_rate, "simulator.clutter_rate", minimum=0.0)
     box = np.asarray(simulator.meas_range, dtype=float)
     return rate, float(np.prod(np.diff(box, axis=-1)))
@@ -615,6 +660,8 @@ def scans_from_detections(detections, *, clutter_rate, clutter_volume, detection
     from stonesoup.types.detection import Clutter, TrueDetection
 
     clutter_volume = check_positive(clutter_volume, "clutter_volume")
+    _check_iterable(detections, "detections", "an iterable of (timestamp, set of Detection)")
+    start = _check_start(start)
     items = [(ts, list(dets)) for ts, dets in _scan_items(detections)]
     start = items[0][0] if start is None else start
     times = np.array([_seconds(ts, start) for ts, _ in items])
@@ -705,7 +752,8 @@ def detections_from_scans(scans, sensor, *, start=None, paths=None):
     from stonesoup.types.array import StateVector
     from stonesoup.types.detection import Clutter, Detection, TrueDetection
 
-    start = datetime.datetime(2026, 1, 1) if start is None else start
+    _check_iterable(scans, "scans", "a sequence of Scan")
+    start = datetime.datetime(2026, 1, 1) if _check_start(start) is None else start
     swap = isinstance(sensor, AirborneEOSensor)
     eo = swap or isinstance(sensor, ElevationBearingSensor)
     rb = isinstance(sensor, RangeBearingSensor)
@@ -749,7 +797,7 @@ def stonesoup_state(mean, *, ndim_state=4, ground_height=0.0):
     """
     if ndim_state not in (4, 6):
         raise ParameterError(f"ndim_state must be 4 or 6, got {ndim_state!r}")
-    m = np.asarray(mean, dtype=float)
+    m = check_array(mean, "mean", ndim=1, min_size=4)
     out = np.zeros(ndim_state)
     out[[0, 2, 1, 3]] = m[:4]
     if ndim_state == 6:
@@ -781,13 +829,17 @@ def paths_from_truth(times, positions, *, start=None, ids=None):
     if p.shape[1] != t.size:
         raise ParameterError(f"positions must have shape (n, {t.size}, 2 or 3) for {t.size} "
                              f"times, got shape {p.shape}")  # fmt: skip
-    start = datetime.datetime(2026, 1, 1) if start is None else start
-    v = np.gradient(p[:, :, :2], t, axis=1) if t.size > 1 else np.zeros_like(p[:, :, :2])
+    start = datetime.datetime(2026, 1, 1) if _check_start(start) is None else start
     out = []
     for i in range(p.shape[0]):
-        states = [GroundTruthState(stonesoup_state(np.r_[p[i, k, :2], v[i, k]]),
+        # the times the truth is present: a velocity next to an absent position is the
+        # difference across the gap (central differences over the present times), not NaN
+        seen = np.flatnonzero(np.all(np.isfinite(p[i, :, :2]), axis=1))
+        xy = p[i, seen, :2]
+        v = np.gradient(xy, t[seen], axis=0) if seen.size > 1 else np.zeros_like(xy)
+        states = [GroundTruthState(stonesoup_state(np.r_[xy[j], v[j]]),
                                    timestamp=_timestamp(t[k], start))
-                  for k in range(t.size) if np.all(np.isfinite(p[i, k, :2]))]
+                  for j, k in enumerate(seen)]
         out.append(GroundTruthPath(states, id=str(i if ids is None else ids[i])))
     return out
 
@@ -798,6 +850,9 @@ def truth_positions(paths, times, *, start, position_mapping=POSITION_MAPPING):
     Linear between a path's states; NaN before its first state and after its last.
     """
     t = check_array(times, "times", ndim=1)
+    paths = list(_check_iterable(paths, "paths", "a sequence of GroundTruthPath"))
+    start = _check_start(start, optional=False)
+    position_mapping = _check_index_pair(position_mapping, "position_mapping")
     out = np.full((len(paths), t.size, 2), np.nan)
     for i, path in enumerate(paths):
         pt = np.array([_seconds(s.timestamp, start) for s in path.states])
@@ -873,6 +928,7 @@ def tracks_from_results(results, *, converted=None, start=None, confirmed_only=T
     from stonesoup.types.track import Track
 
     check_bool(confirmed_only, "confirmed_only")
+    _check_iterable(results, "results", "a sequence of ScanResult (the tracker's run)")
     start = _start(converted, start)
     index = _time_index(converted)
     stretches, last = {}, {}  # id -> list of state lists; id -> scan number last reported
@@ -904,6 +960,7 @@ def tracks_from_nodes(nodes, *, converted=None, start=None, confirmed_only=True,
     _require_stonesoup()
     from stonesoup.types.track import Track
 
+    _check_iterable(nodes, "nodes", "a sequence of track nodes")
     start = _start(converted, start)
     index = _time_index(converted)
     out = set()
@@ -923,9 +980,9 @@ def tracks_from_nodes(nodes, *, converted=None, start=None, confirmed_only=True,
 
 
 def _start(converted, start):
-    if converted is not None:
+    if _check_converted(converted, optional=True) is not None:
         return converted.start
-    return datetime.datetime(2026, 1, 1) if start is None else start
+    return datetime.datetime(2026, 1, 1) if _check_start(start) is None else start
 
 
 def _time_index(converted):
@@ -985,6 +1042,10 @@ def nodes_from_tracks(tracks, converted, *, position_mapping=POSITION_MAPPING,
     their ``metadata["key"]`` (:func:`detections_from_scans`). The last node of each chain
     is returned, ready for :func:`~topotrack.tracking.metrics.history_verdict`.
     """
+    _check_iterable(tracks, "tracks", "a set of Stone Soup Track")
+    converted = _check_converted(converted)
+    idx = [*_check_index_pair(position_mapping, "position_mapping"),
+           *_check_index_pair(velocity_mapping, "velocity_mapping")]
     index = _time_index(converted)
 
     def key(det):
@@ -994,7 +1055,6 @@ def nodes_from_tracks(tracks, converted, *, position_mapping=POSITION_MAPPING,
         return None if k is None else tuple(int(i) for i in k)
 
     out = []
-    idx = [*position_mapping, *velocity_mapping]
     for tid, track in enumerate(sorted(tracks, key=lambda tr: str(tr.id))):
         node = None
         for state in track.states:
@@ -1062,10 +1122,19 @@ def stonesoup_metrics(tracks, paths, *, ospa_cutoff=10.0, ospa_order=1.0,
     from stonesoup.metricgenerator.ospametric import OSPAMetric
     from stonesoup.metricgenerator.tracktotruthmetrics import SIAPMetrics
 
-    position = Euclidean(mapping=tuple(position_mapping), mapping2=tuple(POSITION_MAPPING))
-    velocity = Euclidean(mapping=tuple(velocity_mapping), mapping2=tuple(VELOCITY_MAPPING))
-    ospa = OSPAMetric(c=check_positive(ospa_cutoff, "ospa_cutoff"),
-                      p=check_positive(ospa_order, "ospa_order"), measure=position)
+    _check_iterable(tracks, "tracks", "a set of Stone Soup Track")
+    _check_iterable(paths, "paths", "a set of GroundTruthPath")
+    position_mapping = _check_index_pair(position_mapping, "position_mapping")
+    velocity_mapping = _check_index_pair(velocity_mapping, "velocity_mapping")
+    ospa_cutoff = check_positive(ospa_cutoff, "ospa_cutoff")
+    # OSPA of order p averages distances**p (cut at the cutoff): p >= 1, cutoff**p finite
+    ospa_order = check_real(ospa_order, "ospa_order", minimum=1.0)
+    if ospa_cutoff > 1.0 and ospa_order * math.log(ospa_cutoff) >= _LOG_MAX_FLOAT:
+        raise ParameterError(f"ospa_order must keep ospa_cutoff ** ospa_order finite "
+                             f"(ospa_cutoff = {ospa_cutoff!r}), got {ospa_order!r}")
+    position = Euclidean(mapping=position_mapping, mapping2=tuple(POSITION_MAPPING))
+    velocity = Euclidean(mapping=velocity_mapping, mapping2=tuple(VELOCITY_MAPPING))
+    ospa = OSPAMetric(c=ospa_cutoff, p=ospa_order, measure=position)
     siap = SIAPMetrics(position_measure=position, velocity_measure=velocity)
     manager = MultiManager(
         [ospa, siap],
