@@ -115,6 +115,7 @@ _INNER = ("inner: the tracker calls it {} with its own arrays, unchecked (checke
           "tracker's boundary: MultipleHypothesisTracker.step checks each scan as it enters, the "
           "constructors check their parts)")
 _PER_SCAN = _INNER.format("every scan")
+_PLAIN_RECORD = "record: holds what it is given (the product of a public function); {}"
 _PER_CHILD = _INNER.format("for every child of every scan (scoring.score_children)")
 UNCHECKED = {
     **{f"tracking.{name}": _RECORD.format(why) for name, why in {
@@ -152,6 +153,25 @@ UNCHECKED = {
                                               "the pair (the tracker's nodes)",
         "synthetic.Truth": "crossing_truth and stop_and_go_truth build it",
     }.items()},
+    **{name: _PLAIN_RECORD.format(why) for name, why in {
+        "tracking.stonesoup.ConvertedScans": "scans_from_detections builds it; run_peer, "
+                                             "nodes_from_tracks and tracks_from_* read it",
+        "tracking.stonesoup.HistoryNode": "nodes_from_tracks builds it; history_verdict reads "
+                                          "it",
+        "tracking.stonesoup.StoneSoupMetrics": "stonesoup_metrics builds it",
+        "tracking.stonesoup_behavior.TrackBehavior": "BehaviorHypothesiser builds and reads it "
+                                                     "(its per-track state)",
+        "experiments.stonesoup_peers.PeerRun": "run_peer builds it",
+        "experiments.stonesoup_scenario.ScenarioRun": "scenario_trial builds it; "
+                                                      "plot_scenario_tracks reads it",
+    }.items()},
+    **dict.fromkeys([f"tracking.stonesoup_behavior.BehaviorHypothesiser.{m}" for m in (
+        "hypothesise", "track_behavior", "stored_behavior")],
+        "inner: Stone Soup's tracker (its data associator) calls it for every track of every "
+        "scan with its own tracks and detections, unchecked (the wrapper's parts are checked "
+        "when it is built)"),
+    "tracking.stonesoup.ElevationBearingSensor.residual": _INNER.format(
+        "(its filter, in the NumPy path) for every (track, measurement) pair of every scan"),
     "experiments.stability.NoisyCopy": (
         "record: holds what it is given (a NamedTuple of noisy_copy's results); noisy_copy "
         "builds it, plotting.persistence.noise_figure, which reads it, checks it"),
@@ -211,6 +231,9 @@ SLOW = {  # seconds for the valid call and each bad one: these run SUMO or a tra
         "experiments.intersection_trial.track_trial", "experiments.sweep.monte_carlo",
         "experiments.windows.window_length_grid", "simulation.network.build_grid_network",
         "simulation.run.generate_behavior_dataset", "plotting.tracking.plot_block_diagram",
+        "experiments.stonesoup_scenario.scenario_trial",
+        "experiments.stonesoup_scenario.scenario_detections",
+        "experiments.stonesoup_peers.run_peer",
     )
 }
 
@@ -762,6 +785,46 @@ class Fixtures:
         from topotrack.experiments.stability import noisy_copy
 
         return noisy_copy(self.noisy_values, 0.1)
+
+    # Stone Soup: one scenario (its detection simulator on trial 0, two of the four trackers)
+    def _ss(self):
+        from types import SimpleNamespace as NS
+
+        from topotrack.experiments.stonesoup_scenario import scenario_trial
+
+        records, runs, conv, trial = scenario_trial(0, trackers=("topotrack MHT",
+                                                                 "Stone Soup GNN"))
+        return NS(records=records, runs=runs, conv=conv, trial=trial,
+                  frames=np.array([s.time for s in conv.scans]))
+
+    def _ss_simulator(self):
+        """A spent Stone Soup detection simulator (the one clutter_of reads)."""
+        from stonesoup.models.measurement.linear import LinearGaussian
+        from stonesoup.simulator.simple import SimpleDetectionSimulator
+
+        from topotrack.experiments.stonesoup_scenario import replay
+
+        model = LinearGaussian(ndim_state=4, mapping=(0, 2), noise_covar=np.eye(2), seed=1)
+        return SimpleDetectionSimulator(
+            groundtruth=replay(np.arange(3.0), np.zeros((1, 3, 2))), measurement_model=model,
+            meas_range=np.array([[-100.0, 100.0], [-100.0, 100.0]]), detection_probability=0.9,
+            clutter_rate=1.0, seed=2)
+
+    def _ss_hypothesiser(self):
+        """``(hypothesiser, updater)`` of Stone Soup, as the peers build them."""
+        from stonesoup.hypothesiser.probability import PDAHypothesiser
+        from stonesoup.models.transition.linear import (
+            CombinedLinearGaussianTransitionModel,
+            ConstantVelocity,
+        )
+        from stonesoup.predictor.kalman import KalmanPredictor
+        from stonesoup.updater.kalman import KalmanUpdater
+
+        predictor = KalmanPredictor(CombinedLinearGaussianTransitionModel(
+            [ConstantVelocity(0.5), ConstantVelocity(0.5)]))
+        updater = KalmanUpdater(measurement_model=None)
+        return PDAHypothesiser(predictor, updater, clutter_spatial_density=1e-4,
+                               prob_detect=0.9), updater
 
     # the Monte Carlo statistics, on synthetic trial records
     def _trial_records(self):
@@ -1453,7 +1516,108 @@ def _tracker_calls():
     return calls
 
 
+def _stonesoup_calls():
+    """The Stone Soup bridge's, peers' and scenario's entries of :data:`CALLS`: on one real
+    scenario (:attr:`Fixtures._ss`: its detections, runs and records)."""
+    import datetime
+
+    def gnn(fx):
+        return fx.ss.runs["Stone Soup GNN"]
+
+    def model(fx):
+        return fx.ss.conv.detections[0][0].measurement_model
+
+    def track(fx):
+        """The GNN's longest output track (a Stone Soup Track)."""
+        return max(gnn(fx).tracks, key=lambda tr: (len(tr.states), str(tr.id)))
+
+    def eb():
+        from topotrack.tracking.stonesoup import ElevationBearingSensor
+
+        return ElevationBearingSensor(
+            platform_times=[0.0, 10.0],
+            platform_positions=[[4000.0, 0.0, 3000.0], [0.0, 4000.0, 3000.0]],
+            covariance=np.eye(2) * 1e-8)
+
+    S = _ground_states()
+    eb_label = "tracking.stonesoup.ElevationBearingSensor"
+    hyp_label = "tracking.stonesoup_behavior.BehaviorHypothesiser"
+    return {
+        **{f"{eb_label}.{m}": (lambda fx: {"states": S, "t": 5.0}) for m in ("measure",
+                                                                             "jacobian")},
+        **{f"{eb_label}.{m}": (lambda fx: {"t": 5.0}) for m in ("footprint_box",
+                                                                "platform_position", "volume")},
+        f"{eb_label}.back_project": lambda fx: {"measurements": eb().measure(S, 5.0), "t": 5.0},
+        f"{eb_label}.residual": lambda fx: {"measured": eb().measure(S, 5.0),
+                                            "predicted": eb().measure(S, 5.0) + 1e-6},
+        f"{eb_label}.simulate": lambda fx: {"points": S[:, :2], "t": 5.0, "rng": _rng()},
+        f"{eb_label}.sample_clutter": lambda fx: {"t": 5.0, "rng": _rng()},
+        f"{hyp_label}.hypothesise": lambda fx: {
+            "track": track(fx), "detections": set(),
+            "timestamp": track(fx).timestamp + datetime.timedelta(seconds=0.5)},
+        f"{hyp_label}.track_behavior": lambda fx: {"track": track(fx)},
+        f"{hyp_label}.stored_behavior": lambda fx: {"track": track(fx)},
+        "tracking.stonesoup.ConvertedScans": lambda fx: _fields(fx.ss.conv),
+        "tracking.stonesoup.ElevationBearingSensor": lambda fx: {
+            "platform_times": [0.0, 10.0],
+            "platform_positions": [[4000.0, 0.0, 3000.0], [0.0, 4000.0, 3000.0]],
+            "covariance": np.eye(2) * 1e-8},
+        "tracking.stonesoup.HistoryNode": lambda fx: _fields(gnn(fx).nodes[0]),
+        "tracking.stonesoup.StoneSoupMetrics": lambda fx: fx.ss.runs["Stone Soup GNN"]
+        .metrics._asdict(),
+        "tracking.stonesoup.clutter_of": lambda fx: {"simulator": (lambda sim: (
+            [None for _ in sim], sim)[1])(fx.ss_simulator)},
+        "tracking.stonesoup.detections_from_scans": lambda fx: {
+            "scans": fx.ss.conv.scans[:6], "sensor": fx.ss.conv.sensor},
+        "tracking.stonesoup.nodes_from_tracks": lambda fx: {
+            "tracks": gnn(fx).tracks, "converted": fx.ss.conv},
+        "tracking.stonesoup.paths_from_truth": lambda fx: {
+            "times": fx.ss.frames[:10], "positions": np.zeros((2, 10, 2))},
+        "tracking.stonesoup.scans_from_detections": lambda fx: {
+            "detections": list(zip(fx.ss.conv.timestamps[:6], map(set, fx.ss.conv
+                                                                  .detections[:6]),
+                                   strict=True)),
+            "clutter_rate": 2.0, "clutter_volume": 600.0**2},
+        "tracking.stonesoup.sensor_from_stonesoup": lambda fx: {"model": model(fx),
+                                                                "clutter_rate": 2.0},
+        "tracking.stonesoup.stonesoup_measurement_model": lambda fx: {
+            "sensor": fx.ss.conv.sensor},
+        "tracking.stonesoup.stonesoup_metrics": lambda fx: {"tracks": gnn(fx).tracks,
+                                                            "paths": fx.ss.conv.paths},
+        "tracking.stonesoup.stonesoup_state": lambda fx: {"mean": np.array([1.0, 2.0, 3.0,
+                                                                            4.0])},
+        "tracking.stonesoup.tracks_from_nodes": lambda fx: {"nodes": gnn(fx).nodes,
+                                                            "converted": fx.ss.conv},
+        "tracking.stonesoup.tracks_from_results": lambda fx: {"results": fx.runs[
+            "kinematic"].results},
+        "tracking.stonesoup.truth_positions": lambda fx: {
+            "paths": fx.ss.conv.paths, "times": fx.ss.frames[:10],
+            "start": datetime.datetime(2026, 1, 1)},
+        "tracking.stonesoup_behavior.BehaviorHypothesiser": lambda fx: dict(zip(
+            ("hypothesiser", "updater"), fx.ss_hypothesiser, strict=True),
+            behavior=_paper_tracker(fx).terms[0]),
+        "tracking.stonesoup_behavior.TrackBehavior": lambda fx: {
+            "last_update": None, "posterior": np.array([0.5, 0.5])},
+        "experiments.stonesoup_peers.PeerRun": lambda fx: {
+            "frames": [], "nodes": gnn(fx).nodes, "tracks": gnn(fx).tracks, "seconds": 1.0,
+            "converted": fx.ss.conv},
+        "experiments.stonesoup_peers.PeerSettings": lambda fx: {
+            "kind": "GNN", "motion_noise": 3.0, "prob_detect": 0.9},
+        "experiments.stonesoup_peers.measurement_of": lambda fx: {
+            "detection": next(iter(fx.ss.conv.detections[0])), "sensor": fx.ss.conv.sensor},
+        "experiments.stonesoup_peers.run_peer": lambda fx: {
+            "scans": fx.ss.conv, "sensor": None, "settings": __import__(
+                "topotrack.experiments.stonesoup_peers", fromlist=["x"]).PeerSettings(
+                kind="GNN", motion_noise=3.0, prob_detect=0.9)},
+        "experiments.stonesoup_scenario.ScenarioRun": lambda fx: _fields(gnn(fx)),
+        "plotting.stonesoup.plot_scenario_scores": lambda fx: {"records": fx.ss.records},
+        "plotting.stonesoup.plot_scenario_tracks": lambda fx: {
+            "runs": fx.ss.runs, "truth_xy": fx.ss.trial.positions[:, :, :2]},
+    }
+
+
 CALLS.update(_tracker_calls())
+CALLS.update(_stonesoup_calls())
 
 INSTANCES = {
     "features.BinnedDiagram": lambda fx: fx.binner,
