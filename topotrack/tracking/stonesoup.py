@@ -790,6 +790,8 @@ def detections_from_scans(scans, sensor, *, start=None, paths=None):
 def stonesoup_state(mean, *, ndim_state=4, ground_height=0.0):
     """Our state (4,) as a Stone Soup state vector (``ndim_state``, 1): (x, vx, y, vy[, z, vz]).
 
+    ``mean`` is 1-D, finite, its first four entries (px, py, vx, vy) taken.
+
     Examples
     --------
     >>> stonesoup_state(np.array([1.0, 2.0, 3.0, 4.0])).ravel().tolist()
@@ -817,8 +819,9 @@ def _stonesoup_covariance(cov, ndim_state):
 def paths_from_truth(times, positions, *, start=None, ids=None):
     """Stone Soup ``GroundTruthPath`` s of truth ``positions`` (n, T, 2 or 3) at ``times``.
 
-    States are (x, vx, y, vy), velocities by central differences (``numpy.gradient``);
-    a NaN position (the truth absent) leaves its time out of the path. ``ids`` name them
+    States are (x, vx, y, vy), velocities by central differences (``numpy.gradient``) over
+    the times the path is present: a NaN position (the truth absent) leaves its time out of
+    the path. ``ids`` name them
     (default ``"0"``, ``"1"``, ...).
     """
     _require_stonesoup()
@@ -1110,6 +1113,8 @@ def stonesoup_metrics(tracks, paths, *, ospa_cutoff=10.0, ospa_order=1.0,
     Distances are Euclidean on the positions (``position_mapping`` of the tracks' and the
     paths' states, metres); SIAP associates tracks with truths by Stone Soup's
     ``TrackToTruth`` at ``association_threshold`` metres (3 time steps to confirm, 2 to end).
+    OSPA's order ``ospa_order`` is :math:`p \\ge 1` (a metric), with ``ospa_cutoff ** p``
+    finite.
 
     Returns
     -------
