@@ -1495,3 +1495,48 @@ def test_a_truth_path_with_a_gap_has_finite_velocities():
     vectors = np.array([s.state_vector.ravel() for s in path.states])
     assert len(path.states) == 4 and np.isfinite(vectors).all()
     np.testing.assert_allclose(vectors[:, 1], 10.0, rtol=1e-12)  # vx: 10 m/s throughout
+
+
+def test_a_plot_flag_is_true_or_false_not_a_truthy_string(tmp_path):
+    # log_x="no" drew a log axis, legend="no" a legend, counts="no" the counts, show="no" the
+    # slider: a str is truthy (the fifth pass found them among the accepted values)
+    import matplotlib.pyplot as plt
+
+    from topotrack.plotting import (
+        association,
+        classifiers,
+        interactive,
+        persistence,
+        tracking,
+        windows,
+    )
+    from topotrack.simulation.run import generate_behavior_dataset
+    from topotrack.tracking.stonesoup import tracks_from_nodes
+
+    pytest.importorskip("stonesoup")
+    t = _tiny()
+    trial, run = _trial_and_run()
+    rows = [{"sigma_angle": 1e-4, "tracker": "kinematic", "success_rate": 0.8,
+             "success_low": 0.6, "success_high": 0.9}]
+    calls = [
+        (lambda: association.plot_success_rates(rows, log_x="no"), "log_x"),
+        (lambda: association.plot_paired_difference([], annotate="no"), "annotate"),
+        (lambda: classifiers.plot_baselines([], [], humanize="no"), "humanize"),
+        (lambda: persistence.plot_partition(t.binner, counts="no"), "counts"),
+        (lambda: persistence.plot_bin_image(np.zeros(9), t.binner, log_scale="no"),
+         "log_scale"),
+        (lambda: tracking.plot_p_speeder(trial, run, 0.0, legend="no"), "legend"),
+        (lambda: tracking.plot_tracks(trial, run, 0.0, legend="no"), "legend"),
+        (lambda: windows.plot_error_curve([], log_x="no"), "log_x"),
+        (lambda: interactive.slider_figure(lambda v: plt.figure(), [1.0], value=1.0,
+                                           show="no"), "show"),
+        (lambda: generate_behavior_dataset(n_paths=4, n_samples=5, progress="no"), "progress"),
+        (lambda: tracks_from_nodes([], confirmed_only="no"), "confirmed_only"),
+    ]
+    try:
+        for call, name in calls:
+            with pytest.raises(ValueError, match=rf"^{name} must be True or False, got str "
+                                                 r"'no'$"):
+                call()
+    finally:
+        plt.close("all")

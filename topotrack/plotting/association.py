@@ -17,6 +17,7 @@ import numpy as np
 
 from topotrack._validation import (
     ParameterError,
+    check_bool,
     check_instance,
     check_integer,
     check_real,
@@ -114,6 +115,7 @@ def plot_success_rates(
     >>> [float(v) for v in ax.lines[0].get_xdata()]
     [100.0, 500.0]
     """
+    log_x = check_bool(log_x, "log_x")
     summary = check_records(summary, "summary", min_size=1, keys=(
         "tracker", _check_key(x), "success_rate", "success_low", "success_high"))
     dodge = check_real(dodge, "dodge", minimum=-1.0, maximum=1.0)
@@ -270,6 +272,7 @@ def plot_paired_difference(
     >>> [t.get_text() for t in plot_paired_difference(rows).texts]
     ['p=0.004']
     """
+    log_x, annotate = check_bool(log_x, "log_x"), check_bool(annotate, "annotate")
     paired = check_records(paired, "paired", min_size=1, keys=(
         _check_key(x), "difference", "difference_low", "difference_high",
         *(("mcnemar_p",) if annotate else ())))

@@ -17,6 +17,7 @@ import numpy as np
 from topotrack._validation import (
     ParameterError,
     check_array,
+    check_bool,
     check_positive,
     check_real,
     check_records,
@@ -263,6 +264,7 @@ def plot_baselines(
     -------
     Axes
     """
+    humanize = check_bool(humanize, "humanize")
     summary = check_records(summary, "summary", min_size=1, keys=(
         "features", "model", "train_size", "error_mean", "error_wilson_low", "error_wilson_high"))
     if isinstance(feature_sets, (str, bytes)) or not hasattr(feature_sets, "__iter__") or \

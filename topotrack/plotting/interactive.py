@@ -19,12 +19,13 @@ from numbers import Real
 
 import matplotlib.pyplot as plt
 
+from topotrack._validation import ParameterError, check_bool
+
 __all__ = ["slider_figure", "png_bytes"]
 
 
 def png_bytes(fig):
     """The figure as PNG bytes, at the house style's resolution and tight box."""
-    from topotrack._validation import ParameterError
     from topotrack.plotting import STYLE
 
     if not hasattr(fig, "savefig"):
@@ -87,6 +88,8 @@ def slider_figure(draw, values, *, value, description="", units="", show=None):
     plt.close(fig)
     if show is None:
         show = _in_kernel()
+    else:
+        show = check_bool(show, "show")
     if not show:
         return fig
     import ipywidgets

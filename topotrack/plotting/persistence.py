@@ -10,7 +10,13 @@ import matplotlib.ticker as mticker
 import numpy as np
 from matplotlib.colors import LogNorm
 
-from topotrack._validation import ParameterError, check_array, check_positive, check_record
+from topotrack._validation import (
+    ParameterError,
+    check_array,
+    check_bool,
+    check_positive,
+    check_record,
+)
 from topotrack.distances import check_matching
 from topotrack.experiments.stability import NoisyCopy
 from topotrack.features import check_diagram
@@ -342,6 +348,7 @@ def plot_partition(binner, *, ax=None, diagram=None, counts=True, units="", colo
     -------
     Axes
     """
+    counts = check_bool(counts, "counts")
     from topotrack.features import skew
 
     binner = check_binner(binner)
@@ -535,6 +542,8 @@ def plot_bin_image(
     -------
     Axes
     """
+    diverging, log_scale, annotate = (check_bool(v, name) for v, name in (
+        (diverging, "diverging"), (log_scale, "log_scale"), (annotate, "annotate")))
     binner = check_binner(binner)
     image = check_array(image, "image")
     if image.size != int(np.prod(binner.feature_shape_)):

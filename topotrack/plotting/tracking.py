@@ -12,7 +12,13 @@ import numpy as np
 from matplotlib.patches import FancyArrowPatch, FancyBboxPatch, Rectangle
 from matplotlib.path import Path
 
-from topotrack._validation import ParameterError, check_array, check_positive, check_real
+from topotrack._validation import (
+    ParameterError,
+    check_array,
+    check_bool,
+    check_positive,
+    check_real,
+)
 
 from . import COLORS, axis_label, new_axes
 
@@ -553,6 +559,7 @@ def plot_tracks(trial, run, t, *, ax=None, keep=None, colors=None, xlim=(-50.0, 
     if not isinstance(aspect, str) or aspect not in ("equal", "auto"):
         raise ParameterError(f"aspect must be 'equal' or 'auto', got {type(aspect).__name__} "
                              f"{aspect!r}")  # fmt: skip
+    legend = check_bool(legend, "legend")
     ax = new_axes(ax, figsize=(5.0, 4.5))
     colors = track_colors([run]) if colors is None else colors
     if ylim is None:
@@ -691,6 +698,7 @@ def plot_p_speeder(trial, run, t, *, ax=None, colors=None, title=None, legend=Tr
     Without a behavior term it is 0.5 for every track (as in the paper): one line, labelled
     so. A solid vertical line marks the moment ``t``, a dashed one the green light.
     """
+    legend = check_bool(legend, "legend")
     trial, _ = _check_trial(trial)
     run = _check_run(run)
     t = check_real(t, "t")

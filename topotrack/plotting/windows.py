@@ -8,7 +8,13 @@ from __future__ import annotations
 
 import numpy as np
 
-from topotrack._validation import ParameterError, check_instance, check_real, check_records
+from topotrack._validation import (
+    ParameterError,
+    check_bool,
+    check_instance,
+    check_real,
+    check_records,
+)
 from topotrack.plotting import COLORS, new_axes
 from topotrack.plotting.classifiers import MODEL_LABELS, MODEL_MARKERS
 
@@ -66,6 +72,7 @@ def plot_error_grid(
     >>> [t.get_text() for t in ax.texts]  # percent; the cell that was not run stays blank
     ['30.0', '20.0', '31.0']
     """
+    colorbar = check_bool(colorbar, "colorbar")
     from topotrack.experiments.windows import ErrorGrid
 
     grid = check_instance(grid, "grid", ErrorGrid, "an ErrorGrid (from error_grid)")
@@ -140,6 +147,7 @@ def plot_error_curve(summary, *, ax=None, models=None, log_x=True, dodge=0.012):
     >>> ax.get_lines()[0].get_ydata().tolist()
     [40.0, 30.0]
     """
+    log_x = check_bool(log_x, "log_x")
     summary = check_records(summary, "summary", min_size=1, keys=(
         "model", "train_length", "test_length", "error_mean", "error_std"))
     dodge = check_real(dodge, "dodge", minimum=-1.0, maximum=1.0)

@@ -26,6 +26,7 @@ import numpy as np
 
 from topotrack._validation import (
     ParameterError,
+    check_bool,
     check_integer,
     check_n_jobs,
     check_path,
@@ -274,6 +275,7 @@ def generate_behavior_dataset(
     >>> data.positions.shape, data.target.tolist().count(1), bool(data.complete.all())
     ((4, 5, 3), 2, True)
     """
+    progress = check_bool(progress, "progress")
     from sklearn.utils import Bunch
 
     n_paths = check_integer(n_paths, "n_paths", minimum=2)

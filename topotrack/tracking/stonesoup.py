@@ -963,6 +963,7 @@ def tracks_from_nodes(nodes, *, converted=None, start=None, confirmed_only=True,
     _require_stonesoup()
     from stonesoup.types.track import Track
 
+    check_bool(confirmed_only, "confirmed_only")
     _check_iterable(nodes, "nodes", "a sequence of track nodes")
     start = _start(converted, start)
     index = _time_index(converted)
