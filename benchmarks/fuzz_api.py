@@ -45,7 +45,9 @@ How it works:
                   ``UnboundLocalError``, ``AssertionError`` or ``RecursionError`` (a traceback
                   type, wherever raised);
    ``numpy``      an error raised inside NumPy, SciPy, scikit-learn... that does not name it;
-   ``nan``        no error, and the result holds NaN or inf where the valid call's did not;
+   ``nan``        no error, and the result holds NaN or inf where the valid call's did not
+                  (unless :data:`VALID_INF` says why that inf is right, and there is no NaN:
+                  then ``accepted``);
    ``accepted``   no error otherwise (the bad value was taken: a silent coercion, or a value
                   that is in fact valid there, e.g. -1 for ``n_jobs``);
    ``hang``       no answer within ``--call-timeout`` seconds (SIGALRM), twice (the first
@@ -113,6 +115,7 @@ _INNER = ("inner: the tracker calls it {} with its own arrays, unchecked (checke
           "tracker's boundary: MultipleHypothesisTracker.step checks each scan as it enters, the "
           "constructors check their parts)")
 _PER_SCAN = _INNER.format("every scan")
+_PLAIN_RECORD = "record: holds what it is given (the product of a public function); {}"
 _PER_CHILD = _INNER.format("for every child of every scan (scoring.score_children)")
 UNCHECKED = {
     **{f"tracking.{name}": _RECORD.format(why) for name, why in {
@@ -150,6 +153,28 @@ UNCHECKED = {
                                               "the pair (the tracker's nodes)",
         "synthetic.Truth": "crossing_truth and stop_and_go_truth build it",
     }.items()},
+    **{name: _PLAIN_RECORD.format(why) for name, why in {
+        "tracking.stonesoup.ConvertedScans": "scans_from_detections builds it; run_peer, "
+                                             "nodes_from_tracks and tracks_from_* read it",
+        "tracking.stonesoup.HistoryNode": "nodes_from_tracks builds it; history_verdict reads "
+                                          "it",
+        "tracking.stonesoup.StoneSoupMetrics": "stonesoup_metrics builds it",
+        "tracking.stonesoup_behavior.TrackBehavior": "BehaviorHypothesiser builds and reads it "
+                                                     "(its per-track state)",
+        "experiments.stonesoup_peers.PeerRun": "run_peer builds it",
+        "experiments.stonesoup_scenario.ScenarioRun": "scenario_trial builds it; "
+                                                      "plot_scenario_tracks reads it",
+    }.items()},
+    **dict.fromkeys([f"tracking.stonesoup_behavior.BehaviorHypothesiser.{m}" for m in (
+        "hypothesise", "track_behavior", "stored_behavior")],
+        "inner: Stone Soup's tracker (its data associator) calls it for every track of every "
+        "scan with its own tracks and detections, unchecked (the wrapper's parts are checked "
+        "when it is built)"),
+    "tracking.stonesoup.ElevationBearingSensor.residual": _INNER.format(
+        "(its filter, in the NumPy path) for every (track, measurement) pair of every scan"),
+    "experiments.stability.NoisyCopy": (
+        "record: holds what it is given (a NamedTuple of noisy_copy's results); noisy_copy "
+        "builds it, plotting.persistence.noise_figure, which reads it, checks it"),
     **dict.fromkeys([f"tracking.filter.TwoModeFilter.{m}" for m in (
         "births", "gate", "miss", "predict", "step", "update")] + [
         "tracking.filter.birth_information", "tracking.filter.covariances",
@@ -206,6 +231,9 @@ SLOW = {  # seconds for the valid call and each bad one: these run SUMO or a tra
         "experiments.intersection_trial.track_trial", "experiments.sweep.monte_carlo",
         "experiments.windows.window_length_grid", "simulation.network.build_grid_network",
         "simulation.run.generate_behavior_dataset", "plotting.tracking.plot_block_diagram",
+        "experiments.stonesoup_scenario.scenario_trial",
+        "experiments.stonesoup_scenario.scenario_detections",
+        "experiments.stonesoup_peers.run_peer",
     )
 }
 
@@ -217,6 +245,31 @@ KNOWN_VALID = {"n_jobs": (-1,)}
 """Values a mutation may produce that are valid for every parameter of that name (joblib's
 ``n_jobs=-1`` is every core: on a loaded machine its workers take longer to start than the
 call timeout, which read as a hang)."""
+
+
+_ESSENTIAL = ("the mutation puts +inf in the last death (a finite birth): an essential point, "
+              "valid; {}")
+VALID_INF = {
+    **dict.fromkeys([f"distances.{f}({d}=array with inf)" for f in ("bottleneck", "wasserstein")
+                     for d in ("a", "b")], _ESSENTIAL.format(
+        "the other diagram has none, so the distance is +inf as documented (diagrams with "
+        "different numbers of essential points are infinitely far apart)")),
+    "distances.check_matching(matching=array with inf)": (
+        "the mutation puts +inf in the last row's distance d: documented as allowed (an "
+        "essential point matched to the diagonal, as bottleneck returns it)"),
+    "features.skew(diagram=array with inf)": _ESSENTIAL.format("its lifetime is +inf"),
+    "features.unskew(skewed=array with inf)": (
+        "the mutation puts +inf in the last lifetime (a finite birth): an essential point, "
+        "valid; its death is +inf"),
+    **dict.fromkeys(["features.check_diagram(diagram=array with inf)",
+                     "features.check_diagrams(X=array with inf)"],
+                    _ESSENTIAL.format("returned as given")),
+}
+"""Bad calls whose infinite result is the right one, with the reason: an essential point
+(death +inf) is a valid point of a diagram, and its distances can be +inf. Such a call counts
+as ``accepted`` (not ``nan``) only if its result holds no NaN (a NaN, out of a birth of inf or
+inf - inf, is never right); the mutations that put inf in a birth are refused by the
+functions."""
 
 
 class Hang(Exception):
@@ -330,6 +383,21 @@ def _has_bad(result, depth=0):
         return any(_has_bad(r, depth + 1) for r in result[:50])
     if isinstance(result, dict):
         return any(_has_bad(r, depth + 1) for r in list(result.values())[:50])
+    return False
+
+
+def _has_nan(result, depth=0):
+    """Whether a result holds NaN (as :func:`_has_bad`, infinities aside)."""
+    if depth > 2:
+        return False
+    if isinstance(result, (float, np.floating)):
+        return math.isnan(result)
+    if isinstance(result, np.ndarray) and result.dtype.kind in "fc":
+        return bool(np.isnan(result).any())
+    if isinstance(result, (list, tuple)):
+        return any(_has_nan(r, depth + 1) for r in result[:50])
+    if isinstance(result, dict):
+        return any(_has_nan(r, depth + 1) for r in list(result.values())[:50])
     return False
 
 
@@ -510,14 +578,20 @@ def fuzz_callable(label, function, counts, examples_, timeout, budget, shown, un
             result, err = _call(function, (), args, timeout)
             if isinstance(err, Hang):  # once more: the first call of a path may compile it
                 result, err = _call(function, (), args, timeout)
+            call = f"{label}({pname}={what})"
+            valid_inf = None
             if err is None:
                 kind = "nan" if (not valid_bad and _has_bad(result)) else "accepted"
+                if kind == "nan" and call in VALID_INF and not _has_nan(result):
+                    kind, valid_inf = "accepted", VALID_INF[call]
             else:
                 kind = _classify(err, pname, err.__traceback__)
             counts[kind] += 1
             if kind != "clear":
                 text = "" if err is None else f": {type(err).__name__}: {str(err)[:90]}"
-                shown[kind].append(f"{label}({pname}={what}){text}")
+                if valid_inf:
+                    text = f" (inf, valid: {valid_inf})"
+                shown[kind].append(f"{call}{text}")
     return valid
 
 
@@ -702,6 +776,55 @@ class Fixtures:
         d_f, d_g = sublevel_diagram(f), sublevel_diagram(g)
         _, matching = bottleneck(d_f, d_g, matching=True)
         return stability_curve(f, [0.05, 0.1], n_trials=2), d_f, d_g, matching
+
+    # the tutorial's noise figure: a function and one noisy copy of it
+    def _noisy_values(self):
+        return 10.0 + np.cumsum(_rng().normal(0, 0.5, 40))
+
+    def _noisy(self):
+        from topotrack.experiments.stability import noisy_copy
+
+        return noisy_copy(self.noisy_values, 0.1)
+
+    # Stone Soup: one scenario (its detection simulator on trial 0, two of the four trackers)
+    def _ss(self):
+        from types import SimpleNamespace as NS
+
+        from topotrack.experiments.stonesoup_scenario import scenario_trial
+
+        records, runs, conv, trial = scenario_trial(0, trackers=("topotrack MHT",
+                                                                 "Stone Soup GNN"))
+        return NS(records=records, runs=runs, conv=conv, trial=trial,
+                  frames=np.array([s.time for s in conv.scans]))
+
+    def _ss_simulator(self):
+        """A spent Stone Soup detection simulator (the one clutter_of reads)."""
+        from stonesoup.models.measurement.linear import LinearGaussian
+        from stonesoup.simulator.simple import SimpleDetectionSimulator
+
+        from topotrack.experiments.stonesoup_scenario import replay
+
+        model = LinearGaussian(ndim_state=4, mapping=(0, 2), noise_covar=np.eye(2), seed=1)
+        return SimpleDetectionSimulator(
+            groundtruth=replay(np.arange(3.0), np.zeros((1, 3, 2))), measurement_model=model,
+            meas_range=np.array([[-100.0, 100.0], [-100.0, 100.0]]), detection_probability=0.9,
+            clutter_rate=1.0, seed=2)
+
+    def _ss_hypothesiser(self):
+        """``(hypothesiser, updater)`` of Stone Soup, as the peers build them."""
+        from stonesoup.hypothesiser.probability import PDAHypothesiser
+        from stonesoup.models.transition.linear import (
+            CombinedLinearGaussianTransitionModel,
+            ConstantVelocity,
+        )
+        from stonesoup.predictor.kalman import KalmanPredictor
+        from stonesoup.updater.kalman import KalmanUpdater
+
+        predictor = KalmanPredictor(CombinedLinearGaussianTransitionModel(
+            [ConstantVelocity(0.5), ConstantVelocity(0.5)]))
+        updater = KalmanUpdater(measurement_model=None)
+        return PDAHypothesiser(predictor, updater, clutter_spatial_density=1e-4,
+                               prob_detect=0.9), updater
 
     # the Monte Carlo statistics, on synthetic trial records
     def _trial_records(self):
@@ -913,6 +1036,13 @@ CALLS = {
         str(__import__("topotrack.reproduce", fromlist=["x"]).list_notebooks()[0].path),
         as_version=4)},
     "reproduce.relative_paths": lambda fx: {"text": f"{fx.tmp}/x.png and /usr/lib/y"},
+    "reproduce.figure_markdown": lambda fx: {"stem": "speeds", "alt": "two speed profiles",
+                                             "notebook": "01"},
+    "reproduce.shown_figures": lambda fx: {"path": str(__import__(
+        "topotrack.reproduce", fromlist=["x"]).list_notebooks()[0].path)},
+    "reproduce.nan_in_outputs": lambda fx: {"outputs": [
+        {"output_type": "stream", "text": "the ratio is 0.5\n"},
+        {"output_type": "display_data", "data": {"text/markdown": "| 0.5 |"}}]},
     # simulation and data sets
     "datasets.file_sha256": lambda fx: {"path": str(fx.file)},
     "datasets.write_npz": lambda fx: {"path": str(fx.tmp / "fuzz.npz"),
@@ -972,6 +1102,8 @@ CALLS = {
     "experiments.claims.stability_claims": lambda fx: dict(zip(
         ("table", "diagram", "noisy_diagram", "matching"), fx.stability, strict=True)),
     "experiments.claims.window_claims": lambda fx: {"summary": fx.window_summary},
+    "experiments.stability.NoisyCopy": lambda fx: fx.noisy._asdict(),
+    "experiments.stability.noisy_copy": lambda fx: {"values": fx.noisy_values, "noise": 0.1},
     "experiments.classifier_study.StudyCondition": lambda fx: _fields(fx.condition),
     "experiments.classifier_study.best_by_condition": lambda fx: {"rows": fx.study_rows},
     "experiments.classifier_study.bin_contrasts": lambda fx: {"fitted": fx.fitted},
@@ -1026,7 +1158,7 @@ CALLS = {
     "experiments.learning_curves.best_errors": lambda fx: {"records_or_summary": fx.summary},
     "experiments.learning_curves.learning_curves": lambda fx: {
         "diagrams": fx.diagrams, "y": fx.y, "splits": fx.splits},
-    "experiments.scenario.parse_tracker": lambda fx: {"name": "behavior-summary-w10"},
+    "experiments.scenario.parse_tracker": lambda fx: {"tracker": "behavior-summary-w10"},
     "experiments.scenario.tracker_components": lambda fx: {"mht": fx.mht},
     "experiments.statistics.mcnemar_exact": lambda fx: {"b": 3, "c": 1},
     "experiments.statistics.newcombe_paired_interval": lambda fx: {"a": 5, "b": 3, "c": 1,
@@ -1050,6 +1182,14 @@ CALLS = {
     "plotting.association.plot_fig26": lambda fx: {"summary": fx.trial_summary,
                                                    "crossings": fx.crossings},
     "plotting.association.plot_paired_difference": lambda fx: {"paired": fx.paired},
+    "plotting.association.sweeps_figure": lambda fx: {
+        "panels": [("angular noise", "sigma_angle", "σ (rad)", fx.trial_summary)],
+        "sigma_urad": 300.0, "n_trials": 6},
+    "plotting.interactive.slider_figure": lambda fx: {
+        "draw": lambda v: __import__("matplotlib.pyplot").pyplot.figure(),
+        "values": [0.5, 1.0], "value": 1.0, "show": False},
+    "plotting.interactive.png_bytes": lambda fx: {
+        "fig": __import__("matplotlib.pyplot").pyplot.figure(figsize=(1.0, 1.0))},
     "plotting.association.plot_success_rates": lambda fx: {"summary": fx.trial_summary,
                                                            "crossings": fx.crossings},
     "plotting.classifier_figures.baselines_figure": lambda fx: {
@@ -1092,6 +1232,8 @@ CALLS = {
     "plotting.persistence.plot_partition": lambda fx: {"binner": fx.binner,
                                                        "diagram": fx.diagrams["speed"][0]},
     "plotting.persistence.plot_stability": lambda fx: {"table": fx.stability[0]},
+    "plotting.persistence.noise_figure": lambda fx: {
+        "times": np.arange(40.0), "values": fx.noisy_values, "copy": fx.noisy},
     "plotting.persistence.plot_bin_image": lambda fx: {
         "image": fx.counts[0].reshape(fx.binner.feature_shape_), "binner": fx.binner},
     "plotting.study.plot_study": lambda fx: {"rows": fx.study_rows},
@@ -1099,6 +1241,10 @@ CALLS = {
     "plotting.tracking.tracker_stages": lambda fx: {"mht": fx.mht},
     "plotting.tracking.plot_p_speeder": lambda fx: {
         "trial": fx.trial[0], "run": fx.runs["behavior"], "t": _t_mid(fx)},
+    "plotting.tracking.case_figure": lambda fx: {
+        "trial": fx.trial[0], "runs": {"without topology": fx.runs["kinematic"],
+                                       "with topology": fx.runs["behavior"]}, "t": _t_mid(fx)},
+    "plotting.tracking.zoom_box": lambda fx: {"trial": fx.trial[0]},
     "plotting.tracking.plot_tracks": lambda fx: {
         "trial": fx.trial[0], "run": fx.runs["behavior"], "t": _t_mid(fx)},
     "plotting.tracking.plot_scenario": lambda fx: {"trial": fx.trial[0], "sensor": fx.trial[3],
@@ -1370,7 +1516,108 @@ def _tracker_calls():
     return calls
 
 
+def _stonesoup_calls():
+    """The Stone Soup bridge's, peers' and scenario's entries of :data:`CALLS`: on one real
+    scenario (:attr:`Fixtures._ss`: its detections, runs and records)."""
+    import datetime
+
+    def gnn(fx):
+        return fx.ss.runs["Stone Soup GNN"]
+
+    def model(fx):
+        return fx.ss.conv.detections[0][0].measurement_model
+
+    def track(fx):
+        """The GNN's longest output track (a Stone Soup Track)."""
+        return max(gnn(fx).tracks, key=lambda tr: (len(tr.states), str(tr.id)))
+
+    def eb():
+        from topotrack.tracking.stonesoup import ElevationBearingSensor
+
+        return ElevationBearingSensor(
+            platform_times=[0.0, 10.0],
+            platform_positions=[[4000.0, 0.0, 3000.0], [0.0, 4000.0, 3000.0]],
+            covariance=np.eye(2) * 1e-8)
+
+    S = _ground_states()
+    eb_label = "tracking.stonesoup.ElevationBearingSensor"
+    hyp_label = "tracking.stonesoup_behavior.BehaviorHypothesiser"
+    return {
+        **{f"{eb_label}.{m}": (lambda fx: {"states": S, "t": 5.0}) for m in ("measure",
+                                                                             "jacobian")},
+        **{f"{eb_label}.{m}": (lambda fx: {"t": 5.0}) for m in ("footprint_box",
+                                                                "platform_position", "volume")},
+        f"{eb_label}.back_project": lambda fx: {"measurements": eb().measure(S, 5.0), "t": 5.0},
+        f"{eb_label}.residual": lambda fx: {"measured": eb().measure(S, 5.0),
+                                            "predicted": eb().measure(S, 5.0) + 1e-6},
+        f"{eb_label}.simulate": lambda fx: {"points": S[:, :2], "t": 5.0, "rng": _rng()},
+        f"{eb_label}.sample_clutter": lambda fx: {"t": 5.0, "rng": _rng()},
+        f"{hyp_label}.hypothesise": lambda fx: {
+            "track": track(fx), "detections": set(),
+            "timestamp": track(fx).timestamp + datetime.timedelta(seconds=0.5)},
+        f"{hyp_label}.track_behavior": lambda fx: {"track": track(fx)},
+        f"{hyp_label}.stored_behavior": lambda fx: {"track": track(fx)},
+        "tracking.stonesoup.ConvertedScans": lambda fx: _fields(fx.ss.conv),
+        "tracking.stonesoup.ElevationBearingSensor": lambda fx: {
+            "platform_times": [0.0, 10.0],
+            "platform_positions": [[4000.0, 0.0, 3000.0], [0.0, 4000.0, 3000.0]],
+            "covariance": np.eye(2) * 1e-8},
+        "tracking.stonesoup.HistoryNode": lambda fx: _fields(gnn(fx).nodes[0]),
+        "tracking.stonesoup.StoneSoupMetrics": lambda fx: fx.ss.runs["Stone Soup GNN"]
+        .metrics._asdict(),
+        "tracking.stonesoup.clutter_of": lambda fx: {"simulator": (lambda sim: (
+            [None for _ in sim], sim)[1])(fx.ss_simulator)},
+        "tracking.stonesoup.detections_from_scans": lambda fx: {
+            "scans": fx.ss.conv.scans[:6], "sensor": fx.ss.conv.sensor},
+        "tracking.stonesoup.nodes_from_tracks": lambda fx: {
+            "tracks": gnn(fx).tracks, "converted": fx.ss.conv},
+        "tracking.stonesoup.paths_from_truth": lambda fx: {
+            "times": fx.ss.frames[:10], "positions": np.zeros((2, 10, 2))},
+        "tracking.stonesoup.scans_from_detections": lambda fx: {
+            "detections": list(zip(fx.ss.conv.timestamps[:6], map(set, fx.ss.conv
+                                                                  .detections[:6]),
+                                   strict=True)),
+            "clutter_rate": 2.0, "clutter_volume": 600.0**2},
+        "tracking.stonesoup.sensor_from_stonesoup": lambda fx: {"model": model(fx),
+                                                                "clutter_rate": 2.0},
+        "tracking.stonesoup.stonesoup_measurement_model": lambda fx: {
+            "sensor": fx.ss.conv.sensor},
+        "tracking.stonesoup.stonesoup_metrics": lambda fx: {"tracks": gnn(fx).tracks,
+                                                            "paths": fx.ss.conv.paths},
+        "tracking.stonesoup.stonesoup_state": lambda fx: {"mean": np.array([1.0, 2.0, 3.0,
+                                                                            4.0])},
+        "tracking.stonesoup.tracks_from_nodes": lambda fx: {"nodes": gnn(fx).nodes,
+                                                            "converted": fx.ss.conv},
+        "tracking.stonesoup.tracks_from_results": lambda fx: {"results": fx.runs[
+            "kinematic"].results},
+        "tracking.stonesoup.truth_positions": lambda fx: {
+            "paths": fx.ss.conv.paths, "times": fx.ss.frames[:10],
+            "start": datetime.datetime(2026, 1, 1)},
+        "tracking.stonesoup_behavior.BehaviorHypothesiser": lambda fx: dict(zip(
+            ("hypothesiser", "updater"), fx.ss_hypothesiser, strict=True),
+            behavior=_paper_tracker(fx).terms[0]),
+        "tracking.stonesoup_behavior.TrackBehavior": lambda fx: {
+            "last_update": None, "posterior": np.array([0.5, 0.5])},
+        "experiments.stonesoup_peers.PeerRun": lambda fx: {
+            "frames": [], "nodes": gnn(fx).nodes, "tracks": gnn(fx).tracks, "seconds": 1.0,
+            "converted": fx.ss.conv},
+        "experiments.stonesoup_peers.PeerSettings": lambda fx: {
+            "kind": "GNN", "motion_noise": 3.0, "prob_detect": 0.9},
+        "experiments.stonesoup_peers.measurement_of": lambda fx: {
+            "detection": next(iter(fx.ss.conv.detections[0])), "sensor": fx.ss.conv.sensor},
+        "experiments.stonesoup_peers.run_peer": lambda fx: {
+            "scans": fx.ss.conv, "sensor": None, "settings": __import__(
+                "topotrack.experiments.stonesoup_peers", fromlist=["x"]).PeerSettings(
+                kind="GNN", motion_noise=3.0, prob_detect=0.9)},
+        "experiments.stonesoup_scenario.ScenarioRun": lambda fx: _fields(gnn(fx)),
+        "plotting.stonesoup.plot_scenario_scores": lambda fx: {"records": fx.ss.records},
+        "plotting.stonesoup.plot_scenario_tracks": lambda fx: {
+            "runs": fx.ss.runs, "truth_xy": fx.ss.trial.positions[:, :, :2]},
+    }
+
+
 CALLS.update(_tracker_calls())
+CALLS.update(_stonesoup_calls())
 
 INSTANCES = {
     "features.BinnedDiagram": lambda fx: fx.binner,

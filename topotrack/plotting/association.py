@@ -15,7 +15,14 @@ import math
 import matplotlib.pyplot as plt
 import numpy as np
 
-from topotrack._validation import ParameterError, check_real, check_records
+from topotrack._validation import (
+    ParameterError,
+    check_bool,
+    check_instance,
+    check_integer,
+    check_real,
+    check_records,
+)
 from topotrack.plotting import axis_label, new_axes
 
 __all__ = [
@@ -108,6 +115,7 @@ def plot_success_rates(
     >>> [float(v) for v in ax.lines[0].get_xdata()]
     [100.0, 500.0]
     """
+    log_x = check_bool(log_x, "log_x")
     summary = check_records(summary, "summary", min_size=1, keys=(
         "tracker", _check_key(x), "success_rate", "success_low", "success_high"))
     dodge = check_real(dodge, "dodge", minimum=-1.0, maximum=1.0)
@@ -196,6 +204,14 @@ def sweeps_figure(panels, *, sigma_urad, n_trials, dodge=0.03):
     >>> fig.axes[0].get_title()
     'detection curve, 300 µrad, 40 trials per level'
     """
+    rule = "a non-empty list of (what, x, xlabel, summary) tuples"
+    check_instance(panels, "panels", (list, tuple), rule)
+    bad = [k for k, p in enumerate(panels) if not (isinstance(p, (list, tuple)) and len(p) == 4)]
+    if not panels or bad:
+        got = "an empty list" if not panels else f"{type(panels[bad[0]]).__name__} at {bad[0]}"
+        raise ParameterError(f"panels must be {rule}, got {got}")
+    sigma_urad = check_real(sigma_urad, "sigma_urad", minimum=0.0)
+    n_trials = check_integer(n_trials, "n_trials", minimum=1)
     fig, axes = plt.subplots(1, len(panels), figsize=(6.0 * len(panels), 4.2), squeeze=False)
     for ax, (what, x, xlabel, summary) in zip(axes[0], panels, strict=True):
         plot_success_rates(summary, x=x, ax=ax, dodge=dodge, xlabel=xlabel,
@@ -256,6 +272,7 @@ def plot_paired_difference(
     >>> [t.get_text() for t in plot_paired_difference(rows).texts]
     ['p=0.004']
     """
+    log_x, annotate = check_bool(log_x, "log_x"), check_bool(annotate, "annotate")
     paired = check_records(paired, "paired", min_size=1, keys=(
         _check_key(x), "difference", "difference_low", "difference_high",
         *(("mcnemar_p",) if annotate else ())))

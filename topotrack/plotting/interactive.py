@@ -19,12 +19,17 @@ from numbers import Real
 
 import matplotlib.pyplot as plt
 
+from topotrack._validation import ParameterError, check_bool
+
 __all__ = ["slider_figure", "png_bytes"]
 
 
 def png_bytes(fig):
     """The figure as PNG bytes, at the house style's resolution and tight box."""
     from topotrack.plotting import STYLE
+
+    if not hasattr(fig, "savefig"):
+        raise ParameterError(f"fig must be a matplotlib Figure, got {type(fig).__name__}")
 
     buffer = io.BytesIO()
     fig.savefig(buffer, format="png", dpi=STYLE["figure.dpi"], bbox_inches="tight")
@@ -83,6 +88,8 @@ def slider_figure(draw, values, *, value, description="", units="", show=None):
     plt.close(fig)
     if show is None:
         show = _in_kernel()
+    else:
+        show = check_bool(show, "show")
     if not show:
         return fig
     import ipywidgets

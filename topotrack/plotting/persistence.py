@@ -10,8 +10,15 @@ import matplotlib.ticker as mticker
 import numpy as np
 from matplotlib.colors import LogNorm
 
-from topotrack._validation import ParameterError, check_array, check_positive, check_record
+from topotrack._validation import (
+    ParameterError,
+    check_array,
+    check_bool,
+    check_positive,
+    check_record,
+)
 from topotrack.distances import check_matching
+from topotrack.experiments.stability import NoisyCopy
 from topotrack.features import check_diagram
 from topotrack.plotting import COLORS, axis_label, new_axes
 
@@ -286,6 +293,10 @@ def noise_figure(times, values, copy, *, units="", ylabel="value", lim=None, zoo
     -------
     Figure
     """
+    if not isinstance(copy, NoisyCopy):
+        raise ParameterError(f"copy must be a NoisyCopy (from "
+                             f"topotrack.experiments.stability.noisy_copy), got "
+                             f"{type(copy).__name__}")  # fmt: skip
     clean, noisy = colors or (COLORS["clean"], COLORS["noisy"])
     fig, (ax0, ax1) = plt.subplots(1, 2, figsize=(11, 4.6),
                                    gridspec_kw={"width_ratios": [1.4, 1]})  # fmt: skip
@@ -337,6 +348,7 @@ def plot_partition(binner, *, ax=None, diagram=None, counts=True, units="", colo
     -------
     Axes
     """
+    counts = check_bool(counts, "counts")
     from topotrack.features import skew
 
     binner = check_binner(binner)
@@ -530,6 +542,8 @@ def plot_bin_image(
     -------
     Axes
     """
+    diverging, log_scale, annotate = (check_bool(v, name) for v, name in (
+        (diverging, "diverging"), (log_scale, "log_scale"), (annotate, "annotate")))
     binner = check_binner(binner)
     image = check_array(image, "image")
     if image.size != int(np.prod(binner.feature_shape_)):
