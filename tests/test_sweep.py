@@ -322,3 +322,25 @@ def test_two_concurrent_sweeps_on_one_cache_compute_each_trial_once(tmp_path):
     assert digests[0] == digests[1]
     assert len(list((tmp_path / "cache").glob("*.json"))) == 3 * 8
     assert list((tmp_path / "cache").glob("*.claim")) == []
+
+
+def test_a_table_read_from_the_cache_writes_the_same_csv_as_the_computed_one(tmp_path):
+    # the cache's JSON has sorted keys; the records come back in the trial's field order
+    computed = sweep(tmp_path / "cache")
+    cached = sweep(tmp_path / "cache")
+    assert [list(r) for r in cached] == [list(r) for r in computed]
+    assert list(computed[0])[:3] != sorted(computed[0])[:3]  # the order is not just sorted
+    a = engine.write_csv(computed, tmp_path / "a.csv").read_bytes()
+    b = engine.write_csv(cached, tmp_path / "b.csv").read_bytes()
+    assert a == b
+
+
+def test_a_cache_entry_whose_field_order_does_not_match_is_computed_again(tmp_path):
+    sweep(tmp_path)
+    entry = sorted(tmp_path.glob("*.json"))[0]
+    stored = json.loads(entry.read_text())
+    stored["fields"][0] = stored["fields"][0][:-1]
+    entry.write_text(json.dumps(stored))
+    with pytest.warns(engine.CacheWarning, match="field order"):
+        table = sweep(tmp_path)
+    assert engine.table_digest(table) == engine.table_digest(sweep())

@@ -559,7 +559,15 @@ class _Cache:
             return None
         problem = _entry_problem(text, json.loads(_dumps(key)))
         if problem is None:
-            return json.loads(text)["records"]
+            stored = json.loads(text)
+            # the stored text's keys are sorted (canonical JSON); give each record back its
+            # fields in the order the trial made them, so that a table read from the cache
+            # is written to CSV as the computed one (an entry without the order, as sorted)
+            orders = stored.get("fields")
+            if orders is None:
+                return stored["records"]
+            return [{k: r[k] for k in order} for r, order in zip(stored["records"], orders,
+                                                                  strict=True)]
         if warn:
             warnings.warn(f"cache entry {path} {problem}: computing the trial again",
                           CacheWarning, stacklevel=3)  # fmt: skip
@@ -569,7 +577,8 @@ class _Cache:
         key, path = self._key(seed, kwargs)
         self.folder.mkdir(parents=True, exist_ok=True)
         tmp = path.with_suffix(f".tmp{os.getpid()}")
-        tmp.write_text(_dumps({"key": key, "records": records, "checksum": _checksum(records)}))
+        tmp.write_text(_dumps({"key": key, "records": records, "checksum": _checksum(records),
+                               "fields": [list(r) for r in records]}))
         os.replace(tmp, path)  # atomic: a reader sees the whole file or none
         self.release(seed, kwargs)
 
@@ -630,6 +639,13 @@ def _entry_problem(text, key):
         return f"has no records (got {records!r:.40})"
     if stored.get("checksum") != _checksum(records):
         return "was edited (its checksum does not match its records)"
+    fields = stored.get("fields", None)
+    if fields is not None and (
+        not isinstance(fields, list) or len(fields) != len(records)
+        or not all(isinstance(f, list) and len(f) == len(r) and set(f) == set(r)
+                   for f, r in zip(fields, records, strict=False))
+    ):
+        return "has a field order that does not match its records"
     return None
 
 
