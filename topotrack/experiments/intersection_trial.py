@@ -55,6 +55,10 @@ The sensor, motion models and trackers are the paper's setup of
     The same term on mean / max speed features (the ablation baseline).
 ``"behavior-w5"``, ``"behavior-summary-w20"``, ...
     Another window length (seconds) among the fitted ones.
+``"oracle"`` (``"oracle-w20"``, ...)
+    The behavior tracker told, from green on, the true class of the vehicle each track held
+    before green (:class:`~topotrack.experiments.oracle.OracleBehaviorTerm`, from the scans'
+    measurement origins): the ceiling of what learning the labels before green can give.
 
 **The verdict** is what the tracker finally believes: its final best hypothesis's
 own track histories, judged by the true origins of the measurements each track took
@@ -350,10 +354,14 @@ def track_trial(trial, keep, scans, sensor, *, tracker="kinematic", max_hypothes
     if isinstance(scans, (str, bytes)) or not hasattr(scans, "__len__") or not len(scans):
         raise ParameterError(f"scans must be a non-empty list of Scan (from simulate_trial), "
                              f"got {type(scans).__name__}")  # fmt: skip
+    truth = None
+    if parse_tracker(tracker)[0] == "oracle":  # the ceiling: labels from the truth at green
+        _check_trial(trial, ("behavior", "t_intersection"))
+        truth = {"scans": scans, "behavior": trial.behavior, "t_switch": trial.t_intersection}
     mht = make_tracker(sensor if tracker_sensor is None else tracker_sensor, tracker=tracker,
                        max_hypotheses=max_hypotheses, update_interval=update_interval,
                        model_path=model_path, models=models, motion=motion,
-                       mht_options=mht_options)  # fmt: skip
+                       mht_options=mht_options, truth=truth)  # fmt: skip
     terms = mht.terms
     start = time.perf_counter()
     mht.reset()
@@ -476,7 +484,7 @@ def run_intersection_trial(
         frame_rate=frame_rate, lead_time=lead_time, duration_after=duration_after,
         scenario_knobs=scenario_knobs,
     )  # fmt: skip
-    if models is None and any(p[0] == "behavior" for p in parsed):
+    if models is None and any(p[0] in ("behavior", "oracle") for p in parsed):
         models = load_behavior_models(model_path)
     records = []
     for name, (_, features, window) in zip(trackers, parsed, strict=True):

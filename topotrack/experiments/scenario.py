@@ -12,7 +12,9 @@ to produce a behavior classifier". Here, in one place:
   (:class:`~topotrack.tracking.damped.DampedVelocity`) and the parked-car mode
   (:class:`~topotrack.tracking.StoppedMode`) of every tracker and of the behavior training;
 * :func:`parse_tracker`, :func:`make_behavior_term` and :func:`make_tracker`: the tracker
-  variants by name (``"kinematic"``, ``"behavior"``, ``"behavior-summary-w20"``, ...);
+  variants by name (``"kinematic"``, ``"behavior"``, ``"behavior-summary-w20"``, ...; and
+  ``"oracle"``, the behavior tracker told each track's true label at green, a ceiling that
+  reads the truth: :mod:`topotrack.experiments.oracle`);
 * :func:`tracker_components`: the parts of a built tracker, for the block diagrams.
 
 Trials (:mod:`topotrack.experiments.intersection_trial`) and the behavior training
@@ -24,7 +26,7 @@ from __future__ import annotations
 
 import re
 
-from topotrack._validation import check_instance, check_path
+from topotrack._validation import ParameterError, check_instance, check_path, check_record
 from topotrack.behavior_model import SMOOTHED_READING
 from topotrack.datasets import load_behavior_models
 from topotrack.tracking import (
@@ -95,14 +97,17 @@ def make_sensor(*, sigma_angle, frame_rate=2.0, clutter_rate=2.0, detection=None
     )  # fmt: skip
 
 
-_TRACKER = re.compile(r"^(kinematic|behavior)(?:-(summary|samples))?(?:-w(\d+(?:\.\d+)?))?$")
+_TRACKER = re.compile(
+    r"^(kinematic|behavior|oracle)(?:-(summary|samples))?(?:-w(\d+(?:\.\d+)?))?$")
 
 
 def parse_tracker(name):
     """``(kind, features, window)`` of a tracker name.
 
-    ``kind`` is ``"kinematic"`` or ``"behavior"``, ``features`` ``None``,
-    ``"persistence"``, ``"summary"`` or ``"samples"``, ``window`` seconds or ``None``.
+    ``kind`` is ``"kinematic"``, ``"behavior"`` or ``"oracle"`` (the behavior term with each
+    track's true label from green on, :class:`~topotrack.experiments.oracle.OracleBehaviorTerm`:
+    a ceiling, it reads the truth), ``features`` ``None``, ``"persistence"``, ``"summary"`` or
+    ``"samples"``, ``window`` seconds or ``None``.
 
     Examples
     --------
@@ -110,11 +115,13 @@ def parse_tracker(name):
     ('behavior', 'summary', 20.0)
     >>> parse_tracker("kinematic")
     ('kinematic', None, None)
+    >>> parse_tracker("oracle")
+    ('oracle', 'persistence', 10.0)
     """
     m = _TRACKER.match(str(name)) if isinstance(name, str) else None
     if m is None or (m.group(1) == "kinematic" and (m.group(2) or m.group(3))):
         raise ValueError(
-            "tracker must be 'kinematic' or 'behavior[-summary|-samples][-w<seconds>]' "
+            "tracker must be 'kinematic' or '(behavior|oracle)[-summary|-samples][-w<seconds>]' "
             f"(e.g. 'behavior-w20'), got {name!r}"
         )
     if m.group(1) == "kinematic":
@@ -123,7 +130,7 @@ def parse_tracker(name):
     window = float(m.group(3)) if m.group(3) else DEFAULT_WINDOW
     if not window > 0:
         raise ValueError(f"tracker's window (-w<seconds>) must be > 0 s, got {name!r}")
-    return "behavior", features, window
+    return m.group(1), features, window
 
 
 def behavior_smoother(motion=None):
@@ -161,20 +168,40 @@ def make_behavior_term(features="persistence", window=DEFAULT_WINDOW, *, update_
 
 
 def make_tracker(sensor, *, tracker="kinematic", max_hypotheses=10, update_interval=5.0,
-                 model_path=None, models=None, motion=None, mht_options=None):
+                 model_path=None, models=None, motion=None, mht_options=None, truth=None):
     """The paper's tracker variant ``tracker`` on ``sensor``, built by
     :func:`~topotrack.tracking.build_tracker`.
 
     The trials' parts: :func:`default_motion`, :func:`default_stopped_mode`,
-    :data:`DELETION_DROP`, and for ``"behavior..."`` the shipped model named by
-    :func:`parse_tracker`; ``mht_options`` overrides any keyword of the tracker.
+    :data:`DELETION_DROP`, and for ``"behavior..."`` and ``"oracle..."`` the shipped model named
+    by :func:`parse_tracker`; ``mht_options`` overrides any keyword of the tracker. An
+    ``"oracle..."`` tracker needs ``truth``: a dict with the run's ``scans`` (with their
+    origins), the vehicles' ``behavior`` classes and ``t_switch``, the time from which each
+    track's label is known (:class:`~topotrack.experiments.oracle.OracleBehaviorTerm`);
+    the other trackers refuse it.
     """
     kind, features, window = parse_tracker(tracker)
+    if (kind == "oracle") != (truth is not None):
+        raise ParameterError(
+            f"truth must be given exactly for an oracle tracker (a dict of scans, behavior and "
+            f"t_switch), got tracker={tracker!r} with truth "
+            f"{'None' if truth is None else type(truth).__name__}")
     motion = default_motion() if motion is None else motion
     behavior = None
     if kind == "behavior":
         behavior = make_behavior_term(features, window, update_interval=update_interval,
                                       model_path=model_path, models=models, motion=motion)
+    elif kind == "oracle":
+        from topotrack.experiments.oracle import OracleBehaviorTerm
+
+        truth = check_record(truth, "truth", keys=("scans", "behavior", "t_switch"))
+        if models is None:
+            models = load_behavior_models(None if model_path is None
+                                          else check_path(model_path, "model_path"))
+        behavior = OracleBehaviorTerm(
+            model=models.get(features=features, window=window), update_interval=update_interval,
+            filter_motion=motion, scans=truth["scans"], behavior=truth["behavior"],
+            t_switch=truth["t_switch"])
     options = {"deletion_drop": DELETION_DROP, "stopped_mode": default_stopped_mode(),
                **dict(mht_options or {})}
     return build_tracker(sensor, motion=motion, behavior=behavior,
