@@ -289,7 +289,7 @@ def intersection_training_seeds(n_scenarios, *, root=None):
 def intersection_speeds(*, n_scenarios, windows, sigma_angles, frame_rate=2.0, lead=20.0,
                         after=30.0, every=2.5, min_age=10.0, seed=0, motion=None,
                         detection=None, stopped_mode=True, smoothing=False, n_jobs=1,
-                        root=None):
+                        root=None, scenario_knobs=None):
     """Speed windows of both vehicles of intersection scenarios, as the tracker estimates them.
 
     The domain that decides a trial: the approach, the stop at the red light, the launch at
@@ -301,7 +301,8 @@ def intersection_speeds(*, n_scenarios, windows, sigma_angles, frame_rate=2.0, l
     sensor at one angle noise of ``sigma_angles`` (balanced over scenarios) and filtered by
     :func:`training_filter` (optionally smoothed per window as the behavior term reads it).
     Windows end every ``every`` seconds once the track is ``min_age`` s old, so each vehicle
-    gives many windows around the stop and the launch.
+    gives many windows around the stop and the launch. ``scenario_knobs`` (e.g.
+    ``{"approach_length": 1000.0}``) go to every scenario run.
 
     Returns
     -------
@@ -341,8 +342,9 @@ def intersection_speeds(*, n_scenarios, windows, sigma_angles, frame_rate=2.0, l
         )
     motion = default_motion() if motion is None else motion
     stop = default_stopped_mode() if stopped_mode else None
+    knobs = check_record({} if scenario_knobs is None else scenario_knobs, "scenario_knobs")
     seeds = intersection_training_seeds(n_scenarios, root=root)
-    trials = Parallel(n_jobs=n_jobs)(delayed(intersection_scenario)(s) for s in seeds)
+    trials = Parallel(n_jobs=n_jobs)(delayed(intersection_scenario)(s, **knobs) for s in seeds)
     span = (n_frames - 1) / frame_rate
     if not any(tr.t_intersection - lead >= tr.times[0] and
                tr.t_intersection - lead + span <= tr.times[-1] for tr in trials):
@@ -396,7 +398,7 @@ def intersection_speeds(*, n_scenarios, windows, sigma_angles, frame_rate=2.0, l
 
 def pair_evidence(models, *, n_scenarios=90, sigma_angles=(1e-4, 3e-4, 6e-4),
                   update_interval=5.0, after=30.0, root=INTERSECTION_EVALUATION_ROOT, seed=1,
-                  n_jobs=1):
+                  n_jobs=1, lead=20.0, scenario_knobs=None, keys=None):
     r"""What each model gives the tracker, on held-out intersection scenarios.
 
     The scenarios (``n_scenarios``, seeds from ``root``: neither training scenarios nor
@@ -423,6 +425,12 @@ def pair_evidence(models, *, n_scenarios=90, sigma_angles=(1e-4, 3e-4, 6e-4),
       swapped one (each track keeps its windows before green and takes the other car's
       after).
 
+    ``lead`` (seconds before green the scenarios are cut from, default 20: the learned
+    evidence's windows end from ``lead`` s before green on, as the window length allows) and
+    ``scenario_knobs`` (e.g. a longer ``approach_length``, so that the cars are on the road
+    ``lead`` s before green) go to :func:`intersection_speeds`; ``keys`` (default every
+    model) names the models to score, e.g. ``["persistence_w10"]``.
+
     Returns a list of dict rows (model, features, window, sigma_angle, n_scenarios,
     n_windows, accuracy, log_loss, evidence_median, evidence_q25, evidence_q75, positive,
     learned_median, learned_q25, learned_q75, learned_positive).
@@ -434,16 +442,24 @@ def pair_evidence(models, *, n_scenarios=90, sigma_angles=(1e-4, 3e-4, 6e-4),
     if update_interval > after:
         raise ParameterError(f"update_interval must be at most after = {after:g} s (a window "
                              f"must end after green to be scored), got {update_interval!r}")
+    if keys is None:
+        keys = sorted(models.models)
+    elif (isinstance(keys, (str, bytes)) or not hasattr(keys, "__iter__")
+          or not (keys := list(keys)) or not all(k in models.models for k in keys)):
+        raise ParameterError(f"keys must name models of models ({sorted(models.models)}), "
+                             f"got {keys!r}")
+    keys = sorted(keys)
     by_window = {}
-    for w in sorted({m.window for m in models.models.values()}):
+    for w in sorted({models.models[k].window for k in keys}):
         # windows as early as their length allows: the approach is the tracker's only
         # source of each car's label before the stop
         by_window[w] = intersection_speeds(
             n_scenarios=n_scenarios, windows=[w], sigma_angles=list(sigma_angles), after=after,
             min_age=w, seed=seed, stopped_mode=models.params.get("stopped_mode", True),
-            smoothing=models.params.get("smoothing", False), n_jobs=n_jobs, root=root)
+            smoothing=models.params.get("smoothing", False), n_jobs=n_jobs, root=root,
+            lead=lead, scenario_knobs=scenario_knobs)
     rows = []
-    for key in sorted(models.models):
+    for key in keys:
         m = models.models[key]
         data = by_window[m.window]
         y, path, sig, end = data["target"], data["path"], data["sigma_angle"], data["end"]
