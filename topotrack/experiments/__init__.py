@@ -16,7 +16,11 @@
 - :mod:`~topotrack.experiments.sweep`: a trial over a grid of parameters and seeds, on serial,
   joblib or Dask backends, cached;
 - :mod:`~topotrack.experiments.statistics`: Wilson, McNemar, Newcombe, threshold crossings;
-- :mod:`~topotrack.experiments.association_study`: the fig26 study and its sweeps.
+- :mod:`~topotrack.experiments.association_study`: the fig26 study and its sweeps;
+- :mod:`~topotrack.experiments.oracle`: the behavior term told the true labels at green (a
+  ceiling, it reads the truth);
+- :mod:`~topotrack.experiments.observation_time`: success against the observation time before
+  the light (beyond the paper).
 
 Records convert to a table with ``pandas.DataFrame(records)``.
 """

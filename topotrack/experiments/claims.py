@@ -30,7 +30,8 @@ from topotrack.experiments.windows import error_grid
 from topotrack.features import check_diagram
 from topotrack.report import Claim
 
-__all__ = ["association_claims", "case_study_claims", "stability_claims", "window_claims"]
+__all__ = ["association_claims", "case_study_claims", "observation_claims", "stability_claims",
+           "window_claims"]
 
 _Z95 = 1.959963984540054
 _MODEL_NAMES = {
@@ -425,3 +426,67 @@ def association_claims(summary, paired, ratio, *, threshold=0.7):
               note="ratio of the two trackers' crossings, paired bootstrap over trials; "
                    "'substantially' read as at least 1.5 times with the interval above 1"),
     ]
+
+
+def observation_claims(summary, first):
+    """The claim of the observation-time study (beyond the paper; notebook 07).
+
+    Parameters
+    ----------
+    summary : list of dict
+        :func:`~topotrack.experiments.observation_time.observation_summary` rows.
+    first : dict
+        :func:`~topotrack.experiments.observation_time.first_sufficient_lead` at one noise
+        level.
+
+    Returns
+    -------
+    list of Claim
+        ``observation.nears_oracle``: with enough observation before green the behavior
+        tracker is wrong at most ``vs_oracle`` times as often as the oracle term and at most
+        ``vs_kinematic`` times as often as the kinematic tracker (issue 27's goal): holds if a
+        lead time of the grid reaches both, holds partly if one ratio is reached at some lead,
+        does not hold otherwise.
+    """
+    summary = check_records(summary, "summary", min_size=1, keys=(
+        "lead_time", "sigma_angle", "n_trials", "kinematic_right", "behavior_right",
+        "oracle_right"))
+    first = check_record(first, "first", keys=("sigma_angle", "lead", "lead_low", "lead_high",
+                                               "vs_oracle", "vs_kinematic", "n_boot"))
+    sigma = first["sigma_angle"]
+    rows = sorted((r for r in summary if np.isclose(r["sigma_angle"], sigma, rtol=1e-9)),
+                  key=lambda r: r["lead_time"])
+    if not rows:
+        raise ValueError(f"summary holds no row at first's sigma_angle {sigma!r}")
+    a, k = first["vs_oracle"], first["vs_kinematic"]
+
+    def wrong(r, t):
+        return r["n_trials"] - r[f"{t}_right"]
+
+    parts = "; ".join(f"{r['lead_time']:g} s: wrong {wrong(r, 'behavior')} (behavior), "
+                      f"{wrong(r, 'oracle')} (oracle), {wrong(r, 'kinematic')} (kinematic)"
+                      for r in rows)
+    near_oracle = any(wrong(r, "behavior") <= a * wrong(r, "oracle") for r in rows)
+    near_kin = any(wrong(r, "behavior") <= k * wrong(r, "kinematic") for r in rows)
+
+    def secs(x):
+        return "beyond the grid" if x == np.inf else f"{x:g} s"
+
+    if np.isfinite(first["lead"]):
+        verdict = "holds"
+        when = (f"both first hold at {secs(first['lead'])} before green (95 % bootstrap "
+                f"interval {secs(first['lead_low'])} to {secs(first['lead_high'])})")
+    else:
+        verdict = "holds partly" if (near_oracle or near_kin) else "does not hold"
+        when = "no lead time of the grid reaches both"
+    n = rows[0]["n_trials"]
+    return [Claim(
+        key="observation.nears_oracle", section="beyond the paper (issue 27)",
+        paper="the tracker \"estimated driver behavior before the intersection\" (how long it "
+              "must watch before the light is not said)",
+        measured=(f"{_urad(sigma)}, wrong trials of {n} per lead time: {parts}; {when}"),
+        verdict=verdict,
+        note=(f"goal: behavior wrong at most {a:g} x the oracle term (true labels at green) and "
+              f"at most {k:g} x the kinematic tracker; {n} paired trials per cell, approach "
+              f"lengthened with the lead time; interval over {first['n_boot']} resamples of "
+              "the trial seeds"))]

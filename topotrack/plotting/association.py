@@ -23,12 +23,13 @@ __all__ = [
     "TRACKER_LABELS",
     "plot_fig26",
     "plot_paired_difference",
+    "observation_figure",
     "plot_success_rates",
     "sweeps_figure",
 ]
 
 TRACKER_COLORS = {"kinematic": "0.35", "behavior": "#d62728", "behavior-summary": "#1f77b4",
-                  "behavior-samples": "#2ca02c"}
+                  "behavior-samples": "#2ca02c", "oracle": "#9467bd"}
 """Colour of each tracker variant (others cycle through matplotlib's defaults)."""
 
 TRACKER_LABELS = {
@@ -36,6 +37,7 @@ TRACKER_LABELS = {
     "behavior": "with topology (behavior LLR)",
     "behavior-summary": "mean/max speed features",
     "behavior-samples": "speed samples as features",
+    "oracle": "oracle: true labels at green (ceiling)",
 }
 """Legend label of each tracker variant (others are shown by name)."""
 
@@ -288,3 +290,74 @@ def plot_paired_difference(
     if title:
         ax.set_title(title)
     return ax
+
+
+def observation_figure(summary, *, n_trials, trackers=("kinematic", "behavior", "oracle"),
+                       evidence=True):
+    """Success against the observation time before green, one panel per noise level.
+
+    ``summary`` are :func:`~topotrack.experiments.observation_time.observation_summary` rows:
+    per noise level a panel of :func:`plot_success_rates` over ``lead_time`` (seconds tracked
+    before green), one line per tracker with Wilson bars, the oracle term the ceiling; with
+    ``evidence`` (and the rows' ``learned_*`` / ``evidence_*`` columns) a last panel with the
+    behavior evidence per intersection: what the term learns of the labels before green and
+    what the windows after green give with the labels known (median, quartile bars).
+
+    Returns the figure.
+
+    Examples
+    --------
+    >>> rows = [{"lead_time": t, "sigma_angle": 5.5e-4, "n_trials": 10, "observed_median": t,
+    ...          **{f"{k}_{c}": v for k in ("kinematic", "behavior", "oracle")
+    ...             for c, v in (("rate", 0.8), ("low", 0.5), ("high", 0.95))}}
+    ...         for t in (25.0, 60.0)]
+    >>> len(observation_figure(rows, n_trials=10).axes)
+    1
+    """
+    summary = check_records(summary, "summary", min_size=1, keys=("lead_time", "sigma_angle"))
+    sigmas = sorted({r["sigma_angle"] for r in summary})
+    with_ev = bool(evidence) and all("learned_median" in r for r in summary)
+    n_panels = len(sigmas) + with_ev
+    fig, axes = plt.subplots(1, n_panels, figsize=(4.4 * n_panels, 4.2), squeeze=False)
+    axes = axes[0]
+    for ax, sigma in zip(axes, sigmas, strict=False):
+        rows = [{"lead_time": r["lead_time"], "tracker": t, "success_rate": r[f"{t}_rate"],
+                 "success_low": r[f"{t}_low"], "success_high": r[f"{t}_high"]}
+                for r in summary if r["sigma_angle"] == sigma for t in trackers]
+        plot_success_rates(rows, x="lead_time", trackers=list(trackers), dodge=0.012, ax=ax,
+                           xlabel=axis_label("observation time before green (lead time)", "s"),
+                           legend_title="95% Wilson intervals",
+                           title=f"{_MICRORADIAN * sigma:.0f} µrad, {n_trials} paired trials "
+                                 "per point")
+        leads = sorted({r["lead_time"] for r in rows})
+        ax.set_xticks(leads, [f"{v:g}" for v in leads])
+        ax.set_ylim(0.4, 1.03)
+        ax.legend(loc="lower right", fontsize=7, title="95% Wilson intervals", title_fontsize=7,
+                  frameon=True, facecolor="white", edgecolor="none", framealpha=0.9)
+    if with_ev:
+        ax = axes[-1]
+        markers = ("o", "s", "^", "D")
+        for i, sigma in enumerate(sigmas):
+            rows = sorted((r for r in summary if r["sigma_angle"] == sigma),
+                          key=lambda r: r["lead_time"])
+            xs = np.array([r["lead_time"] for r in rows]) + 0.6 * (i - (len(sigmas) - 1) / 2)
+            for name, style, label in (("learned", "-", "learned before green"),
+                                       ("evidence", "--", "labels known")):
+                med = np.array([r[f"{name}_median"] for r in rows])
+                err = np.array([med - [r[f"{name}_q25"] for r in rows],
+                                np.array([r[f"{name}_q75"] for r in rows]) - med])
+                ax.errorbar(xs, med, yerr=err, marker=markers[i % 4], linestyle=style,
+                            capsize=3, color=TRACKER_COLORS["behavior"] if name == "learned"
+                            else TRACKER_COLORS["oracle"],
+                            label=f"{label}, {_MICRORADIAN * sigma:.0f} µrad")
+        leads = sorted({r["lead_time"] for r in summary})
+        ax.set_xticks(leads, [f"{v:g}" for v in leads])
+        ax.axhline(0.0, color="0.5", linewidth=1)
+        ax.set_xlabel(axis_label("observation time before green (lead time)", "s"))
+        ax.set_ylabel(axis_label("evidence for the right pairing per intersection", "nats"))
+        n_sc = min(r.get("evidence_scenarios", 0) for r in summary)
+        ax.set_title(f"behavior evidence (median, quartiles; >= {n_sc} held-out pairs)")
+        ax.legend(loc="upper left", fontsize=7, frameon=True, facecolor="white",
+                  edgecolor="none", framealpha=0.9)
+    fig.tight_layout()
+    return fig
