@@ -90,3 +90,50 @@ def test_sweeps_figure_titles_alike_names_the_bars_and_dodges_the_markers(table)
         np.testing.assert_allclose(beh - kin, 0.03 * span)
         np.testing.assert_allclose((beh + kin) / 2, [1e6 * s for s in GRID["sigma_angle"]])
     plt.close("all")
+
+
+def _observation_rows(with_evidence):
+    rows = []
+    for sigma in (2.5e-4, 5.5e-4):
+        for i, lead in enumerate((25.0, 40.0, 60.0)):
+            row = {"lead_time": lead, "sigma_angle": sigma, "n_trials": 20}
+            for j, t in enumerate(("kinematic", "behavior", "oracle")):
+                rate = 0.5 + 0.1 * j + 0.05 * i
+                row.update({f"{t}_rate": rate, f"{t}_low": rate - 0.1,
+                            f"{t}_high": min(rate + 0.1, 1.0)})
+            if with_evidence:
+                row.update(learned_median=0.5 + i, learned_q25=0.2 + i, learned_q75=1.0 + i,
+                           evidence_median=7.0, evidence_q25=5.0, evidence_q75=9.0,
+                           evidence_scenarios=40)
+            rows.append(row)
+    return rows
+
+
+def test_observation_figure_bars_are_the_rows_and_the_legend_names_every_line():
+    from topotrack.plotting.association import TRACKER_LABELS, observation_figure
+
+    rows = _observation_rows(True)
+    fig = observation_figure(rows, n_trials=20)
+    assert len(fig.axes) == 3  # two noise levels and the evidence
+    ax = fig.axes[1]
+    assert ax.get_title() == "550 µrad, 20 paired trials per point"
+    assert [t.get_text() for t in ax.get_legend().get_texts()] == [
+        TRACKER_LABELS[t] for t in ("kinematic", "behavior", "oracle")]
+    for k, tracker in enumerate(("kinematic", "behavior", "oracle")):
+        bars = _bars(ax, k)
+        want = [r for r in rows if r["sigma_angle"] == 5.5e-4]
+        np.testing.assert_allclose(bars[:, 1], [r[f"{tracker}_low"] for r in want])
+        np.testing.assert_allclose(bars[:, 2], [r[f"{tracker}_high"] for r in want])
+        np.testing.assert_allclose(bars[:, 0], [25.0, 40.0, 60.0], atol=3.0)  # dodged
+    ev = fig.axes[2]
+    texts = [t.get_text() for t in ev.get_legend().get_texts()]
+    assert texts == ["learned before green, 250 µrad", "labels known, 250 µrad",
+                     "learned before green, 550 µrad", "labels known, 550 µrad"]
+    np.testing.assert_allclose(_bars(ev, 0)[:, 1:], [[0.2, 1.0], [1.2, 2.0], [2.2, 3.0]])
+    assert "nats" in ev.get_ylabel() and "(s)" in ev.get_xlabel()
+    plt.close(fig)
+    fig = observation_figure(_observation_rows(False), n_trials=20)
+    assert len(fig.axes) == 2
+    plt.close(fig)
+    with pytest.raises(ValueError, match="summary must"):
+        observation_figure([{"lead_time": 25.0}], n_trials=20)
