@@ -67,11 +67,19 @@ def test_summary_by_hand():
     assert (r["behavior_low"], r["behavior_high"]) == tuple(wilson_interval(0.8, 10))
     assert r["observed_median"] == 25.0 and r["observed_min"] == 20.0
     ev = [{"lead_time": 25.0, "sigma_angle": 5.5e-4, "n_scenarios": 12, "learned_median": 0.5,
-           "learned_q25": 0.1, "learned_q75": 1.0, "evidence_median": 6.0, "evidence_q25": 4.0,
-           "evidence_q75": 8.0}]
-    (r,) = obs.observation_summary(_records(outcomes), ev)
+           "learned_q25": 0.1, "learned_q75": 1.0, "learned_positive": 0.75,
+           "evidence_median": 6.0, "evidence_q25": 4.0, "evidence_q75": 8.0, "positive": 0.9}]
+    recs = _records(outcomes)
+    for rec in recs:  # the soft reading and the verdicts, when recorded
+        rec["p_right"] = 0.9 if rec["correct"] else 0.2
+        rec["verdict"] = "right" if rec["correct"] else ("lost" if rec["seed"] == 9 else "swapped")
+    (r,) = obs.observation_summary(recs, ev)
     assert r["learned_median"] == 0.5 and r["evidence_median"] == 6.0
+    assert r["evidence_positive"] == 0.9 and r["learned_positive"] == 0.75
     assert r["evidence_scenarios"] == 12
+    assert r["behavior_p_right"] == pytest.approx(0.8 * 0.9 + 0.2 * 0.2)
+    assert (r["kinematic_swapped"], r["kinematic_lost"], r["kinematic_other"]) == (5, 1, 0)
+    assert (r["oracle_swapped"], r["oracle_lost"]) == (0, 1)
     # nobody wrong: no ratio; only behavior wrong: inf
     (r,) = obs.observation_summary(_records([(1, 1, 1), (1, 0, 1)]))
     assert r["wrong_vs_oracle"] == math.inf and r["wrong_vs_kinematic"] == math.inf
@@ -107,6 +115,9 @@ def test_first_sufficient_lead_by_hand():
     assert claim.verdict == "holds" and "first hold at 60 s" in claim.measured
     (claim,) = observation_claims(summary, never)
     assert claim.verdict == "holds partly"  # 1.5 x the oracle is reached, 0.1 x kinematic not
+    # the ceiling: the oracle is wrong 0/6 and 2/10 as often as the kinematic tracker
+    assert "the oracle term itself is wrong 0.00-0.20 x as often as the kinematic" in (
+        claim.measured)
     hopeless = _records([(1, 0, 1)] * 3 + [(1, 1, 1)] * 7, lead=25.0)
     h_first = obs.first_sufficient_lead(hopeless, sigma_angle=5.5e-4, n_boot=20)
     (claim,) = observation_claims(obs.observation_summary(hopeless), h_first)

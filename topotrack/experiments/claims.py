@@ -478,7 +478,11 @@ def observation_claims(summary, first):
                 f"interval {secs(first['lead_low'])} to {secs(first['lead_high'])})")
     else:
         verdict = "holds partly" if (near_oracle or near_kin) else "does not hold"
-        when = "no lead time of the grid reaches both"
+        ceiling = [wrong(r, "oracle") / wrong(r, "kinematic") for r in rows
+                   if wrong(r, "kinematic")]
+        when = "no lead time of the grid reaches both" + (
+            f"; the oracle term itself is wrong {min(ceiling):.2f}-{max(ceiling):.2f} x as "
+            f"often as the kinematic tracker" if ceiling else "")
     n = rows[0]["n_trials"]
     return [Claim(
         key="observation.nears_oracle", section="beyond the paper (issue 27)",

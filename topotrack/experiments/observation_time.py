@@ -215,8 +215,11 @@ def observation_summary(records, evidence=None, *, trackers=TRACKERS):
     behavior's wrong trials to the oracle's and the kinematic tracker's (``wrong_vs_oracle``,
     ``wrong_vs_kinematic``: inf when the other is never wrong, NaN when neither is). With
     ``evidence`` (:func:`observation_evidence`), its ``learned_median``, ``learned_q25``,
-    ``learned_q75``, ``evidence_median`` (known), ``evidence_q25``, ``evidence_q75`` and
-    ``evidence_scenarios``.
+    ``learned_q75``, ``learned_positive``, ``evidence_median`` (known), ``evidence_q25``,
+    ``evidence_q75``, ``evidence_positive`` (the fraction of scenarios whose evidence favours
+    the right pairing) and ``evidence_scenarios``. Per tracker also ``<tracker>_p_right``, the
+    mean over trials of the probability of the final hypotheses that are right, and
+    ``<tracker>_swapped`` / ``_lost`` / ``_other``, the wrong trials by verdict.
     """
     records = check_records(records, min_size=1, keys=("lead_time", "sigma_angle", "tracker",
                                                         "correct", "seed", "observed_time"))
@@ -245,6 +248,13 @@ def observation_summary(records, evidence=None, *, trackers=TRACKERS):
             s = summary[(lead, sigma, t)]
             row.update({f"{t}_right": s["n_correct"], f"{t}_rate": s["success_rate"],
                         f"{t}_low": s["success_low"], f"{t}_high": s["success_high"]})
+            mine = [r for r in records if r["lead_time"] == lead and r["sigma_angle"] == sigma
+                    and r["tracker"] == t]
+            if all("p_right" in r for r in mine):
+                row[f"{t}_p_right"] = float(np.mean([r["p_right"] for r in mine]))
+            if all("verdict" in r for r in mine):
+                for kind in ("swapped", "lost", "other"):
+                    row[f"{t}_{kind}"] = sum(r["verdict"] == kind for r in mine)
         k = pairs.get((lead, sigma, "kinematic"))
         if k is not None:
             row.update(behavior_only=k["treatment_only"], kinematic_only=k["baseline_only"],
@@ -261,8 +271,9 @@ def observation_summary(records, evidence=None, *, trackers=TRACKERS):
         e = ev.get((float(lead), float(sigma)))
         if e is not None:
             row.update({key: e[key] for key in ("learned_median", "learned_q25", "learned_q75",
-                                                 "evidence_median", "evidence_q25",
-                                                 "evidence_q75")})
+                                                 "learned_positive", "evidence_median",
+                                                 "evidence_q25", "evidence_q75")})
+            row["evidence_positive"] = e["positive"]
             row["evidence_scenarios"] = e["n_scenarios"]
         out.append(row)
     return out
