@@ -117,7 +117,7 @@ def test_observation_figure_bars_are_the_rows_and_the_legend_names_every_line():
     assert len(fig.axes) == 3  # two noise levels and the evidence
     ax = fig.axes[1]
     assert ax.get_title() == "550 µrad, 20 paired trials per point"
-    assert [t.get_text() for t in ax.get_legend().get_texts()] == [
+    assert [t.get_text() for t in fig.legends[0].get_texts()] == [
         TRACKER_LABELS[t] for t in ("kinematic", "behavior", "oracle")]
     for k, tracker in enumerate(("kinematic", "behavior", "oracle")):
         bars = _bars(ax, k)

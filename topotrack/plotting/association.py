@@ -301,7 +301,9 @@ def observation_figure(summary, *, n_trials, trackers=("kinematic", "behavior", 
     before green), one line per tracker with Wilson bars, the oracle term the ceiling; with
     ``evidence`` (and the rows' ``learned_*`` / ``evidence_*`` columns) a last panel with the
     behavior evidence per intersection: what the term learns of the labels before green and
-    what the windows after green give with the labels known (median, quartile bars).
+    what the windows after green give with the labels known (median, quartile bars). The
+    trackers' legend is the figure's, under the success panels; the evidence panel has its
+    own under it.
 
     Returns the figure.
 
@@ -316,33 +318,40 @@ def observation_figure(summary, *, n_trials, trackers=("kinematic", "behavior", 
     """
     summary = check_records(summary, "summary", min_size=1, keys=("lead_time", "sigma_angle"))
     sigmas = sorted({r["sigma_angle"] for r in summary})
+    leads = sorted({r["lead_time"] for r in summary})
     with_ev = bool(evidence) and all("learned_median" in r for r in summary)
     n_panels = len(sigmas) + with_ev
-    fig, axes = plt.subplots(1, n_panels, figsize=(4.4 * n_panels, 4.2), squeeze=False)
+    fig, axes = plt.subplots(1, n_panels, figsize=(4.6 * n_panels, 4.6), squeeze=False)
     axes = axes[0]
+    xlabel = axis_label("observation time before green (lead time)", "s")
     for ax, sigma in zip(axes, sigmas, strict=False):
         rows = [{"lead_time": r["lead_time"], "tracker": t, "success_rate": r[f"{t}_rate"],
                  "success_low": r[f"{t}_low"], "success_high": r[f"{t}_high"]}
                 for r in summary if r["sigma_angle"] == sigma for t in trackers]
-        plot_success_rates(rows, x="lead_time", trackers=list(trackers), dodge=0.012, ax=ax,
-                           xlabel=axis_label("observation time before green (lead time)", "s"),
-                           legend_title="95% Wilson intervals",
+        plot_success_rates(rows, x="lead_time", trackers=list(trackers), dodge=0.02, ax=ax,
+                           xlabel=xlabel,
                            title=f"{_MICRORADIAN * sigma:.0f} µrad, {n_trials} paired trials "
                                  "per point")
-        leads = sorted({r["lead_time"] for r in rows})
+        ax.get_legend().remove()
         ax.set_xticks(leads, [f"{v:g}" for v in leads])
-        ax.set_ylim(0.4, 1.03)
-        ax.legend(loc="lower right", fontsize=7, title="95% Wilson intervals", title_fontsize=7,
-                  frameon=True, facecolor="white", edgecolor="none", framealpha=0.9)
+        low = min(r[f"{t}_low"] for r in summary for t in trackers)
+        ax.set_ylim(max(0.0, np.floor(10 * low) / 10 - 0.05), 1.03)
+    handles, labels = axes[0].get_legend_handles_labels()
+    share = len(sigmas) / n_panels  # the success panels' part of the width
+    fig.legend(handles, labels, loc="upper center", ncol=len(trackers), fontsize=8,
+               frameon=False, title="success rate; bars: 95% Wilson intervals",
+               title_fontsize=8, bbox_to_anchor=(share / 2, 0.13))
     if with_ev:
         ax = axes[-1]
         markers = ("o", "s", "^", "D")
+        n_series = 2 * len(sigmas)
         for i, sigma in enumerate(sigmas):
             rows = sorted((r for r in summary if r["sigma_angle"] == sigma),
                           key=lambda r: r["lead_time"])
-            xs = np.array([r["lead_time"] for r in rows]) + 0.6 * (i - (len(sigmas) - 1) / 2)
-            for name, style, label in (("learned", "-", "learned before green"),
-                                       ("evidence", "--", "labels known")):
+            for j, (name, style, label) in enumerate((("learned", "-", "learned before green"),
+                                                      ("evidence", "--", "labels known"))):
+                shift = 0.9 * (2 * i + j - (n_series - 1) / 2)
+                xs = np.array([r["lead_time"] for r in rows]) + shift
                 med = np.array([r[f"{name}_median"] for r in rows])
                 err = np.array([med - [r[f"{name}_q25"] for r in rows],
                                 np.array([r[f"{name}_q75"] for r in rows]) - med])
@@ -350,14 +359,14 @@ def observation_figure(summary, *, n_trials, trackers=("kinematic", "behavior", 
                             capsize=3, color=TRACKER_COLORS["behavior"] if name == "learned"
                             else TRACKER_COLORS["oracle"],
                             label=f"{label}, {_MICRORADIAN * sigma:.0f} µrad")
-        leads = sorted({r["lead_time"] for r in summary})
         ax.set_xticks(leads, [f"{v:g}" for v in leads])
         ax.axhline(0.0, color="0.5", linewidth=1)
-        ax.set_xlabel(axis_label("observation time before green (lead time)", "s"))
-        ax.set_ylabel(axis_label("evidence for the right pairing per intersection", "nats"))
-        n_sc = min(r.get("evidence_scenarios", 0) for r in summary)
-        ax.set_title(f"behavior evidence (median, quartiles; >= {n_sc} held-out pairs)")
-        ax.legend(loc="upper left", fontsize=7, frameon=True, facecolor="white",
-                  edgecolor="none", framealpha=0.9)
-    fig.tight_layout()
+        ax.set_xlabel(xlabel)
+        ax.set_ylabel(axis_label("right over swapped pairing", "nats per intersection"))
+        ax.set_title("behavior evidence, held-out scenarios")
+        h, lab = ax.get_legend_handles_labels()
+        fig.legend(h, lab, loc="upper center", ncol=2, fontsize=8, frameon=False,
+                   title="evidence: median; bars: quartiles", title_fontsize=8,
+                   bbox_to_anchor=(share + (1 - share) / 2, 0.13))
+    fig.tight_layout(rect=(0.0, 0.13, 1.0, 1.0))
     return fig
