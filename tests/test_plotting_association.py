@@ -126,7 +126,7 @@ def test_observation_figure_bars_are_the_rows_and_the_legend_names_every_line():
         np.testing.assert_allclose(bars[:, 2], [r[f"{tracker}_high"] for r in want])
         np.testing.assert_allclose(bars[:, 0], [25.0, 40.0, 60.0], atol=3.0)  # dodged
     ev = fig.axes[2]
-    texts = [t.get_text() for t in ev.get_legend().get_texts()]
+    texts = [t.get_text() for t in fig.legends[1].get_texts()]
     assert texts == ["learned before green, 250 µrad", "labels known, 250 µrad",
                      "learned before green, 550 µrad", "labels known, 550 µrad"]
     np.testing.assert_allclose(_bars(ev, 0)[:, 1:], [[0.2, 1.0], [1.2, 2.0], [2.2, 3.0]])
