@@ -121,8 +121,8 @@ def parse_tracker(name):
     m = _TRACKER.match(str(name)) if isinstance(name, str) else None
     if m is None or (m.group(1) == "kinematic" and (m.group(2) or m.group(3))):
         raise ValueError(
-            "tracker must be 'kinematic' or '(behavior|oracle)[-summary|-samples][-w<seconds>]' "
-            f"(e.g. 'behavior-w20'), got {name!r}"
+            "tracker must be 'kinematic' or 'behavior[-summary|-samples][-w<seconds>]' "
+            f"(e.g. 'behavior-w20'; 'oracle...' as 'behavior...'), got {name!r}"
         )
     if m.group(1) == "kinematic":
         return "kinematic", None, None
