@@ -191,6 +191,9 @@ UNCHECKED = {
     **dict.fromkeys([f"tracking.{term}.{m}" for term in (
         "behavior_term.BehaviorTerm", "scoring.TypeTerm", "scoring.MultiRateTerm")
         for m in ("birth", "miss", "update", "score_children", "same_state")], _PER_CHILD),
+    **dict.fromkeys([f"experiments.oracle.OracleBehaviorTerm.{m}"
+                     for m in ("birth", "miss", "update", "score_children", "same_state")],
+                    _PER_CHILD),
     **dict.fromkeys([f"tracking.scoring.ScoreTerm.{m}" for m in (
         "birth", "miss", "update", "score_children", "same_state")],
         "an interface's default: contributes 0 and keeps the state, reading none of its "
@@ -234,6 +237,9 @@ SLOW = {  # seconds for the valid call and each bad one: these run SUMO or a tra
         "experiments.stonesoup_scenario.scenario_trial",
         "experiments.stonesoup_scenario.scenario_detections",
         "experiments.stonesoup_peers.run_peer",
+        "experiments.observation_time.observation_trial",
+        "experiments.observation_time.observation_sweep",
+        "experiments.observation_time.observation_evidence",
     )
 }
 
@@ -697,6 +703,30 @@ class Fixtures:
         return learning_curves(self.diagrams, self.y, self.splits,
                                binner=BinnedDiagram(r_v=4, r_h=4), keep_proba=True)
 
+    def _obs_records(self):
+        """Synthetic records of the observation-time study: 2 lead times, 3 trackers, 8 seeds."""
+        rng = np.random.default_rng(7)
+        rows = []
+        for lead in (25.0, 60.0):
+            for seed in range(8):
+                for tracker, p in (("kinematic", 0.5), ("behavior", 0.8), ("oracle", 0.9)):
+                    ok = bool(rng.random() < p)
+                    rows.append({"lead_time": lead, "sigma_angle": 5.5e-4, "tracker": tracker,
+                                 "seed": seed, "correct": ok, "observed_time": lead,
+                                 "verdict": "right" if ok else "swapped",
+                                 "p_right": 1.0 if ok else 0.0})
+        return rows
+
+    def _obs_summary(self):
+        from topotrack.experiments.observation_time import observation_summary
+
+        return observation_summary(self.obs_records)
+
+    def _obs_first(self):
+        from topotrack.experiments.observation_time import first_sufficient_lead
+
+        return first_sufficient_lead(self.obs_records, sigma_angle=5.5e-4, n_boot=20)
+
     def _summary(self):
         from topotrack.experiments.evaluation import summarize
 
@@ -1102,6 +1132,42 @@ CALLS = {
     "experiments.claims.stability_claims": lambda fx: dict(zip(
         ("table", "diagram", "noisy_diagram", "matching"), fx.stability, strict=True)),
     "experiments.claims.window_claims": lambda fx: {"summary": fx.window_summary},
+    "experiments.claims.observation_claims": lambda fx: {"summary": fx.obs_summary,
+                                                         "first": fx.obs_first},
+    "experiments.observation_time.approach_length": lambda fx: {"lead_time": 40.0},
+    "experiments.observation_time.observation_summary": lambda fx: {
+        "records": fx.obs_records},
+    "experiments.observation_time.first_sufficient_lead": lambda fx: {
+        "records": fx.obs_records, "sigma_angle": 5.5e-4, "n_boot": 20},
+    "experiments.observation_time.observation_trial": lambda fx: {
+        "seed": 0, "lead_time": 25.0, "trackers": ("kinematic",), "duration_after": 4.0},
+    "experiments.observation_time.observation_sweep": lambda fx: {
+        "lead_times": [25.0], "sigma_angles": [5.5e-4], "n_trials": 1,
+        "trackers": ("kinematic",), "backend": "serial", "use_cache": False,
+        "progress": False},
+    "experiments.observation_time.observation_evidence": lambda fx: {
+        "lead_times": [25.0], "sigma_angles": [5.5e-4], "models": fx.models,
+        "n_scenarios": 2},
+    "experiments.oracle.OracleBehaviorTerm": lambda fx: {
+        "scans": fx.trial[2], "behavior": fx.trial[0].behavior,
+        "t_switch": fx.trial[0].t_intersection,
+        "model": fx.models.get(features="persistence", window=10.0),
+        "filter_motion": __import__("topotrack.experiments.scenario", fromlist=["x"])
+        .default_motion()},
+    "experiments.oracle.OracleBehaviorTerm.label": lambda fx: {"node": fx.node},
+    "experiments.oracle.OracleBehaviorTerm.birth": lambda fx: {
+        "scan": fx.last.scan, "index": 0, "node": fx.node},
+    "experiments.oracle.OracleBehaviorTerm.update": lambda fx: {
+        "state": fx.node.term_states[0], "scan": fx.last.scan, "index": 0, "node": fx.node},
+    "experiments.oracle.OracleBehaviorTerm.miss": lambda fx: {
+        "state": fx.node.term_states[0], "scan": fx.last.scan, "node": fx.node},
+    "experiments.oracle.OracleBehaviorTerm.score_children": lambda fx: {
+        "calls": [(k.parent.term_states[0], k.row, k.node) for k in fx.last.kids],
+        "scan": fx.last.scan},
+    "experiments.oracle.OracleBehaviorTerm.same_state": lambda fx: {
+        "a": fx.node.term_states[0], "b": fx.node.term_states[0]},
+    "experiments.oracle.OracleBehaviorTerm.step": lambda fx: dict(zip(
+        ("times", "states"), _window_states(), strict=True), posterior=np.array([0.5, 0.5])),
     "experiments.stability.NoisyCopy": lambda fx: fx.noisy._asdict(),
     "experiments.stability.noisy_copy": lambda fx: {"values": fx.noisy_values, "noise": 0.1},
     "experiments.classifier_study.StudyCondition": lambda fx: _fields(fx.condition),
@@ -1182,6 +1248,8 @@ CALLS = {
     "plotting.association.plot_fig26": lambda fx: {"summary": fx.trial_summary,
                                                    "crossings": fx.crossings},
     "plotting.association.plot_paired_difference": lambda fx: {"paired": fx.paired},
+    "plotting.association.observation_figure": lambda fx: {
+        "summary": fx.obs_summary, "n_trials": 8, "evidence": False},
     "plotting.association.sweeps_figure": lambda fx: {
         "panels": [("angular noise", "sigma_angle", "σ (rad)", fx.trial_summary)],
         "sigma_urad": 300.0, "n_trials": 6},
@@ -1586,6 +1654,7 @@ def _stonesoup_calls():
                                                             "paths": fx.ss.conv.paths},
         "tracking.stonesoup.stonesoup_state": lambda fx: {"mean": np.array([1.0, 2.0, 3.0,
                                                                             4.0])},
+        "tracking.stonesoup.track_order": lambda fx: {"track": min(gnn(fx).tracks, key=len)},
         "tracking.stonesoup.tracks_from_nodes": lambda fx: {"nodes": gnn(fx).nodes,
                                                             "converted": fx.ss.conv},
         "tracking.stonesoup.tracks_from_results": lambda fx: {"results": fx.runs[

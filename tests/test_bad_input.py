@@ -1540,3 +1540,50 @@ def test_a_plot_flag_is_true_or_false_not_a_truthy_string(tmp_path):
                 call()
     finally:
         plt.close("all")
+
+
+def test_the_observation_time_study_names_each_bad_argument():
+    """Found by the fuzz once notebook 07's names were public: a nested sigma_angles leaked a
+    TypeError from float(), a float seed SeedSequence's, the figure read trackers=[] as an
+    empty summary and took any n_trials or evidence; the oracle's label of a float and the
+    Stone Soup track order of None were AttributeErrors."""
+    import matplotlib.pyplot as plt
+
+    from topotrack.datasets import load_behavior_models
+    from topotrack.experiments import observation_time as obs
+    from topotrack.experiments.oracle import OracleBehaviorTerm
+    from topotrack.experiments.scenario import default_motion
+    from topotrack.plotting.association import observation_figure
+    from topotrack.tracking import Scan
+    from topotrack.tracking.stonesoup import track_order
+
+    rows = [{"lead_time": lead, "sigma_angle": 5.5e-4, "tracker": t, "seed": s,
+             "correct": (s + len(t)) % 3 > 0, "observed_time": lead, "verdict": "right",
+             "p_right": 1.0}
+            for lead in (25.0, 60.0) for s in range(4) for t in ("kinematic", "behavior",
+                                                                  "oracle")]
+    summary = obs.observation_summary(rows)
+    cases = [
+        (lambda: obs.observation_evidence([25.0], [[5.5e-4]]), r"^sigma_angles must .*1"),
+        (lambda: obs.observation_evidence([-25.0], [5.5e-4]), r"^lead_times must be positive"),
+        (lambda: obs.observation_evidence([25.0], [5.5e-4], n_scenarios=0), r"^n_scenarios"),
+        (lambda: obs.observation_sweep([25.0], ["a"]), r"^sigma_angles"),
+        (lambda: obs.first_sufficient_lead(rows, sigma_angle=5.5e-4, seed=2.5), r"^seed"),
+        (lambda: observation_figure(summary, n_trials=4, trackers=[]), r"^trackers"),
+        (lambda: observation_figure(summary, n_trials=0), r"^n_trials"),
+        (lambda: observation_figure(summary, n_trials=4, evidence="no"), r"^evidence"),
+        (lambda: observation_figure(summary, n_trials=4, trackers=["kinematic", "behavior-w5"]),
+         r"^summary .*behavior-w5_rate"),
+        (lambda: track_order(None), r"^track must be a Stone Soup Track"),
+    ]
+    try:
+        for call, pattern in cases:
+            with pytest.raises(ValueError, match=pattern):
+                call()
+    finally:
+        plt.close("all")
+    scans = [Scan(time=0.0, measurements=np.zeros((1, 2)), origins=np.array([0]), volume=1.0)]
+    term = OracleBehaviorTerm(scans=scans, behavior=[0, 1], t_switch=5.0,
+                              model=load_behavior_models().get(), filter_motion=default_motion())
+    with pytest.raises(ValueError, match=r"^node must be a track node"):
+        term.label(3.0)

@@ -293,3 +293,38 @@ def test_an_output_id_with_a_gap_becomes_two_stonesoup_tracks_that_siap_can_scor
                                     start=T0)
     m = bridge.stonesoup_metrics(tracks, paths, association_threshold=5.0)
     assert m.completeness == pytest.approx(0.8) and m.track_number_rate > 0
+
+
+def test_nodes_from_tracks_orders_tracks_by_what_they_hold_not_by_their_random_ids():
+    """Stone Soup's track ids are uuid4s (another in every process): the chains and their
+    ranks must come out the same whatever the ids are (notebook 06's figure drew its tracks
+    in id order, so it changed from run to run)."""
+    truth = crossing_truth(duration=10.0, angle=0.6)
+    scans = simulate_scans(times=truth.times, positions=truth.positions,
+                           sensor=CartesianSensor(clutter_rate=0.5), seed=3)
+    conv = bridge.ConvertedScans(scans=scans, sensor=CartesianSensor(clutter_rate=0.5), start=T0,
+                                 detections=[[] for _ in scans], paths=[],
+                                 timestamps=[T0 + datetime.timedelta(seconds=s.time)
+                                             for s in scans])
+
+    def tracks(ids):
+        return {Track([State(bridge.stonesoup_state(np.r_[truth.positions[v, k], 0.0, 0.0]),
+                             timestamp=T0 + datetime.timedelta(seconds=float(scans[k].time)))
+                       for k in range(v, len(scans))], id=ids[v]) for v in range(2)}
+
+    def chains(nodes):
+        out = []
+        for node in nodes:
+            chain = []
+            while node is not None:
+                chain.append((node.track_id, node.time, tuple(node.mean)))
+                node = node.parent
+            out.append(chain)
+        return out
+
+    a = chains(bridge.nodes_from_tracks(tracks(["a", "b"]), conv))
+    b = chains(bridge.nodes_from_tracks(tracks(["b", "a"]), conv))
+    assert a == b
+    # the track born first comes first
+    assert [c[-1][1] for c in a] == sorted(c[-1][1] for c in a)
+    assert a[0][-1][1] < a[1][-1][1]

@@ -47,6 +47,7 @@ from topotrack._validation import (
     check_positive,
     check_probability,
     check_records,
+    check_seed,
 )
 from topotrack.experiments.intersection_trial import check_trackers, run_intersection_trial
 from topotrack.experiments.statistics import paired_comparison, summarize_trials
@@ -140,6 +141,17 @@ def observation_trial(seed, *, lead_time=PAPER_LEAD, **kwargs):
     return out
 
 
+def _check_cells(lead_times, sigma_angles):
+    """``lead_times`` and ``sigma_angles`` as lists of positive finite floats (one rule)."""
+    leads = check_array(lead_times, "lead_times", ndim=1, min_size=1)
+    if np.any(leads <= 0):
+        raise ParameterError(f"lead_times must be positive seconds, got {leads.tolist()!r}")
+    sigmas = check_array(sigma_angles, "sigma_angles", ndim=1, min_size=1)
+    if np.any(sigmas <= 0):
+        raise ParameterError(f"sigma_angles must be positive radians, got {sigmas.tolist()!r}")
+    return [float(x) for x in leads], [float(x) for x in sigmas]
+
+
 def observation_sweep(lead_times=LEAD_TIMES, sigma_angles=SIGMA_ANGLES, *, n_trials=100,
                       trackers=TRACKERS, seed=OBSERVATION_ROOT, **run):
     """The study: :func:`observation_trial` at every lead time and angle noise, paired trials.
@@ -164,15 +176,8 @@ def observation_sweep(lead_times=LEAD_TIMES, sigma_angles=SIGMA_ANGLES, *, n_tri
     list of dict
         One record per cell, trial and tracker (:func:`observation_trial`).
     """
-    leads = check_array(lead_times, "lead_times", ndim=1, min_size=1, minimum=0.0)
-    if np.any(leads <= 0):
-        raise ParameterError(f"lead_times must be positive seconds, got {leads.tolist()!r}")
-    sigmas = check_array(sigma_angles, "sigma_angles", ndim=1, min_size=1)
-    if np.any(sigmas <= 0):
-        raise ParameterError(f"sigma_angles must be positive radians, got {sigmas.tolist()!r}")
-    return monte_carlo(observation_trial,
-                       grid={"lead_time": [float(x) for x in leads],
-                             "sigma_angle": [float(x) for x in sigmas]},
+    leads, sigmas = _check_cells(lead_times, sigma_angles)
+    return monte_carlo(observation_trial, grid={"lead_time": leads, "sigma_angle": sigmas},
                        n_trials=n_trials, seed=seed,
                        trial_kwargs={"trackers": check_trackers(trackers)}, **run)
 
@@ -191,14 +196,15 @@ def observation_evidence(lead_times=LEAD_TIMES, sigma_angles=SIGMA_ANGLES, *, mo
     from topotrack.datasets import load_behavior_models
     from topotrack.experiments.behavior_training import pair_evidence
 
+    leads, sigmas = _check_cells(lead_times, sigma_angles)
+    n_scenarios = check_integer(n_scenarios, "n_scenarios", minimum=1)
     models = load_behavior_models() if models is None else models
-    leads = check_array(lead_times, "lead_times", ndim=1, min_size=1)
     rows = []
-    for lead in leads.tolist():
+    for lead in leads:
         length = approach_length(lead)
         knobs = None if length == PAPER_APPROACH else {"approach_length": length}
         for row in pair_evidence(models, n_scenarios=n_scenarios,
-                                 sigma_angles=[float(s) for s in sigma_angles], lead=lead,
+                                 sigma_angles=sigmas, lead=lead,
                                  scenario_knobs=knobs, keys=[model], n_jobs=n_jobs):
             rows.append({"lead_time": float(lead), "approach_length": length, **row})
     return rows
@@ -325,7 +331,7 @@ def first_sufficient_lead(records, *, sigma_angle, vs_oracle=1.5, vs_kinematic=0
         return float(leads[hit[0]]) if hit.size else math.inf
 
     point = first({t: m.sum(axis=1) for t, m in wrong.items()})
-    rng = np.random.default_rng(seed)
+    rng = np.random.default_rng(check_seed(seed, generator=False))
     boot = np.array([first({t: m[:, idx].sum(axis=1) for t, m in wrong.items()})
                      for idx in rng.integers(0, len(seeds), size=(int(n_boot), len(seeds)))])
     alpha = (1.0 - confidence) / 2.0

@@ -112,6 +112,12 @@ class OracleBehaviorTerm(BehaviorTerm):
     def label(self, node):
         """The true class (0, 1) of the vehicle ``node``'s track held before ``t_switch``,
         or None if it took no vehicle detection then."""
+        if not all(hasattr(node, a) for a in ("time", "parent", "measurement")):
+            raise ParameterError(f"node must be a track node (a TrackNode: time, parent, "
+                                 f"measurement), got {type(node).__name__}")  # fmt: skip
+        return self._label(node)
+
+    def _label(self, node):
         while node is not None and node.time >= self.t_switch - 1e-9:
             node = node.parent
         recent = self._recent(node) if node is not None else ()
@@ -125,7 +131,7 @@ class OracleBehaviorTerm(BehaviorTerm):
     def _with_truth(self, state, node):
         if node.time < self.t_switch - 1e-9:
             return state
-        b = self.label(node)
+        b = self._label(node)
         return state if b is None else state._replace(posterior=self._known[b])
 
     def score_children(self, calls, *, scan):

@@ -51,6 +51,7 @@ from topotrack.tracking.stonesoup import (
     detections_from_scans,
     nodes_from_tracks,
     stonesoup_state,
+    track_order,
 )
 
 __all__ = ["KINDS", "MAX_MOTION_NOISE", "PeerRun", "PeerSettings", "measurement_of", "run_peer"]
@@ -305,7 +306,7 @@ def run_peer(scans, sensor, settings, *, clutter_rate=None, budget=None):
             raise TimeoutError(f"{settings.kind} exceeded its budget of {budget:g} s after "
                                f"{len(frames)} of {len(det_scans)} scans")
     seconds = time.perf_counter() - begin
-    number = {tr: i for i, tr in enumerate(sorted(seen, key=lambda tr: str(tr.id)))}
+    number = {tr: i for i, tr in enumerate(sorted(seen, key=track_order))}
     frames = [{number[tr]: np.array(xy) for tr, xy in fr.items()} for fr in frames]
     nodes = nodes_from_tracks(seen, converted)
     from stonesoup.types.track import Track

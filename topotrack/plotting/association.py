@@ -333,10 +333,17 @@ def observation_figure(summary, *, n_trials, trackers=("kinematic", "behavior", 
     >>> len(observation_figure(rows, n_trials=10).axes)
     1
     """
-    summary = check_records(summary, "summary", min_size=1, keys=("lead_time", "sigma_angle"))
+    from topotrack.experiments.intersection_trial import check_trackers
+
+    trackers = check_trackers(trackers)
+    n_trials = check_integer(n_trials, "n_trials", minimum=1)
+    evidence = check_bool(evidence, "evidence")
+    summary = check_records(summary, "summary", min_size=1, keys=(
+        "lead_time", "sigma_angle", *(f"{t}_{c}" for t in trackers
+                                      for c in ("rate", "low", "high"))))
     sigmas = sorted({r["sigma_angle"] for r in summary})
     leads = sorted({r["lead_time"] for r in summary})
-    with_ev = bool(evidence) and all("learned_median" in r for r in summary)
+    with_ev = evidence and all("learned_median" in r for r in summary)
     n_panels = len(sigmas) + with_ev
     fig, axes = plt.subplots(1, n_panels, figsize=(4.6 * n_panels, 4.6), squeeze=False)
     axes = axes[0]

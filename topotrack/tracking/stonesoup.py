@@ -103,6 +103,7 @@ __all__ = [
     "stonesoup_metrics",
     "stonesoup_state",
     "tracks_from_nodes",
+    "track_order",
     "tracks_from_results",
     "truth_positions",
 ]
@@ -1034,11 +1035,38 @@ def _taken(state, key):
     return None
 
 
+def track_order(track):
+    """A sort key of a Stone Soup track from what it holds: its states' times and vectors.
+
+    Stone Soup gives a track a random id (a ``uuid4``) and keeps a tracker's tracks in a set,
+    so neither orders them the same from one process to the next; sorted by this key, the
+    same tracks come in the same order in every run (birth time first, then the states).
+
+    Examples
+    --------
+    >>> import datetime
+    >>> from types import SimpleNamespace as NS
+    >>> t0 = datetime.datetime(2026, 1, 1)
+    >>> a = NS(states=[NS(timestamp=t0, state_vector=np.array([[1.0], [0.0]]))])
+    >>> b = NS(states=[NS(timestamp=t0, state_vector=np.array([[0.0], [5.0]]))])
+    >>> [tr is b for tr in sorted([a, b], key=track_order)]
+    [True, False]
+    """
+    states = getattr(track, "states", None)
+    if states is None or isinstance(states, (str, bytes)) or not all(
+        hasattr(st, "timestamp") and hasattr(st, "state_vector") for st in states
+    ):
+        raise ParameterError(f"track must be a Stone Soup Track (states with a timestamp and a "
+                             f"state_vector), got {type(track).__name__}")  # fmt: skip
+    return tuple((st.timestamp, tuple(float(v) for v in np.ravel(st.state_vector)))
+                 for st in states)
+
+
 def nodes_from_tracks(tracks, converted, *, position_mapping=POSITION_MAPPING,
                       velocity_mapping=VELOCITY_MAPPING):
     """Stone Soup tracks as chains of :class:`HistoryNode`: which detection each took when.
 
-    For every track (sorted by ``id``; ``track_id`` its rank), one node per state at a scan
+    For every track (in :func:`track_order`; ``track_id`` its rank), one node per state at a scan
     time of ``converted``: the row of the detection its update took (a hard-decision
     tracker's single hypothesis; for a soft one such as JPDA, whose state mixes all gated
     detections, the most probable detection when it is more probable than a miss), -1 for
@@ -1059,7 +1087,7 @@ def nodes_from_tracks(tracks, converted, *, position_mapping=POSITION_MAPPING,
         return None if k is None else tuple(int(i) for i in k)
 
     out = []
-    for tid, track in enumerate(sorted(tracks, key=lambda tr: str(tr.id))):
+    for tid, track in enumerate(sorted(tracks, key=track_order)):
         node = None
         for state in track.states:
             t = _seconds(state.timestamp, converted.start)
