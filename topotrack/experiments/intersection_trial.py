@@ -372,7 +372,9 @@ def track_trial(trial, keep, scans, sensor, *, tracker="kinematic", max_hypothes
         best_tracks.append(best)
         if terms:  # the behavior term is the tracker's first (and only) term
             shown = {r.node_id: r.track_id for r in results[-1].tracks}  # output ids
-            states = [(nd, nd.term_states[0]) for nd in best]
+            view = getattr(terms[0], "behavior_state", None)  # several windows as one
+            states = [(nd, nd.term_states[0] if view is None else view(nd.term_states[0]))
+                      for nd in best]
             p_speeder.append({shown[nd.track_id]: st.p_speeder for nd, st in states})
             if any(st.last_update == scan.time and nd.time == scan.time and st.updated
                    for nd, st in states):
@@ -507,7 +509,8 @@ def run_intersection_trial(
             "clutter_rate": float(clutter_rate), "max_hypotheses": int(max_hypotheses),
             "frame_rate": float(frame_rate), "lead_time": float(lead_time),
             "duration_after": float(duration_after), "update_interval": float(update_interval),
-            "window": float("nan") if window is None else float(window),
+            "window": float("nan") if window is None or isinstance(window, tuple)
+                      else float(window),
             "features": features or "none",
             "scenario_knobs": repr(sorted((scenario_knobs or {}).items())),
         })  # fmt: skip

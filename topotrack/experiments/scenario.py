@@ -31,6 +31,7 @@ from topotrack.behavior_model import SMOOTHED_READING
 from topotrack.datasets import load_behavior_models
 from topotrack.tracking import (
     AirborneEOSensor,
+    BehaviorExperts,
     BehaviorTerm,
     DampedVelocity,
     MultipleHypothesisTracker,
@@ -43,6 +44,7 @@ from topotrack.tracking.behavior_term import WindowSmoother
 __all__ = [
     "DEFAULT_WINDOW",
     "DELETION_DROP",
+    "MULTI_WINDOWS",
     "behavior_smoother",
     "default_motion",
     "default_stopped_mode",
@@ -97,8 +99,11 @@ def make_sensor(*, sigma_angle, frame_rate=2.0, clutter_rate=2.0, detection=None
     )  # fmt: skip
 
 
+MULTI_WINDOWS = (5.0, 10.0, 20.0)
+"""Windows (seconds) a ``"behavior-multi"`` tracker combines (:class:`~topotrack.tracking.BehaviorExperts`)."""
+
 _TRACKER = re.compile(
-    r"^(kinematic|behavior|oracle)(?:-(summary|samples))?(?:-w(\d+(?:\.\d+)?))?$")
+    r"^(kinematic|behavior|oracle)(?:-(summary|samples))?(?:-w(\d+(?:\.\d+)?)|-(multi))?$")
 
 
 def parse_tracker(tracker):
@@ -107,7 +112,9 @@ def parse_tracker(tracker):
     ``kind`` is ``"kinematic"``, ``"behavior"`` or ``"oracle"`` (the behavior term with each
     track's true label from green on, :class:`~topotrack.experiments.oracle.OracleBehaviorTerm`:
     a ceiling, it reads the truth), ``features`` ``None``, ``"persistence"``, ``"summary"`` or
-    ``"samples"``, ``window`` seconds or ``None``.
+    ``"samples"``, ``window`` seconds or ``None``; for ``"...-multi"`` (the windows of
+    :data:`MULTI_WINDOWS` combined, :class:`~topotrack.tracking.BehaviorExperts`) the tuple
+    of those windows.
 
     Examples
     --------
@@ -117,16 +124,20 @@ def parse_tracker(tracker):
     ('kinematic', None, None)
     >>> parse_tracker("oracle")
     ('oracle', 'persistence', 10.0)
+    >>> parse_tracker("behavior-multi")
+    ('behavior', 'persistence', (5.0, 10.0, 20.0))
     """
     m = _TRACKER.match(tracker) if isinstance(tracker, str) else None
-    if m is None or (m.group(1) == "kinematic" and (m.group(2) or m.group(3))):
+    if m is None or (m.group(1) == "kinematic" and (m.group(2) or m.group(3) or m.group(4))):
         raise ParameterError(
-            "tracker must be 'kinematic' or 'behavior[-summary|-samples][-w<seconds>]' "
+            "tracker must be 'kinematic' or 'behavior[-summary|-samples][-w<seconds>|-multi]' "
             f"(e.g. 'behavior-w20'; 'oracle...' as 'behavior...'), got {tracker!r}"
         )
     if m.group(1) == "kinematic":
         return "kinematic", None, None
     features = m.group(2) or "persistence"
+    if m.group(4):
+        return m.group(1), features, MULTI_WINDOWS
     window = float(m.group(3)) if m.group(3) else DEFAULT_WINDOW
     if not window > 0:
         raise ValueError(f"tracker's window (-w<seconds>) must be > 0 s, got {tracker!r}")
@@ -157,14 +168,21 @@ def make_behavior_term(features="persistence", window=DEFAULT_WINDOW, *, update_
     otherwise the file at ``model_path`` (default ``data/``) is loaded and checked. The term
     reads windows as the model was trained (:class:`~topotrack.tracking.BehaviorTerm`); a
     smoothed reading re-filters under ``motion`` (default :func:`default_motion`), the
-    tracker's.
+    tracker's. ``window`` a tuple of seconds (:data:`MULTI_WINDOWS`, a ``"...-multi"``
+    tracker) gives one term per window combined as
+    :class:`~topotrack.tracking.BehaviorExperts` (equal weights).
     """
     if models is None:
         models = load_behavior_models(None if model_path is None
                                       else check_path(model_path, "model_path"))
+    motion = default_motion() if motion is None else motion
+    if isinstance(window, tuple):  # several windows: one term each, as a product of experts
+        return BehaviorExperts(terms=[
+            BehaviorTerm(model=models.get(features=features, window=w),
+                         update_interval=update_interval, filter_motion=motion)
+            for w in window])
     return BehaviorTerm(model=models.get(features=features, window=window),
-                        update_interval=update_interval,
-                        filter_motion=default_motion() if motion is None else motion)
+                        update_interval=update_interval, filter_motion=motion)
 
 
 def make_tracker(sensor, *, tracker="kinematic", max_hypotheses=10, update_interval=5.0,
@@ -198,10 +216,12 @@ def make_tracker(sensor, *, tracker="kinematic", max_hypotheses=10, update_inter
         if models is None:
             models = load_behavior_models(None if model_path is None
                                           else check_path(model_path, "model_path"))
-        behavior = OracleBehaviorTerm(
-            model=models.get(features=features, window=window), update_interval=update_interval,
+        oracles = [OracleBehaviorTerm(
+            model=models.get(features=features, window=w), update_interval=update_interval,
             filter_motion=motion, scans=truth["scans"], behavior=truth["behavior"],
-            t_switch=truth["t_switch"])
+            t_switch=truth["t_switch"]) for w in (window if isinstance(window, tuple)
+                                                  else (window,))]
+        behavior = BehaviorExperts(terms=oracles) if isinstance(window, tuple) else oracles[0]
     options = {"deletion_drop": DELETION_DROP, "stopped_mode": default_stopped_mode(),
                **dict(mht_options or {})}
     return build_tracker(sensor, motion=motion, behavior=behavior,
@@ -241,7 +261,19 @@ def tracker_components(mht):
     ]  # fmt: skip
     for term in mht.terms:
         name = type(term).__name__
-        if hasattr(term, "model"):
+        if isinstance(term, BehaviorExperts):
+            out.append(("behavior estimation", f"{name}(" + ", ".join(
+                f"{w:.3g} x {type(t).__name__}(window={t.window:g}, update_interval="
+                f"{t.update_interval:g})" for w, t in zip(term.weights, term.terms, strict=True))
+                + ")"))
+            term = term.terms[0]  # the features and likelihood are every window's
+            name = type(term).__name__
+            speed = "smoothed speed" if getattr(term, "smoother", None) else "speed"
+            out.append(("behavior features", f"{speed} -> sublevel_diagrams -> BinnedDiagram"
+                        if term.model.features == "persistence" else f"{speed} -> (mean, max)"))
+            out.append(("behavior likelihood", "class_log_likelihood x each window's "
+                                               "temperature, geometric mean of the LRs"))
+        elif hasattr(term, "model"):
             out.append(("behavior estimation",
                         f"{name}(window={term.window:g}, update_interval="
                         f"{term.update_interval:g})"))  # fmt: skip

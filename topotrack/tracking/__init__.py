@@ -9,7 +9,13 @@ labels, each behind a contract of :mod:`~topotrack.tracking.contracts`) ->
 """
 
 from .association import Association
-from .behavior_term import BehaviorState, BehaviorTerm, SpeedWindowModel, WindowSmoother
+from .behavior_term import (
+    BehaviorExperts,
+    BehaviorState,
+    BehaviorTerm,
+    SpeedWindowModel,
+    WindowSmoother,
+)
 from .builder import build_tracker
 from .contracts import DetectionModel, MeasurementModel, ModeModel, MotionModel, TerrainModel
 from .damped import DampedVelocity
@@ -24,7 +30,7 @@ from .mht import MultipleHypothesisTracker
 from .motion import ConstantVelocity
 from .murty import k_best_assignments
 from .planar import CartesianSensor, RangeBearingSensor
-from .scoring import MultiRateTerm, ScoreTerm, TypeTerm
+from .scoring import MultiRateTerm, ScoreTerm, TypeTerm, WeightedTerms
 from .sensor import AirborneEOSensor, PlanarTerrain, wrap_angle
 from .srif import InformationState, from_moments, predict, update, update_nonlinear
 from .stopped import ModeStates, StoppedMode
@@ -34,6 +40,7 @@ __all__ = [
     "CLUTTER",
     "AirborneEOSensor",
     "Association",
+    "BehaviorExperts",
     "BehaviorState",
     "BehaviorTerm",
     "CartesianSensor",
@@ -67,6 +74,7 @@ __all__ = [
     "TwoModeFilter",
     "Truth",
     "TypeTerm",
+    "WeightedTerms",
     "WindowSmoother",
     "build_tracker",
     "crossing_truth",

@@ -38,6 +38,10 @@ Windows that overlap (``window > update_interval``) share samples, so their evid
 is not independent; with ``overlap_discount`` (default) the term multiplies the
 log-likelihoods by :math:`\min(1, \Delta_u / w)`, counting each second of speed about
 once. The paper does not discuss it; it is our choice.
+
+Windows of several lengths are combined by :class:`BehaviorExperts`: one behavior term per
+window, their log-likelihood ratios weighted as a tempered product of experts
+(:class:`~topotrack.tracking.scoring.WeightedTerms`; default the geometric mean).
 """
 
 from __future__ import annotations
@@ -59,10 +63,11 @@ from topotrack.behavior_model import SMOOTHED_READING
 from .contracts import MotionModel, check_part
 from .damped import DampedVelocity
 from .motion import ConstantVelocity
-from .scoring import ScoreTerm
+from .scoring import ScoreTerm, WeightedTerms
 
 __all__ = [
     "SMOOTHED_READING",
+    "BehaviorExperts",
     "BehaviorState",
     "BehaviorTerm",
     "SpeedWindowModel",
@@ -543,3 +548,73 @@ class BehaviorTerm(ScoreTerm):
 
     def miss(self, state, *, scan, node):
         return self.score_children([(state, -1, node)], scan=scan)[0]
+
+
+class BehaviorExperts(WeightedTerms):
+    r"""Behavior terms on windows of several lengths as one term: a tempered product of experts.
+
+    Each :class:`BehaviorTerm` :math:`k` (e.g. the shipped models of 5, 10 and 20 s) keeps its
+    own posterior :math:`\pi^{(k)}` and scores its own windows as it would alone; the track's
+    score gains :math:`\sum_k w_k\, \Delta L_{b,k}` (:class:`~topotrack.tracking.scoring.
+    WeightedTerms`, which holds the math and why the weights sum to 1: the windows read the
+    same speeds, so their evidence is strongly correlated). Short windows learn more of each
+    car before green, long ones tell the pairing apart better after it
+    (``benchmarks/observation_evidence.py``); the product lets each contribute.
+
+    The behavior posterior it reports (:meth:`behavior_state`, read by the trials) is the
+    product of the experts' posteriors normalized,
+    :math:`\pi_b \propto \prod_k (\pi^{(k)}_b)^{w_k / \sum_j w_j}`.
+
+    Parameters
+    ----------
+    terms : sequence of BehaviorTerm
+        At least one.
+    weights : (K,) array-like, optional
+        Positive and finite; default ``1 / K`` each.
+
+    Examples
+    --------
+    >>> from topotrack.datasets import load_behavior_models
+    >>> from topotrack.tracking import DampedVelocity
+    >>> models = load_behavior_models()
+    >>> term = BehaviorExperts(terms=[
+    ...     BehaviorTerm(model=models.get(features="persistence", window=w),
+    ...                  filter_motion=DampedVelocity()) for w in (5, 10, 20)])
+    >>> term.windows, np.round(term.weights, 4).tolist()
+    ((5.0, 10.0, 20.0), [0.3333, 0.3333, 0.3333])
+    >>> from types import SimpleNamespace as NS
+    >>> llr, states = term.birth(scan=None, index=0, node=NS(time=0.0))
+    >>> llr, term.behavior_state(states).posterior.tolist()
+    (0.0, [0.5, 0.5])
+    """
+
+    def __init__(self, *, terms, weights=None):
+        super().__init__(terms=terms, weights=weights)
+        for i, term in enumerate(self.terms):
+            if not isinstance(term, BehaviorTerm):
+                raise ParameterError(f"terms must be BehaviorTerm s, got "
+                                     f"{type(term).__name__} at index {i}")  # fmt: skip
+        self._share = self.weights / self.weights.sum()
+
+    @property
+    def windows(self):
+        """Each term's window, seconds, in the terms' order."""
+        return tuple(t.window for t in self.terms)
+
+    @property
+    def update_interval(self):
+        """The terms' update interval when they share one (seconds), else None."""
+        intervals = {t.update_interval for t in self.terms}
+        return intervals.pop() if len(intervals) == 1 else None
+
+    def behavior_state(self, state):
+        """One :class:`BehaviorState` of a track's combined ``state`` (the terms' states).
+
+        Posterior: the normalized weighted geometric mean of the terms' posteriors;
+        ``last_update``: the latest of theirs; ``updated``: whether any term updated.
+        """
+        log_post = sum(s * np.log(st.posterior) for s, st in zip(self._share, state,
+                                                                 strict=True))
+        post = np.exp(log_post - np.logaddexp(log_post[0], log_post[1]))
+        return BehaviorState(max(st.last_update for st in state), post,
+                             any(st.updated for st in state))

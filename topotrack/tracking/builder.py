@@ -20,7 +20,7 @@ from __future__ import annotations
 
 from topotrack._validation import ParameterError, check_positive
 
-from .behavior_term import BehaviorTerm, SpeedWindowModel
+from .behavior_term import BehaviorExperts, BehaviorTerm, SpeedWindowModel
 from .contracts import MotionModel, check_part
 from .damped import DampedVelocity
 from .mht import MultipleHypothesisTracker
@@ -49,9 +49,10 @@ def build_tracker(sensor, *, motion=None, stopped_mode=None, behavior=None, upda
     stopped_mode : ModeModel, optional
         E.g. :class:`~topotrack.tracking.StoppedMode` () for cars waiting at lights (the
         paper's trials use it); default ``None``, one motion mode.
-    behavior : SpeedWindowModel or BehaviorTerm, optional
+    behavior : SpeedWindowModel, BehaviorTerm or BehaviorExperts, optional
         A behavior model (the term is built on it, updating every ``update_interval``
-        seconds) or a ready term; default ``None``, the kinematic tracker.
+        seconds) or a ready term (:class:`~topotrack.tracking.BehaviorExperts`: several
+        windows combined); default ``None``, the kinematic tracker.
     update_interval : float, default=5.0
         Seconds between behavior updates of a track (> 0): the term's, so only with a
         behavior model (a ready term has its own, and without a model there is no term).
@@ -89,14 +90,15 @@ def build_tracker(sensor, *, motion=None, stopped_mode=None, behavior=None, upda
     terms = check_terms(terms)
     all_terms = []
     if behavior is not None:
-        if isinstance(behavior, BehaviorTerm):
+        if isinstance(behavior, (BehaviorTerm, BehaviorExperts)):
             all_terms.append(behavior)
         elif isinstance(behavior, SpeedWindowModel):
             all_terms.append(BehaviorTerm(model=behavior, update_interval=update_interval,
                                           filter_motion=motion))
         else:
             raise TypeError(f"behavior must be a behavior model (a SpeedWindowModel such as "
-                            f"BehaviorModel) or a BehaviorTerm, got {type(behavior).__name__}")
+                            f"BehaviorModel), a BehaviorTerm or BehaviorExperts, got "
+                            f"{type(behavior).__name__}")
     all_terms.extend(terms)
     # the numbers left at their defaults are not passed, so that a part passed in
     # (management=...) keeps its own

@@ -16,7 +16,8 @@ import numpy as np
 
 from topotrack._validation import ParameterError, check_array, check_positive
 
-__all__ = ["MultiRateTerm", "ScoreTerm", "TypeTerm", "check_terms", "score_children"]
+__all__ = ["MultiRateTerm", "ScoreTerm", "TypeTerm", "WeightedTerms", "check_terms",
+           "score_children"]
 
 
 def _same(a, b):
@@ -245,3 +246,91 @@ class MultiRateTerm(ScoreTerm):
 
     def miss(self, state, *, scan, node):
         return self._maybe(state, node)
+
+
+class WeightedTerms(ScoreTerm):
+    r"""Several score terms as one, their log-likelihood ratios weighted: a tempered product.
+
+    With terms :math:`k = 1, \dots, K` and weights :math:`w_k > 0` (``weights``), every
+    call (birth, update, miss) adds
+
+    .. math::
+
+        \Delta L = \sum_{k=1}^{K} w_k\, \Delta L_k,
+        \qquad\text{the likelihood ratio } \prod_k \Lambda_k^{w_k},
+
+    each term :math:`k` scoring the track with its own state, exactly as it would alone
+    (its posterior follows its own evidence, untempered). The state of a track is the tuple
+    of the terms' states, in their order.
+
+    **Why weights.** Terms that read the same data (behavior windows of 5, 10 and 20 s
+    over the same track) are correlated experts: summing their LLRs (:math:`w_k = 1`, as
+    separate terms of the tracker would) counts the shared evidence about :math:`K` times.
+    A product of experts tempered to :math:`\sum_k w_k = 1` counts it once when the
+    experts agree completely (:math:`\Lambda_k = \Lambda`, the product is
+    :math:`\Lambda`), and never more than its most confident expert; when they are
+    independent it undercounts (the conservative side). The default :math:`w_k = 1/K` is
+    the geometric mean of the :math:`K` likelihood ratios (Hinton 2002, "Training products
+    of experts"; the tempering as in generalized Bayes). The paper combines one behavior
+    classifier; the combination is our addition.
+
+    Parameters
+    ----------
+    terms : sequence of ScoreTerm
+        At least one.
+    weights : (K,) array-like, optional
+        Positive and finite, one per term; default ``1 / K`` each.
+
+    Examples
+    --------
+    >>> term = WeightedTerms(terms=[TypeTerm(confusion=[[0.9, 0.1], [0.2, 0.8]])] * 2,
+    ...                      weights=[0.25, 0.5])
+    >>> from types import SimpleNamespace
+    >>> llr, states = term.birth(scan=SimpleNamespace(features=np.array([0])), index=0,
+    ...                          node=None)
+    >>> round(llr, 4), len(states)
+    (0.0715, 2)
+    """
+
+    def __init__(self, *, terms, weights=None):
+        terms = check_terms(terms)
+        if not terms:
+            raise ParameterError("terms must hold at least one ScoreTerm, got ()")
+        if weights is None:
+            weights = np.full(len(terms), 1.0 / len(terms))
+        weights = check_array(weights, "weights", shape=(len(terms),), minimum=0.0,
+                              open_minimum=True)
+        self.terms = terms
+        self.weights = weights
+        self._w = weights.tolist()
+
+    def __repr__(self):
+        parts = ", ".join(f"{w:.4g} * {t!r}" for w, t in zip(self._w, self.terms, strict=True))
+        return f"{type(self).__name__}({parts})"
+
+    def _combine(self, scored):
+        """``(sum_k w_k llr_k, (state_1, ..., state_K))`` of one call's ``[(llr_k, state_k)]``."""
+        llr = 0.0
+        for w, (d, _) in zip(self._w, scored, strict=True):
+            llr += w * d
+        return float(llr), tuple(st for _, st in scored)
+
+    def same_state(self, a, b):
+        """Whether every term finds its part of ``a`` and ``b`` interchangeable."""
+        return all(t.same_state(x, y) for t, x, y in zip(self.terms, a, b, strict=True))
+
+    def birth(self, *, scan, index, node):
+        return self._combine([t.birth(scan=scan, index=index, node=node) for t in self.terms])
+
+    def score_children(self, calls, *, scan):
+        """Each term scores all the calls at once (its own batching), then the sum is weighted."""
+        per_term = [term.score_children([(state[k], index, node) for state, index, node in calls],
+                                        scan=scan)
+                    for k, term in enumerate(self.terms)]
+        return [self._combine(scored) for scored in zip(*per_term, strict=True)]
+
+    def update(self, state, *, scan, index, node):
+        return self.score_children([(state, index, node)], scan=scan)[0]
+
+    def miss(self, state, *, scan, node):
+        return self.score_children([(state, -1, node)], scan=scan)[0]
