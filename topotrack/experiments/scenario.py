@@ -100,7 +100,8 @@ def make_sensor(*, sigma_angle, frame_rate=2.0, clutter_rate=2.0, detection=None
 
 
 MULTI_WINDOWS = (5.0, 10.0, 20.0)
-"""Windows (seconds) a ``"behavior-multi"`` tracker combines (:class:`~topotrack.tracking.BehaviorExperts`)."""
+"""Windows (seconds) a ``"behavior-multi"`` tracker combines
+(:class:`~topotrack.tracking.BehaviorExperts`, weight 1/3 each)."""
 
 _TRACKER = re.compile(
     r"^(kinematic|behavior|oracle)(?:-(summary|samples))?(?:-w(\d+(?:\.\d+)?)|-(multi))?$")
