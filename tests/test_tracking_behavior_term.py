@@ -283,3 +283,71 @@ def test_a_model_whose_sample_count_disagrees_with_its_rate_is_refused():
     bad.n_samples = 11
     with pytest.raises(ValueError, match=r"model.n_samples must be round\(window \* frame_rate"):
         BehaviorTerm(model=bad)
+
+
+# -- BehaviorExperts: windows of several lengths as one term ------------------------------------
+
+
+@pytest.fixture(scope="module")
+def window_models(models):
+    """The shipped 5, 10 and 20 s persistence models, as if trained on filtered windows."""
+    return [dataclasses.replace(models.get(features="persistence", window=w), reading=None)
+            for w in (5.0, 10.0, 20.0)]
+
+
+def test_experts_score_is_the_weighted_sum_of_the_single_windows(window_models):
+    from topotrack.tracking import BehaviorExperts
+
+    weights = [0.2, 0.5, 0.3]
+    term = BehaviorExperts(terms=[BehaviorTerm(model=m) for m in window_models],
+                           weights=weights)
+    singles = [BehaviorTerm(model=m) for m in window_models]  # the oracle: separate terms
+    rng = np.random.default_rng(5)
+    calls = []
+    for _ in range(14):
+        n = int(rng.integers(8, 60))
+        node = chain(np.abs(8.0 + 3.0 * rng.standard_normal(n)))
+        state = tuple(BehaviorState(node.time - float(rng.choice([2.0, 5.0, 9.0])),
+                                    rng.dirichlet([1.0, 1.0]), False) for _ in range(3))
+        calls.append((state, int(rng.integers(-1, 3)), node))
+    got = term.score_children(calls, scan=None)
+    n_updated = 0
+    for (llr, states), (state, i, node) in zip(got, calls, strict=True):
+        alone = [s.miss(st, scan=None, node=node) for s, st in zip(singles, state, strict=True)]
+        assert llr == pytest.approx(sum(w * a[0] for w, a in zip(weights, alone, strict=True)),
+                                    abs=1e-12)
+        for mine, (_, theirs) in zip(states, alone, strict=True):
+            assert mine.last_update == theirs.last_update and mine.updated == theirs.updated
+            np.testing.assert_allclose(mine.posterior, theirs.posterior, atol=1e-15)
+        n_updated += sum(st.updated for st in states)
+        assert term.update(state, scan=None, index=max(i, 0), node=node)[0] == pytest.approx(
+            llr, abs=1e-12)  # one window alone, or in a stack: equal to rounding
+    assert 5 <= n_updated < 3 * len(calls)  # some windows were due, some not
+
+
+def test_experts_posterior_is_the_normalized_weighted_geometric_mean(window_models):
+    from topotrack.tracking import BehaviorExperts
+
+    term = BehaviorExperts(terms=[BehaviorTerm(model=m) for m in window_models],
+                           weights=[1.0, 2.0, 1.0])
+    state = (BehaviorState(3.0, np.array([0.2, 0.8]), False),
+             BehaviorState(7.0, np.array([0.5, 0.5]), True),
+             BehaviorState(5.0, np.array([0.9, 0.1]), False))
+    view = term.behavior_state(state)
+    # by hand: (0.2^.25 0.5^.5 0.9^.25, 0.8^.25 0.5^.5 0.1^.25), normalized
+    g = np.array([0.2 ** 0.25 * 0.9 ** 0.25, 0.8 ** 0.25 * 0.1 ** 0.25])
+    np.testing.assert_allclose(view.posterior, g / g.sum(), rtol=1e-12)
+    assert view.last_update == 7.0 and view.updated is True
+    assert term.windows == (5.0, 10.0, 20.0) and term.update_interval == 5.0
+
+
+def test_experts_refuse_other_terms_and_bad_weights(window_models):
+    from topotrack.tracking import BehaviorExperts, TypeTerm
+
+    terms = [BehaviorTerm(model=m) for m in window_models]
+    with pytest.raises(ValueError, match=r"^terms must be BehaviorTerm s, got TypeTerm at index 1"):
+        BehaviorExperts(terms=[terms[0], TypeTerm(confusion=[[1.0]])])
+    with pytest.raises(ValueError, match=r"^weights must .*> 0"):
+        BehaviorExperts(terms=terms, weights=[0.5, 0.0, 0.5])
+    with pytest.raises(ValueError, match=r"^weights must hold finite numbers, got nan"):
+        BehaviorExperts(terms=terms, weights=[0.5, float("nan"), 0.5])

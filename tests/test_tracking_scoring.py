@@ -11,7 +11,7 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
-from topotrack.tracking import MultiRateTerm, ScoreTerm, TypeTerm
+from topotrack.tracking import MultiRateTerm, ScoreTerm, TypeTerm, WeightedTerms
 
 C = np.array([[0.7, 0.1, 0.1, 0.1], [0.1, 0.6, 0.2, 0.1], [0.25, 0.25, 0.25, 0.25]])
 PRIOR = np.array([0.5, 0.3, 0.2])
@@ -175,3 +175,76 @@ def test_multi_rate_term_without_evaluate_and_bad_parameters():
             kw = {"update_interval": 1.0, "window": 1.0, name: bad}
             with pytest.raises(ValueError, match=f"{name} must be a finite number > 0"):
                 MultiRateTerm(**kw)
+
+
+# -- WeightedTerms: a tempered product of experts -----------------------------------------------
+
+
+def test_weighted_terms_by_hand():
+    # two type terms, feature 1 then 0: each term's LLR is its own eq. (joint) increment
+    # (an independent oracle: the single terms), and the sum is weighted
+    a = TypeTerm(confusion=C, prior=PRIOR, false_target=FT)
+    b = TypeTerm(confusion=C[::-1], prior=PRIOR, false_target=FT)
+    term = WeightedTerms(terms=[a, b], weights=[0.25, 2.0])
+    llr, (sa, sb) = term.birth(scan=_scan(1), index=0, node=None)
+    la, pa = a.birth(scan=_scan(1), index=0, node=None)
+    lb, pb = b.birth(scan=_scan(1), index=0, node=None)
+    assert llr == pytest.approx(0.25 * np.log(0.28 / 0.3) + 2.0 * lb, abs=1e-14)
+    np.testing.assert_array_equal(sa, pa)
+    np.testing.assert_array_equal(sb, pb)
+    llr2, (sa2, sb2) = term.update((sa, sb), scan=_scan(0), index=0, node=None)
+    la2, pa2 = a.update(pa, scan=_scan(0), index=0, node=None)
+    lb2, pb2 = b.update(pb, scan=_scan(0), index=0, node=None)
+    assert llr2 == pytest.approx(0.25 * la2 + 2.0 * lb2, abs=1e-14)
+    np.testing.assert_array_equal(sa2, pa2)
+    # a miss adds nothing for type terms
+    assert term.miss((sa2, sb2), scan=_scan(0), node=None) == (0.0, (sa2, sb2))
+
+
+def test_equal_weights_are_the_geometric_mean_and_agreeing_experts_count_once():
+    a = TypeTerm(confusion=C, prior=PRIOR, false_target=FT)
+    one = a.birth(scan=_scan(2), index=0, node=None)[0]
+    term = WeightedTerms(terms=[a, a, a])  # three identical experts: the evidence once
+    assert term.weights.tolist() == pytest.approx([1 / 3] * 3)
+    assert term.birth(scan=_scan(2), index=0, node=None)[0] == pytest.approx(one, abs=1e-14)
+    assert term.same_state(*[term.birth(scan=_scan(2), index=0, node=None)[1]] * 2)
+
+
+def test_weighted_terms_score_children_equals_one_by_one():
+    a = TypeTerm(confusion=C, prior=PRIOR, false_target=FT)
+    term = WeightedTerms(terms=[a, TypeTerm(confusion=C[[1, 2, 0]])], weights=[0.5, 0.7])
+    rng = np.random.default_rng(0)
+    calls = [((rng.dirichlet([1, 1, 1]), rng.dirichlet([1, 1, 1])), int(i), None)
+             for i in rng.integers(-1, 3, size=8)]
+    scan = _scan(0, 3, 1)
+    together = term.score_children(calls, scan=scan)
+    for (llr, st), (state, i, _) in zip(together, calls, strict=True):
+        alone = (term.miss(state, scan=scan, node=None) if i < 0
+                 else term.update(state, scan=scan, index=i, node=None))
+        assert llr == alone[0]
+        for mine, theirs in zip(st, alone[1], strict=True):
+            np.testing.assert_array_equal(mine, theirs)
+        single = [t.miss(s, scan=scan, node=None) if i < 0
+                  else t.update(s, scan=scan, index=i, node=None)
+                  for t, s in zip(term.terms, state, strict=True)]
+        assert llr == pytest.approx(0.5 * single[0][0] + 0.7 * single[1][0], abs=1e-14)
+
+
+@pytest.mark.parametrize(("kwargs", "match"), [
+    ({"weights": [1.0, 0.0]}, r"^weights must .*> 0"),
+    ({"weights": [1.0, -0.5]}, r"^weights must .*> 0"),
+    ({"weights": [1.0, float("nan")]}, r"^weights must hold finite numbers, got nan"),
+    ({"weights": [1.0, float("inf")]}, r"^weights must hold finite numbers"),
+    ({"weights": [1.0]}, r"^weights must have shape \(2,\)"),
+])
+def test_weighted_terms_refuse_bad_weights(kwargs, match):
+    a = TypeTerm(confusion=C)
+    with pytest.raises(ValueError, match=match):
+        WeightedTerms(terms=[a, a], **kwargs)
+
+
+def test_weighted_terms_refuse_bad_terms():
+    with pytest.raises(ValueError, match=r"^terms must hold at least one ScoreTerm"):
+        WeightedTerms(terms=[])
+    with pytest.raises(ValueError, match=r"^terms must be a sequence of ScoreTerm .* at index 1"):
+        WeightedTerms(terms=[TypeTerm(confusion=C), "behavior"])
