@@ -128,3 +128,41 @@ def test_pair_evidence_of_a_model_that_ignores_the_speeds_is_zero():
     # favours the right pairing after green in most scenarios, by a few nats
     fast = next(r for r in rows if r["window"] == 5.0)
     assert fast["positive"] >= 0.7 and fast["evidence_median"] > 0.5
+
+
+def test_weighted_evidence_of_a_null_expert_and_a_real_one_scales_the_real_one():
+    from topotrack.experiments.behavior_training import pair_evidence, weighted_evidence
+
+    rows = pair_evidence(_flat_and_mean_speed_models(), n_scenarios=12, sigma_angles=(3e-4,),
+                         per_scenario=True)
+    flat = next(r for r in rows if r["window"] == 10.0)
+    fast = next(r for r in rows if r["window"] == 5.0)
+    # the per-scenario values are what the row summarizes
+    assert np.median(fast["learned_values"]) == pytest.approx(fast["learned_median"], abs=1e-12)
+    assert len(fast["scenarios"]) == fast["n_scenarios"] == len(fast["evidence_values"])
+    # the flat model's evidence is 0 everywhere, so the product is the other's, scaled by its
+    # weight (percentiles commute with a positive scale)
+    both = weighted_evidence([flat, fast], weights=[0.6, 0.4], model="toy")
+    assert both["model"] == "toy" and both["sigma_angle"] == 3e-4
+    assert both["n_scenarios"] == len(set(flat["scenarios"]) & set(fast["scenarios"]))
+    for key in ("evidence_median", "evidence_q25", "evidence_q75", "learned_median"):
+        assert both[key] == pytest.approx(0.4 * fast[key], abs=1e-12)
+    assert both["positive"] == fast["positive"]
+    # without per_scenario the rows stay as they were
+    assert "scenarios" not in pair_evidence(_flat_and_mean_speed_models(), n_scenarios=4,
+                                            sigma_angles=(3e-4,), keys=["summary_w5"])[0]
+
+
+def test_weighted_evidence_refuses_bad_rows_and_weights():
+    from topotrack.experiments.behavior_training import weighted_evidence
+
+    row = {"sigma_angle": 1e-4, "scenarios": [0], "evidence_values": [1.0],
+           "learned_values": [0.5]}
+    with pytest.raises(ValueError, match=r"^weights must .*> 0"):
+        weighted_evidence([row, row], weights=[1.0, 0.0])
+    with pytest.raises(ValueError, match=r"^weights must hold finite numbers, got nan"):
+        weighted_evidence([row, row], weights=[1.0, float("nan")])
+    with pytest.raises(ValueError, match=r"^rows must be of one sigma_angle"):
+        weighted_evidence([row, {**row, "sigma_angle": 2e-4}])
+    with pytest.raises(ValueError, match=r"^rows must be dicts with the keys .*'scenarios'"):
+        weighted_evidence([{"sigma_angle": 1e-4}])

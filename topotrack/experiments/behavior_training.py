@@ -34,6 +34,7 @@ from topotrack._validation import (
     check_positive,
     check_real,
     check_record,
+    check_records,
     check_seed,
 )
 from topotrack.behavior_model import (
@@ -71,6 +72,7 @@ __all__ = [
     "regenerate_behavior_models",
     "training_filter",
     "training_speeds",
+    "weighted_evidence",
 ]
 
 REGENERATE_COMMAND = "python -m topotrack behavior-model --regenerate"
@@ -398,7 +400,7 @@ def intersection_speeds(*, n_scenarios, windows, sigma_angles, frame_rate=2.0, l
 
 def pair_evidence(models, *, n_scenarios=90, sigma_angles=(1e-4, 3e-4, 6e-4),
                   update_interval=5.0, after=30.0, root=INTERSECTION_EVALUATION_ROOT, seed=1,
-                  n_jobs=1, lead=20.0, scenario_knobs=None, keys=None):
+                  n_jobs=1, lead=20.0, scenario_knobs=None, keys=None, per_scenario=False):
     r"""What each model gives the tracker, on held-out intersection scenarios.
 
     The scenarios (``n_scenarios``, seeds from ``root``: neither training scenarios nor
@@ -429,7 +431,10 @@ def pair_evidence(models, *, n_scenarios=90, sigma_angles=(1e-4, 3e-4, 6e-4),
     evidence's windows end from ``lead`` s before green on, as the window length allows) and
     ``scenario_knobs`` (e.g. a longer ``approach_length``, so that the cars are on the road
     ``lead`` s before green) go to :func:`intersection_speeds`; ``keys`` (default every
-    model) names the models to score, e.g. ``["persistence_w10"]``.
+    model) names the models to score, e.g. ``["persistence_w10"]``. With ``per_scenario``
+    each row also holds its scenarios' values: ``scenarios`` (the scenario indices),
+    ``evidence_values`` and ``learned_values`` (lists of nats, in that order), which
+    :func:`weighted_evidence` combines over models.
 
     Returns a list of dict rows (model, features, window, sigma_angle, n_scenarios,
     n_windows, accuracy, log_loss, evidence_median, evidence_q25, evidence_q75, positive,
@@ -480,7 +485,7 @@ def pair_evidence(models, *, n_scenarios=90, sigma_angles=(1e-4, 3e-4, 6e-4),
             ok = (d[at] > 0) == (y[at] == 1)
             loss = -np.mean(np.log(post[at, 1][y[at] == 1]).tolist()
                             + np.log(post[at, 0][y[at] == 0]).tolist())
-            ev, learned = [], []
+            ev, learned, scenarios = [], [], []
             for i in range(n_pairs):
                 a, b = 2 * i, 2 * i + 1
                 sel = at & decides
@@ -493,18 +498,75 @@ def pair_evidence(models, *, n_scenarios=90, sigma_angles=(1e-4, 3e-4, 6e-4),
                 qa, qb = [np.flatnonzero(sel & (path == v)) for v in (a, b)]
                 learned.append(track_ll(pa, qa) + track_ll(pb, qb)
                                - track_ll(pa, qb) - track_ll(pb, qa))
+                scenarios.append(i)
             row = {"model": key, "features": m.features, "window": m.window,
                    "sigma_angle": float(s_), "n_scenarios": len(ev), "n_windows": int(at.sum()),
                    "accuracy": float(ok.mean()), "log_loss": float(loss)}
-            for name, values in (("evidence", ev), ("learned", learned)):
-                v = np.asarray(values)
-                q25, med, q75 = np.percentile(v, [25, 50, 75]) if v.size else (np.nan,) * 3
-                row.update({f"{name}_median": float(med), f"{name}_q25": float(q25),
-                            f"{name}_q75": float(q75)})
-                row["positive" if name == "evidence" else "learned_positive"] = (
-                    float(np.mean(v > 0)) if v.size else np.nan)
+            row.update(_evidence_summary(ev, learned))
+            if per_scenario:
+                row.update({"scenarios": scenarios, "evidence_values": [float(x) for x in ev],
+                            "learned_values": [float(x) for x in learned]})
             rows.append(row)
     return rows
+
+
+def _evidence_summary(ev, learned):
+    """Median, quartiles and fraction positive of the known and learned evidence."""
+    row = {}
+    for name, values in (("evidence", ev), ("learned", learned)):
+        v = np.asarray(values, dtype=float)
+        q25, med, q75 = np.percentile(v, [25, 50, 75]) if v.size else (np.nan,) * 3
+        row.update({f"{name}_median": float(med), f"{name}_q25": float(q25),
+                    f"{name}_q75": float(q75)})
+        row["positive" if name == "evidence" else "learned_positive"] = (
+            float(np.mean(v > 0)) if v.size else np.nan)
+    return row
+
+
+def weighted_evidence(rows, *, weights=None, model="multi"):
+    r"""The evidence of models combined as a tempered product of experts, per scenario.
+
+    ``rows`` are :func:`pair_evidence` rows with ``per_scenario=True`` of one angle noise
+    (one row per model, e.g. the 5, 10 and 20 s persistence models). A tracker whose
+    behavior score is :math:`\sum_k w_k \Delta L_k`
+    (:class:`~topotrack.tracking.BehaviorExperts`, each model's term keeping its own
+    posterior) accumulates, per track and so per pairing, the weighted sum of what each
+    model's term accumulates alone; its right-versus-swapped evidence in a scenario is
+    therefore :math:`\sum_k w_k E_k` of the models' evidences :math:`E_k` there, learned
+    and known alike (each as :func:`pair_evidence` counts it). Over the scenarios every
+    row holds, returns one row: ``model``, ``sigma_angle``, ``n_scenarios`` and the
+    medians, quartiles and fractions positive of :func:`pair_evidence`.
+
+    ``weights`` (one per row, > 0) default ``1 / len(rows)`` each.
+
+    Examples
+    --------
+    >>> rows = [{"sigma_angle": 1e-4, "scenarios": [0, 1, 2], "evidence_values": [3.0, 1.0, 2.0],
+    ...          "learned_values": [1.0, -1.0, 0.5]},
+    ...         {"sigma_angle": 1e-4, "scenarios": [0, 2], "evidence_values": [6.0, 0.0],
+    ...          "learned_values": [0.0, 0.5]}]
+    >>> r = weighted_evidence(rows)
+    >>> r["n_scenarios"], r["evidence_median"], r["learned_median"], r["learned_positive"]
+    (2, 2.75, 0.5, 1.0)
+    """
+    rows = check_records(rows, "rows", min_size=1,
+                         keys=("sigma_angle", "scenarios", "evidence_values", "learned_values"))
+    sigmas = {float(r["sigma_angle"]) for r in rows}
+    if len(sigmas) != 1:
+        raise ParameterError(f"rows must be of one sigma_angle, got {sorted(sigmas)!r}")
+    if weights is None:
+        weights = np.full(len(rows), 1.0 / len(rows))
+    weights = check_array(weights, "weights", shape=(len(rows),), minimum=0.0,
+                          open_minimum=True)
+    common = sorted(set.intersection(*(set(r["scenarios"]) for r in rows)))
+    ev, learned = np.zeros(len(common)), np.zeros(len(common))
+    for w, r in zip(weights.tolist(), rows, strict=True):
+        at = {s: j for j, s in enumerate(r["scenarios"])}
+        pick = [at[s] for s in common]
+        ev += w * np.asarray(r["evidence_values"], dtype=float)[pick]
+        learned += w * np.asarray(r["learned_values"], dtype=float)[pick]
+    return {"model": model, "sigma_angle": sigmas.pop(), "n_scenarios": len(common),
+            **_evidence_summary(ev, learned)}
 
 
 def fit_behavior_models(*, progress=False, data=None, n_jobs=1, **params):
