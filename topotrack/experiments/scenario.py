@@ -12,7 +12,9 @@ to produce a behavior classifier". Here, in one place:
   (:class:`~topotrack.tracking.damped.DampedVelocity`) and the parked-car mode
   (:class:`~topotrack.tracking.StoppedMode`) of every tracker and of the behavior training;
 * :func:`parse_tracker`, :func:`make_behavior_term` and :func:`make_tracker`: the tracker
-  variants by name (``"kinematic"``, ``"behavior"``, ``"behavior-summary-w20"``, ...; and
+  variants by name (``"kinematic"``, ``"behavior"``, ``"behavior-summary-w20"``, ...;
+  ``"behavior-multi"``, the 5, 10 and 20 s windows as one term,
+  :class:`~topotrack.tracking.BehaviorExperts`; and
   ``"oracle"``, the behavior tracker told each track's true label at green, a ceiling that
   reads the truth: :mod:`topotrack.experiments.oracle`);
 * :func:`tracker_components`: the parts of a built tracker, for the block diagrams.
