@@ -189,7 +189,8 @@ UNCHECKED = {
             "alive", "births", "equivalent", "select", "successors")),
     ], _PER_SCAN),
     **dict.fromkeys([f"tracking.{term}.{m}" for term in (
-        "behavior_term.BehaviorTerm", "scoring.TypeTerm", "scoring.MultiRateTerm")
+        "behavior_term.BehaviorTerm", "scoring.TypeTerm", "scoring.MultiRateTerm",
+        "scoring.WeightedTerms", "behavior_term.BehaviorExperts")
         for m in ("birth", "miss", "update", "score_children", "same_state")], _PER_CHILD),
     **dict.fromkeys([f"tracking.scoring.ScoreTerm.{m}" for m in (
         "birth", "miss", "update", "score_children", "same_state")],
@@ -1085,6 +1086,9 @@ CALLS = {
     "experiments.baselines.summary_statistics": lambda fx: {"signals": fx.signals},
     "experiments.baselines.baseline_curves": lambda fx: {
         "signals": fx.signals, "diagrams": fx.diagrams, "y": fx.y, "splits": fx.splits},
+    "experiments.behavior_training.weighted_evidence": lambda fx: {
+        "rows": [{"sigma_angle": 1e-4, "scenarios": [0, 1], "evidence_values": [3.0, 1.0],
+                  "learned_values": [1.0, -1.0]}] * 2, "weights": [0.5, 0.5]},
     "experiments.behavior_training.pair_evidence": lambda fx: {
         "models": fx.models, "n_scenarios": 2, "sigma_angles": (3e-4,)},
     "experiments.behavior_training.training_speeds": lambda fx: {
@@ -1285,7 +1289,14 @@ def _typed_scan(fx):
 def _tracker_calls():
     """The tracker's entries of :data:`CALLS`: its parts on real products of one scan
     (:func:`_last_scan`), its sensors on ground states, its records from real ones."""
-    from topotrack.tracking import ConstantVelocity, DampedVelocity, StoppedMode, from_moments
+    from topotrack.tracking import (
+        BehaviorTerm,
+        ConstantVelocity,
+        DampedVelocity,
+        StoppedMode,
+        TypeTerm,
+        from_moments,
+    )
 
     P = np.diag([25.0, 25.0, 4.0, 4.0])
     S = _ground_states()
@@ -1404,6 +1415,21 @@ def _tracker_calls():
             "scan": fx.last.scan},
         "tracking.behavior_term.BehaviorTerm.same_state": lambda fx: {
             "a": fx.node.term_states[0], "b": fx.node.term_states[0]},
+        # two windows' terms as one (the constructor's example): a state per term
+        "tracking.behavior_term.BehaviorExperts.birth": lambda fx: {
+            "scan": fx.last.scan, "index": 0, "node": fx.node},
+        "tracking.behavior_term.BehaviorExperts.update": lambda fx: {
+            "state": (fx.node.term_states[0],) * 2, "scan": fx.last.scan, "index": 0,
+            "node": fx.node},
+        "tracking.behavior_term.BehaviorExperts.miss": lambda fx: {
+            "state": (fx.node.term_states[0],) * 2, "scan": fx.last.scan, "node": fx.node},
+        "tracking.behavior_term.BehaviorExperts.score_children": lambda fx: {
+            "calls": [((k.parent.term_states[0],) * 2, k.row, k.node) for k in fx.last.kids],
+            "scan": fx.last.scan},
+        "tracking.behavior_term.BehaviorExperts.same_state": lambda fx: {
+            "a": (fx.node.term_states[0],) * 2, "b": (fx.node.term_states[0],) * 2},
+        "tracking.behavior_term.BehaviorExperts.behavior_state": lambda fx: {
+            "state": (fx.node.term_states[0],) * 2},
         "tracking.behavior_term.BehaviorTerm.step": lambda fx: {
             "posterior": np.array([0.5, 0.5]), "times": t_w, "states": s_w},
         "tracking.behavior_term.WindowSmoother": lambda fx: {
@@ -1420,6 +1446,12 @@ def _tracker_calls():
             "times": t_w, "states": s_w, "window": 10.0, "n_samples": 21},
         "tracking.scoring.TypeTerm": lambda fx: {"confusion": [[0.9, 0.1], [0.2, 0.8]]},
         "tracking.scoring.MultiRateTerm": lambda fx: {"update_interval": 5.0, "window": 10.0},
+        "tracking.scoring.WeightedTerms": lambda fx: {
+            "terms": [TypeTerm(confusion=[[0.9, 0.1], [0.2, 0.8]])] * 2, "weights": [0.25, 0.75]},
+        "tracking.behavior_term.BehaviorExperts": lambda fx: {
+            "terms": [BehaviorTerm(model=fx.models.get(features="persistence", window=w),
+                                   filter_motion=DampedVelocity()) for w in (5.0, 10.0)],
+            "weights": [0.5, 0.5]},
         # the smoother on a real node's history
         "tracking.smoother.History": lambda fx: fx.history._asdict(),
         "tracking.smoother.history_moments": lambda fx: {"node": fx.node, "window": 10.0},
@@ -1482,10 +1514,11 @@ def _tracker_calls():
         "tracking.sensor.PlanarTerrain.gradient": lambda fx: {"x": S[:, 0], "y": S[:, 1]},
     }
     # every score term's methods (the base ScoreTerm's defaults, TypeTerm, MultiRateTerm)
-    for term in ("ScoreTerm", "TypeTerm", "MultiRateTerm"):
+    for term in ("ScoreTerm", "TypeTerm", "MultiRateTerm", "WeightedTerms"):
         label = f"tracking.scoring.{term}"
         state = {"ScoreTerm": lambda fx: None, "TypeTerm": lambda fx: np.array([0.5, 0.5]),
-                 "MultiRateTerm": lambda fx: (fx.node.time, None)}[term]
+                 "MultiRateTerm": lambda fx: (fx.node.time, None),
+                 "WeightedTerms": lambda fx: (np.array([0.5, 0.5]), np.array([0.5, 0.5]))}[term]
         calls[f"{label}.birth"] = lambda fx: {"scan": _typed_scan(fx), "index": 0,
                                               "node": fx.node}
         calls[f"{label}.update"] = lambda fx, state=state: {

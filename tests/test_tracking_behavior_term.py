@@ -351,3 +351,8 @@ def test_experts_refuse_other_terms_and_bad_weights(window_models):
         BehaviorExperts(terms=terms, weights=[0.5, 0.0, 0.5])
     with pytest.raises(ValueError, match=r"^weights must hold finite numbers, got nan"):
         BehaviorExperts(terms=terms, weights=[0.5, float("nan"), 0.5])
+    state = BehaviorState(0.0, np.array([0.5, 0.5]), False)
+    with pytest.raises(ValueError, match=r"^state must be a tuple of 3 BehaviorState s"):
+        BehaviorExperts(terms=terms).behavior_state((state, state))
+    with pytest.raises(ValueError, match=r"^state must be a tuple of 3 BehaviorState s"):
+        BehaviorExperts(terms=terms).behavior_state(None)

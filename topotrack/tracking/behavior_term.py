@@ -613,6 +613,11 @@ class BehaviorExperts(WeightedTerms):
         Posterior: the normalized weighted geometric mean of the terms' posteriors;
         ``last_update``: the latest of theirs; ``updated``: whether any term updated.
         """
+        if (not isinstance(state, (tuple, list)) or len(state) != len(self.terms)
+                or not all(isinstance(st, BehaviorState) for st in state)):
+            raise ParameterError(f"state must be a tuple of {len(self.terms)} BehaviorState s "
+                                 f"(one per term, a track's state of this term), got "
+                                 f"{type(state).__name__} {state!r:.60}")  # fmt: skip
         log_post = sum(s * np.log(st.posterior) for s, st in zip(self._share, state,
                                                                  strict=True))
         post = np.exp(log_post - np.logaddexp(log_post[0], log_post[1]))
