@@ -338,3 +338,23 @@ def test_case_figure_has_scene_zoom_and_belief_rows_with_one_legend_per_row():
                       "zoomed below (dashed box)"]
     assert [a.get_title() for a in scene.axes[:2]] == ["without topology, t = 6.0 s",
                                                        "with topology, t = 6.0 s"]
+
+
+def test_plot_p_speeder_refuses_a_run_whose_term_combines_windows():
+    """behavior-multi's track states are one BehaviorState per window: no single p_speeder
+    to draw (an AttributeError before)."""
+    import matplotlib.pyplot as plt
+
+    from topotrack._validation import ParameterError
+    from topotrack.datasets import load_behavior_models
+    from topotrack.experiments.intersection_trial import simulate_trial, track_trial
+    from topotrack.plotting.tracking import plot_p_speeder
+
+    trial, keep, scans, sensor = simulate_trial(0, lead_time=4.0, duration_after=4.0)
+    run = track_trial(trial, keep, scans, sensor, tracker="behavior-multi",
+                      models=load_behavior_models())
+    try:
+        with pytest.raises(ParameterError, match=r"^run must be of a tracker with one behavior"):
+            plot_p_speeder(trial, run, trial.t_intersection)
+    finally:
+        plt.close("all")

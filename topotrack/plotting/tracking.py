@@ -709,6 +709,13 @@ def plot_p_speeder(trial, run, t, *, ax=None, colors=None, title=None, legend=Tr
     confirmed = [nd for nd in sorted(run.best_tracks[k], key=lambda n: n.track_id)
                  if nd.confirmed]
     has_term = any(nd.term_states for nd in confirmed)
+    if has_term and not all(hasattr(nd.term_states[0], "p_speeder")
+                            for nd in confirmed if nd.term_states):
+        raise ParameterError(
+            "run must be of a tracker with one behavior term (its track states carry "
+            "p_speeder); this run's first score term keeps "
+            f"{type(next(nd for nd in confirmed if nd.term_states).term_states[0]).__name__} "
+            "states (several windows combined: read their P(speeder) from run.p_speeder)")
     if not has_term:
         ax.plot([times[0], times[k]], [0.5, 0.5], color="0.3", lw=1.5,
                 label="every track: 0.5 (no behavior term)")
