@@ -163,6 +163,19 @@ def srif_update_step(R, z, H, y, Linv):
 
 
 @njit(cache=True)
+def inverse_upper(U, out, e, col):
+    """``out`` = :math:`U^{-1}` of an upper-triangular ``U`` (n, n), column by column by back
+    substitution (so upper triangular too); ``e`` and ``col`` (n,) are scratch."""
+    n = U.shape[0]
+    for j in range(n):
+        e[:] = 0.0
+        e[j] = 1.0
+        back_substitute(U, e, col)
+        for i in range(n):
+            out[i, j] = col[i]
+
+
+@njit(cache=True)
 def information_one(x, P, R, z, U, e, col):
     """``R`` (n, n) upper with :math:`R^T R = P^{-1}` and ``z = R x``, into ``R`` and ``z``.
 
@@ -183,13 +196,7 @@ def information_one(x, P, R, z, U, e, col):
             for q in range(j + 1, n):
                 s -= U[i, q] * U[j, q]
             U[i, j] = s / U[j, j]
-    R[:, :] = 0.0
-    for j in range(n):
-        e[:] = 0.0
-        e[j] = 1.0
-        back_substitute(U, e, col)
-        for i in range(n):
-            R[i, j] = col[i]
+    inverse_upper(U, R, e, col)
     for i in range(n):
         s = 0.0
         for j in range(i, n):

@@ -21,7 +21,7 @@ import math
 import numpy as np
 from numba import njit
 
-from ._kernels import back_substitute, householder_rows
+from ._kernels import back_substitute, householder_rows, inverse_upper
 from ._kernels import information_one as _information
 
 __all__ = ["EO", "CARTESIAN", "RANGE_BEARING", "births", "scan_step"]
@@ -93,37 +93,22 @@ def _residual(kind, z, h, r):
 
 # ------------------------------------------------------- small matrices
 @njit(cache=True)
-def _inv_upper(R, out, e, col):
-    n = R.shape[0]
-    for j in range(n):
-        e[:] = 0.0
-        e[j] = 1.0
-        back_substitute(R, e, col)
-        for i in range(n):
-            out[i, j] = col[i]
-
-
-@njit(cache=True)
 def _moments(R, z, x, P, Rinv, e, col):
     """``x = R^{-1} z`` and ``P = R^{-1} R^{-T}``."""
     n = R.shape[0]
-    _inv_upper(R, Rinv, e, col)
+    _covariance(R, P, Rinv, e, col)
     for i in range(n):
         s = 0.0
         for j in range(n):
             s += Rinv[i, j] * z[j]
         x[i] = s
-        for j in range(n):
-            s = 0.0
-            for q in range(n):
-                s += Rinv[i, q] * Rinv[j, q]
-            P[i, j] = s
 
 
 @njit(cache=True)
 def _covariance(R, P, Rinv, e, col):
+    """``P = R^{-1} R^{-T}`` (``Rinv`` = :math:`R^{-1}` too)."""
     n = R.shape[0]
-    _inv_upper(R, Rinv, e, col)
+    inverse_upper(R, Rinv, e, col)
     for i in range(n):
         for j in range(n):
             s = 0.0
