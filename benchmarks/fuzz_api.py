@@ -1159,19 +1159,6 @@ CALLS = {
         "filter_motion": __import__("topotrack.experiments.scenario", fromlist=["x"])
         .default_motion()},
     "experiments.oracle.OracleBehaviorTerm.label": lambda fx: {"node": fx.node},
-    "experiments.oracle.OracleBehaviorTerm.birth": lambda fx: {
-        "scan": fx.last.scan, "index": 0, "node": fx.node},
-    "experiments.oracle.OracleBehaviorTerm.update": lambda fx: {
-        "state": fx.node.term_states[0], "scan": fx.last.scan, "index": 0, "node": fx.node},
-    "experiments.oracle.OracleBehaviorTerm.miss": lambda fx: {
-        "state": fx.node.term_states[0], "scan": fx.last.scan, "node": fx.node},
-    "experiments.oracle.OracleBehaviorTerm.score_children": lambda fx: {
-        "calls": [(k.parent.term_states[0], k.row, k.node) for k in fx.last.kids],
-        "scan": fx.last.scan},
-    "experiments.oracle.OracleBehaviorTerm.same_state": lambda fx: {
-        "a": fx.node.term_states[0], "b": fx.node.term_states[0]},
-    "experiments.oracle.OracleBehaviorTerm.step": lambda fx: dict(zip(
-        ("times", "states"), _window_states(), strict=True), posterior=np.array([0.5, 0.5])),
     "experiments.stability.NoisyCopy": lambda fx: fx.noisy._asdict(),
     "experiments.stability.noisy_copy": lambda fx: {"values": fx.noisy_values, "noise": 0.1},
     "experiments.classifier_study.StudyCondition": lambda fx: _fields(fx.condition),
@@ -1719,6 +1706,10 @@ def _stonesoup_calls():
 
 
 CALLS.update(_tracker_calls())
+# the oracle term is a BehaviorTerm: its methods take the same calls
+CALLS.update({f"experiments.oracle.OracleBehaviorTerm.{m}": CALLS[
+    f"tracking.behavior_term.BehaviorTerm.{m}"] for m in (
+    "birth", "update", "miss", "score_children", "same_state", "step")})
 CALLS.update(_stonesoup_calls())
 
 INSTANCES = {
