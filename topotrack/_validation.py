@@ -38,6 +38,7 @@ __all__ = [
     "check_generator",
     "check_increasing",
     "check_instance",
+    "check_node",
     "check_integer",
     "check_integer_array",
     "check_json",
@@ -231,6 +232,26 @@ numpy.random.default_rng(seed)), got 0
         raise ParameterError(f"{name} must be a numpy.random.Generator (e.g. "
                              f"numpy.random.default_rng(seed)), got {_got(rng)}")  # fmt: skip
     return rng
+
+
+def check_node(node, name="node"):
+    """``node`` if it is a track node: ``time``, ``measurement`` (a row, -1 for a miss) and
+    ``parent`` (a :class:`~topotrack.tracking.TrackNode`, or any node of that shape).
+
+    Examples
+    --------
+    >>> try:
+    ...     check_node(3.0)
+    ... except ValueError as err:
+    ...     print(str(err).split(", got ")[1])
+    float 3.0 without time, measurement, parent
+    """
+    missing = [a for a in ("time", "measurement", "parent") if not hasattr(node, a)]
+    if missing:
+        raise ParameterError(f"{name} must be a track node (a TrackNode: time, measurement, "
+                             f"parent), got {type(node).__name__} {node!r:.60} without "
+                             f"{', '.join(missing)}")  # fmt: skip
+    return node
 
 
 def check_instance(value, name, types, what):

@@ -35,6 +35,7 @@ from topotrack._validation import (
     ParameterError,
     check_array,
     check_integer,
+    check_node,
     check_real,
 )
 from topotrack.tracking import BehaviorTerm
@@ -112,10 +113,7 @@ class OracleBehaviorTerm(BehaviorTerm):
     def label(self, node):
         """The true class (0, 1) of the vehicle ``node``'s track held before ``t_switch``,
         or None if it took no vehicle detection then."""
-        if not all(hasattr(node, a) for a in ("time", "parent", "measurement")):
-            raise ParameterError(f"node must be a track node (a TrackNode: time, parent, "
-                                 f"measurement), got {type(node).__name__}")  # fmt: skip
-        return self._label(node)
+        return self._label(check_node(node))
 
     def _label(self, node):
         while node is not None and node.time >= self.t_switch - 1e-9:

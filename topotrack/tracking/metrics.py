@@ -38,6 +38,7 @@ from topotrack._validation import (
     check_increasing,
     check_integer,
     check_integer_array,
+    check_node,
     check_positive,
     check_real,
 )
@@ -367,7 +368,7 @@ def track_history(node):
     >>> track_history(NS(time=0.5, measurement=-1, parent=NS(time=0.25, measurement=0, parent=a)))
     ([0.0, 0.25, 0.5], [2, 0, -1])
     """
-    _check_node(node, "node")
+    check_node(node, "node")
     times, rows = [], []
     while node is not None:
         times.append(float(node.time))
@@ -376,21 +377,11 @@ def track_history(node):
     return times[::-1], rows[::-1]
 
 
-def _check_node(node, name):
-    """A track node: ``time``, ``measurement`` (a row, -1 for a miss) and ``parent``."""
-    missing = [a for a in ("time", "measurement", "parent") if not hasattr(node, a)]
-    if missing:
-        raise ParameterError(f"{name} must be a track node (a TrackNode: time, measurement, "
-                             f"parent), got {type(node).__name__} {node!r:.60} without "
-                             f"{', '.join(missing)}")  # fmt: skip
-    return node
-
-
 def _check_tracks(tracks):
     """One hypothesis's tracks: a sequence of track nodes with ids."""
     tracks = _sequence(tracks, "tracks", "track nodes")
     for i, node in enumerate(tracks):
-        _check_node(node, f"tracks[{i}]")
+        check_node(node, f"tracks[{i}]")
         if not hasattr(node, "track_id"):
             raise ParameterError(f"tracks[{i}] must be a track node with a track_id, got "
                                  f"{type(node).__name__} {node!r:.60}")  # fmt: skip
